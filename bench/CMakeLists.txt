@@ -1,0 +1,5 @@
+add_executable(petri_bench petri_bench.cpp)
+target_link_libraries(petri_bench PRIVATE pfnav::petri benchmark::benchmark)
+target_include_directories(petri_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(petri_bench PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pfnav_warnings(petri_bench)

@@ -1,0 +1,76 @@
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "pfnav/common/diagnostic.hpp"
+#include "pfnav/petri/analysis.hpp"
+#include "pfnav/petri/pnml.hpp"
+
+namespace pfnav::cli {
+
+namespace {
+
+struct AnalyzeOptions {
+  std::string net;
+  bool json = false;
+  bool matrix = false;
+  std::string dot;
+  std::uint64_t max_states = 100'000'000;
+  std::uint64_t max_memory_mib = 16384;
+  bool no_graph = false;
+};
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw InputError(Diagnostic{path, {}, "io", "cannot write file", {}});
+}
+
+int run_analyze(const AnalyzeOptions& o) {
+  const auto net = petri::read_pnml_file(o.net);
+  if (!o.dot.empty()) write_file(o.dot, petri::write_dot(net));
+  petri::AnalysisOptions options;
+  options.exploration.max_states = o.max_states;
+  options.exploration.max_memory_bytes = o.max_memory_mib << 20;
+  options.exploration.build_graph = !o.no_graph;
+  options.max_coverability_nodes = std::min<std::uint64_t>(o.max_states, 1'000'000);
+  const auto report = petri::analyse(net, options);
+  if (o.json) {
+    std::cout << petri::report_json(net, report);
+  } else {
+    if (o.matrix) std::cout << petri::incidence_matrix_text(net) << "\n";
+    std::cout << petri::report_text(net, report);
+  }
+  const bool complete =
+      report.complete && report.p_invariants.complete && report.t_invariants.complete;
+  return complete ? kExitOk : kExitIncomplete;
+}
+
+}  // namespace
+
+void add_analyze_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<AnalyzeOptions>();
+  auto* cmd = app.add_subcommand(
+      "analyze",
+      "Structural and behavioural analysis of a P/T net (PNML): structural classes, "
+      "reachability or coverability graph, bounds, deadlocks, liveness, reversibility, home "
+      "markings, minimal P- and T-invariants.");
+  cmd->add_option("net", o->net, "the net, a PNML file")->required()->check(CLI::ExistingFile);
+  cmd->add_flag("--json", o->json, "print the report as JSON (the documented contract)");
+  cmd->add_flag("--matrix", o->matrix, "also print the incidence matrix W = Post - Pre");
+  cmd->add_option("--dot", o->dot, "write the net as Graphviz DOT to this file");
+  cmd->add_option("--max-states", o->max_states, "stop exploring after this many markings")
+      ->capture_default_str();
+  cmd->add_option("--max-memory", o->max_memory_mib,
+                  "stop exploring when the state store and graph exceed this many MiB")
+      ->capture_default_str();
+  cmd->add_flag("--no-graph", o->no_graph,
+                "do not keep the reachability graph (less memory; no liveness or reversibility)");
+  cmd->footer(
+      "Exit status: 0 complete, 2 bad input, 3 incomplete (a limit was reached; the report "
+      "says which).");
+  cmd->callback([o, &exit_code] { exit_code = run_analyze(*o); });
+}
+
+}  // namespace pfnav::cli

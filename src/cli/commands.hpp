@@ -1,0 +1,16 @@
+#pragma once
+// Each subcommand registers its options on the app and stores its outcome in `exit_code`.
+
+#include <CLI/CLI.hpp>
+
+namespace pfnav::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitInternal = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitIncomplete = 3;
+
+void add_analyze_command(CLI::App& app, int& exit_code);
+void add_fire_command(CLI::App& app, int& exit_code);
+
+}  // namespace pfnav::cli

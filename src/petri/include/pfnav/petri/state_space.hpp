@@ -1,0 +1,57 @@
+#pragma once
+// Explicit breadth-first exploration of the reachability graph over a compact state store.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pfnav/petri/marking_codec.hpp"
+#include "pfnav/petri/net.hpp"
+#include "pfnav/petri/state_store.hpp"
+
+namespace pfnav::petri {
+
+struct ExplorationLimits {
+  std::uint64_t max_states = 100'000'000;
+  std::uint64_t max_memory_bytes = std::uint64_t{16} << 30;  // store + graph
+  bool build_graph = true;        // keep the edges (needed for liveness and reversibility)
+  std::size_t max_deadlocks_kept = 10;
+};
+
+// What the codec may assume: per-place bounds (UINT64_MAX = unknown) and one-hot groups, both
+// proven from P-invariants (or from a coverability graph).
+struct LayoutHints {
+  std::vector<std::uint64_t> bounds;
+  std::vector<std::vector<std::uint32_t>> one_hot_groups;
+};
+
+struct StateSpace {
+  bool complete = true;
+  std::string incomplete_reason;
+  std::uint64_t states = 0;
+  std::uint64_t firings = 0;  // (reachable marking, enabled transition) pairs
+  std::vector<Tokens> place_bound;
+  std::uint64_t max_tokens_in_marking = 0;
+  std::uint64_t deadlock_count = 0;
+  std::vector<Marking> deadlocks;       // the first few
+  std::vector<bool> transition_enabled;  // enabled in some reachable marking
+  bool graph = false;                    // edges below are filled
+  std::vector<std::uint64_t> edge_start;  // CSR: edges of state i are [edge_start[i], edge_start[i+1])
+  std::vector<std::uint32_t> edge_target;
+  std::unique_ptr<MarkingCodec> codec;
+  std::unique_ptr<StateStore> store;
+  unsigned layout_restarts = 0;  // fields widened after an overflow
+  double seconds = 0;
+
+  Marking marking(std::uint32_t state) const;
+  std::size_t store_bytes() const { return store ? store->memory_bytes() : 0; }
+  std::size_t graph_bytes() const {
+    return edge_start.capacity() * sizeof(std::uint64_t) +
+           edge_target.capacity() * sizeof(std::uint32_t);
+  }
+};
+
+StateSpace explore(const Net& net, const LayoutHints& hints, const ExplorationLimits& limits);
+
+}  // namespace pfnav::petri

@@ -1,0 +1,98 @@
+#include "pfnav/petri/state_store.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <stdexcept>
+
+namespace pfnav::petri {
+
+namespace {
+constexpr unsigned kInitialBits = 10;
+}  // namespace
+
+StateStore::StateStore(std::size_t state_bytes)
+    : bytes_(state_bytes),
+      tail_mask_(state_bytes % 8 == 0 ? ~std::uint64_t{0}
+                                      : (std::uint64_t{1} << (8 * (state_bytes % 8))) - 1) {
+  // Blocks of 4 to 8 MiB: whole huge pages.
+  block_shift_ = 12;
+  while ((std::size_t{1} << block_shift_) * std::max<std::size_t>(bytes_, 1) < (std::size_t{4} << 20)) {
+    ++block_shift_;
+  }
+  block_mask_ = (1u << block_shift_) - 1;
+  allocate_slots(std::size_t{1} << kInitialBits);
+}
+
+std::size_t StateStore::memory_bytes() const {
+  return size_ * bytes_ + slot_count_ * sizeof(std::uint32_t);
+}
+
+void StateStore::allocate_slots(std::size_t count) {
+  slot_memory_ = detail::PageBuffer(count * sizeof(std::uint32_t));
+  slots_ = reinterpret_cast<std::uint32_t*>(slot_memory_.data());
+  slot_count_ = count;
+  slot_mask_ = count - 1;
+  index_bits_ = static_cast<unsigned>(std::countr_zero(count));
+  index_mask_ = index_bits_ >= 32 ? 0xFFFFFFFFu : (1u << index_bits_) - 1;
+}
+
+std::optional<std::uint32_t> StateStore::find(const std::uint8_t* state) const {
+  const std::uint64_t h = hash(state);
+  const std::uint32_t tag = tag_of(h);
+  for (std::uint64_t pos = h & slot_mask_;; pos = (pos + 1) & slot_mask_) {
+    const std::uint32_t slot = slots_[pos];
+    if (slot == 0) return std::nullopt;
+    if (tag_matches(slot, tag)) {
+      const std::uint32_t index = (slot & index_mask_) - 1;
+      if (same(index, state)) return index;
+    }
+  }
+}
+
+void StateStore::prefetch_candidate(std::uint64_t h) const {
+  const std::uint32_t tag = tag_of(h);
+  for (std::uint64_t pos = h & slot_mask_;; pos = (pos + 1) & slot_mask_) {
+    const std::uint32_t slot = slots_[pos];
+    if (slot == 0) return;
+    if (tag_matches(slot, tag)) {
+      __builtin_prefetch((*this)[(slot & index_mask_) - 1]);
+      return;
+    }
+  }
+}
+
+std::pair<std::uint32_t, bool> StateStore::insert_hashed(const std::uint8_t* state,
+                                                         std::uint64_t h) {
+  const std::uint32_t tag = tag_of(h);
+  std::uint64_t pos = h & slot_mask_;
+  for (;; pos = (pos + 1) & slot_mask_) {
+    const std::uint32_t slot = slots_[pos];
+    if (slot == 0) break;
+    if (tag_matches(slot, tag)) {
+      const std::uint32_t index = (slot & index_mask_) - 1;
+      if (same(index, state)) return {index, false};
+    }
+  }
+  if (size_ >= std::size_t{0xFFFFFFFEu}) throw std::length_error("state store full (2^32 states)");
+  const auto index = static_cast<std::uint32_t>(size_);
+  if ((index >> block_shift_) == blocks_.size()) {
+    blocks_.emplace_back((std::size_t{1} << block_shift_) * bytes_ + 8);
+  }
+  std::memcpy(const_cast<std::uint8_t*>((*this)[index]), state, bytes_);
+  ++size_;
+  slots_[pos] = make_slot(tag, index);
+  if (size_ * 2 > slot_count_) grow();
+  return {index, true};
+}
+
+void StateStore::grow() {
+  allocate_slots(slot_count_ * 2);
+  for (std::uint32_t i = 0; i < size_; ++i) {
+    const std::uint64_t h = hash((*this)[i]);
+    std::uint64_t pos = h & slot_mask_;
+    while (slots_[pos] != 0) pos = (pos + 1) & slot_mask_;
+    slots_[pos] = make_slot(tag_of(h), i);
+  }
+}
+
+}  // namespace pfnav::petri
