@@ -34,7 +34,7 @@ int run_analyze(const AnalyzeOptions& o) {
   options.exploration.max_states = o.max_states;
   options.exploration.max_memory_bytes = o.max_memory_mib << 20;
   options.exploration.build_graph = !o.no_graph;
-  options.max_coverability_nodes = std::min<std::uint64_t>(o.max_states, 1'000'000);
+  options.max_coverability_nodes = std::min(o.max_states, options.max_coverability_nodes);
   const auto report = petri::analyse(net, options);
   if (o.json) {
     std::cout << petri::report_json(net, report);

@@ -1,1 +1,127 @@
+// The pfnav command as a user runs it: output, JSON contract, exit codes, diagnostics.
+
 #include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "support/net_fixtures.hpp"
+
+namespace {
+
+struct Run {
+  int exit_code;
+  std::string out, err;
+};
+
+Run run(const std::string& args) {
+  const auto dir = ::testing::TempDir();
+  const std::string out = dir + "/pfnav_out.txt", err = dir + "/pfnav_err.txt";
+  const std::string cmd = std::string(PFNAV_BINARY) + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  const auto slurp = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  return {WEXITSTATUS(status), slurp(out), slurp(err)};
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const auto path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(Cli, AnalyzeJsonFollowsTheContract) {
+  const auto r = run("analyze --json " + pfnav::testing::paper_net_path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["net"], "furlan2017-supervisor");
+  EXPECT_EQ(j["places"], 10);
+  EXPECT_EQ(j["transitions"], 14);
+  EXPECT_EQ(j["structure"]["pure"], true);
+  EXPECT_EQ(j["structure"]["ordinary"], true);
+  EXPECT_EQ(j["structure"]["state_machine"], true);
+  EXPECT_EQ(j["structure"]["conservative"], true);
+  const auto& reach = j["reachability"];
+  EXPECT_EQ(reach["complete"], true);
+  EXPECT_EQ(reach["markings"], 10);
+  EXPECT_EQ(reach["firings"], 14);
+  EXPECT_EQ(reach["bounded"], true);
+  EXPECT_EQ(reach["bound"], 1);
+  EXPECT_EQ(reach["safe"], true);
+  EXPECT_EQ(reach["max_tokens_in_marking"], 1);
+  EXPECT_EQ(reach["deadlock_count"], 1);
+  EXPECT_EQ(reach["deadlocks"], nlohmann::json::parse(R"([{"P8": 1}])"));
+  EXPECT_EQ(reach["reversible"], false);
+  EXPECT_EQ(reach["unbounded_places"], nlohmann::json::array());
+  EXPECT_EQ(j["liveness"]["quasi_live"], true);
+  EXPECT_EQ(j["liveness"]["live"], false);
+  EXPECT_EQ(j["liveness"]["dead_transitions"], nlohmann::json::array());
+  EXPECT_EQ(j["p_invariants"].size(), 1u);
+  EXPECT_EQ(j["p_invariants"][0]["P10"], 1);
+  EXPECT_EQ(j["t_invariants"].size(), 5u);
+  EXPECT_EQ(j["t_invariants"][2], nlohmann::json::parse(R"({"T3": 1, "T4": 1})"));
+}
+
+TEST(Cli, MatrixPrintsEquation2) {
+  const auto r = run("analyze --matrix " + pfnav::testing::paper_net_path());
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("P2    1  -1   0   0   1   0   0   1   0   0  -1   0   0   1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("deadlocks             1 {P8: 1}"), std::string::npos);
+}
+
+TEST(Cli, DotFileIsWritten) {
+  const auto dot = ::testing::TempDir() + "/paper.dot";
+  const auto r = run("analyze --dot " + dot + " " + pfnav::testing::paper_net_path());
+  ASSERT_EQ(r.exit_code, 0);
+  std::ifstream in(dot);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first, "digraph \"furlan2017-supervisor\" {");
+}
+
+TEST(Cli, FirePrintsTheStateEquation) {
+  const auto r = run("fire " + pfnav::testing::paper_net_path() + " T1 T11");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("  (W·s)^T  = (-1 1 0 0 0 0 0 0 0 0)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  m2^T    = (0 0 0 0 0 0 0 0 1 0)  {P9: 1}"), std::string::npos) << r.out;
+  const auto bad = run("fire " + pfnav::testing::paper_net_path() + " T2");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("error: [firing] transition 'T2' is not enabled in marking {P1: 1}"), std::string::npos);
+}
+
+TEST(Cli, BadPnmlExitsWithTwoAndALocatedMessage) {
+  const auto path = write_temp("bad.pnml", "<pnml>\n<net id=\"x\">\n<page id=\"p\">\n<arc id=\"a\" source=\"nowhere\" target=\"t\"/>\n</page></net></pnml>\n");
+  const auto r = run("analyze " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, path + ":4:1: error: [pnml] arc 'a' has unknown source 'nowhere'\n" + path +
+                       ":4:1: error: [pnml] arc 'a' has unknown target 't'\n");
+  const auto garbage = write_temp("garbage.pnml", "\x01\x02 not xml at all <<<");
+  EXPECT_EQ(run("analyze " + garbage).exit_code, 2);
+  EXPECT_EQ(run("analyze /nonexistent.pnml").exit_code, 2);
+}
+
+TEST(Cli, LimitsMakeTheResultIncomplete) {
+  const auto r = run("analyze --json --max-states 3 " + pfnav::testing::paper_net_path());
+  EXPECT_EQ(r.exit_code, 3);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["reachability"]["complete"], false);
+  EXPECT_EQ(j["reachability"]["incomplete_reason"], "state limit 3 reached");
+  EXPECT_EQ(j["reachability"]["bounded"], nullptr);
+}
+
+TEST(Cli, HelpNamesTheSubcommands) {
+  const auto r = run("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("analyze"), std::string::npos);
+  EXPECT_NE(r.out.find("fire"), std::string::npos);
+  EXPECT_EQ(run("frobnicate").exit_code, 2);
+}
+
+}  // namespace

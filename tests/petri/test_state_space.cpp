@@ -1,1 +1,159 @@
 #include <gtest/gtest.h>
+
+#include "pfnav/petri/analysis.hpp"
+#include "pfnav/petri/marking_codec.hpp"
+#include "pfnav/petri/state_store.hpp"
+#include "support/net_fixtures.hpp"
+
+namespace pfnav::petri {
+namespace {
+
+using pfnav::testing::make_net;
+
+TEST(MarkingCodec, PacksFieldsAndOneHotGroups) {
+  const auto net = make_net({{"A", 1}, {"B", 0}, {"C", 0}, {"N", 5}, {"Z", 0}}, {}, {});
+  const MarkingCodec codec(net, {1, 1, 1, 7, 0}, {{0, 1, 2}});
+  EXPECT_EQ(codec.group_count(), 1u);
+  EXPECT_EQ(codec.bits(), 2u + 3u + 0u);  // group of 3 -> 2 bits, N <= 7 -> 3 bits, Z == 0
+  std::vector<std::uint64_t> words(codec.words(), 0);
+  const Marking m{0, 0, 1, 6, 0};
+  ASSERT_TRUE(codec.encode(m.data(), words.data()));
+  Marking back(5);
+  codec.decode(words.data(), back.data());
+  EXPECT_EQ(back, m);
+  EXPECT_EQ(codec.get(words.data(), 2), 1u);
+  EXPECT_EQ(codec.get(words.data(), 0), 0u);
+  const Marking too_big{1, 0, 0, 8, 0};
+  EXPECT_FALSE(codec.encode(too_big.data(), words.data()));
+  const Marking not_one_hot{1, 1, 0, 0, 0};
+  EXPECT_FALSE(codec.encode(not_one_hot.data(), words.data()));
+}
+
+TEST(MarkingCodec, FieldsNeverCrossAWord) {
+  // 13 places of 5 bits: the 13th would straddle bit 64 and moves to the next word.
+  std::vector<std::pair<std::string, Tokens>> places;
+  for (int i = 0; i < 13; ++i) places.push_back({"P" + std::to_string(i), 0});
+  const auto net = make_net(places, {}, {});
+  const MarkingCodec codec(net, std::vector<std::uint64_t>(13, 31), {});
+  EXPECT_EQ(codec.bits(), 64u + 5u);
+  Marking m(13);
+  for (int i = 0; i < 13; ++i) m[i] = static_cast<Tokens>(31 - i);
+  std::vector<std::uint64_t> words(codec.words(), 0);
+  ASSERT_TRUE(codec.encode(m.data(), words.data()));
+  Marking back(13);
+  codec.decode(words.data(), back.data());
+  EXPECT_EQ(back, m);
+}
+
+TEST(StateStore, InsertsFindsAndGrows) {
+  StateStore store(5);
+  std::vector<std::uint8_t> s(16, 0);
+  for (std::uint32_t i = 0; i < 10000; ++i) {
+    std::memcpy(s.data(), &i, 4);
+    s[4] = static_cast<std::uint8_t>(i % 7);
+    const auto [index, fresh] = store.insert(s.data());
+    EXPECT_TRUE(fresh);
+    EXPECT_EQ(index, i);
+  }
+  EXPECT_EQ(store.size(), 10000u);
+  for (std::uint32_t i = 0; i < 10000; i += 97) {
+    std::memcpy(s.data(), &i, 4);
+    s[4] = static_cast<std::uint8_t>(i % 7);
+    EXPECT_EQ(store.find(s.data()), i);
+    EXPECT_FALSE(store.insert(s.data()).second);
+    EXPECT_EQ(std::memcmp(store[i], s.data(), 5), 0);
+  }
+  s[4] = 200;
+  EXPECT_FALSE(store.find(s.data()));
+  EXPECT_LE(store.memory_bytes(), 10000u * 5 + 32768u * 4);
+}
+
+// A producer/consumer with a buffer of capacity 3.
+Net bounded_buffer() {
+  return make_net({{"Ready", 1}, {"Buf", 0}, {"Free", 3}, {"Idle", 1}}, {"Put", "Get"},
+                  {{"Ready", "Put"}, {"Free", "Put"}, {"Put", "Ready"}, {"Put", "Buf"},
+                   {"Buf", "Get"}, {"Idle", "Get"}, {"Get", "Idle"}, {"Get", "Free"}});
+}
+
+TEST(Explore, CountsMarkingsFiringsAndBounds) {
+  const auto r = analyse(bounded_buffer());
+  EXPECT_EQ(r.method, "reachability");
+  EXPECT_TRUE(r.complete);
+  EXPECT_EQ(r.markings, 4u);  // Buf = 0..3
+  EXPECT_EQ(r.firings, 6u);
+  EXPECT_EQ(r.bound, 3u);
+  EXPECT_EQ(r.place_bound, (std::vector<Tokens>{1, 3, 3, 1}));
+  EXPECT_EQ(r.max_tokens_in_marking, 5u);
+  EXPECT_EQ(r.deadlock_count, 0u);
+  EXPECT_EQ(r.live, true);
+  EXPECT_EQ(r.reversible, true);
+  EXPECT_EQ(r.home_marking_count, 4u);
+}
+
+TEST(Explore, DeadlocksAndDeadTransitions) {
+  // A -> T -> B; U needs C which is never marked.
+  const auto net = make_net({{"A", 1}, {"B", 0}, {"C", 0}}, {"T", "U"}, {{"A", "T"}, {"T", "B"}, {"C", "U"}});
+  const auto r = analyse(net);
+  EXPECT_EQ(r.markings, 2u);
+  EXPECT_EQ(r.deadlock_count, 1u);
+  ASSERT_EQ(r.deadlocks.size(), 1u);
+  EXPECT_EQ(r.deadlocks[0], (Marking{0, 1, 0}));
+  EXPECT_EQ(r.quasi_live, false);
+  EXPECT_EQ(r.dead_transitions, (std::vector<std::uint32_t>{1}));
+  EXPECT_EQ(r.live, false);
+  EXPECT_EQ(r.reversible, false);
+  EXPECT_EQ(r.home_marking_count, 1u);
+  EXPECT_EQ(r.markings_reaching_initial, 1u);
+}
+
+TEST(Explore, UnboundedNetGoesToCoverability) {
+  // T: A -> A + B (B grows without limit); U: B -> C.
+  const auto net = make_net({{"A", 1}, {"B", 0}, {"C", 0}}, {"T", "U"}, {{"A", "T"}, {"T", "A"}, {"T", "B"}, {"B", "U"}, {"U", "C"}});
+  const auto r = analyse(net);
+  EXPECT_EQ(r.method, "coverability");
+  EXPECT_TRUE(r.complete);
+  EXPECT_EQ(r.bounded, false);
+  EXPECT_EQ(r.unbounded_places, (std::vector<std::uint32_t>{1, 2}));
+  EXPECT_EQ(r.quasi_live, true);
+  EXPECT_FALSE(r.live);
+}
+
+TEST(Explore, WidensFieldsWhenNoInvariantBoundsAPlace) {
+  // B is bounded (by 6) but no P-invariant shows it; the explorer widens its field.
+  const auto net = make_net({{"A", 3}, {"B", 0}}, {"T"}, {{"A", "T"}, {"T", "B", 2}});
+  const auto r = analyse(net);
+  EXPECT_EQ(r.method, "reachability");
+  EXPECT_EQ(r.markings, 4u);
+  EXPECT_EQ(r.bound, 6u);
+  const auto narrow = explore(net, LayoutHints{{3, 1}, {}}, {});
+  EXPECT_GT(narrow.layout_restarts, 0u);
+  EXPECT_EQ(narrow.states, 4u);
+  EXPECT_EQ(narrow.place_bound, (std::vector<Tokens>{3, 6}));
+}
+
+TEST(Explore, StateLimitStopsAndSaysIncomplete) {
+  AnalysisOptions o;
+  o.exploration.max_states = 2;
+  const auto r = analyse(bounded_buffer(), o);
+  EXPECT_FALSE(r.complete);
+  EXPECT_EQ(r.incomplete_reason, "state limit 2 reached");
+  EXPECT_FALSE(r.bounded);
+  EXPECT_FALSE(r.live);
+}
+
+TEST(Explore, SameResultWithAndWithoutGraph) {
+  const auto net = bounded_buffer();
+  ExplorationLimits with, without;
+  without.build_graph = false;
+  const auto a = explore(net, {}, with);
+  const auto b = explore(net, {}, without);
+  EXPECT_EQ(a.states, b.states);
+  EXPECT_EQ(a.firings, b.firings);
+  EXPECT_TRUE(a.graph);
+  EXPECT_FALSE(b.graph);
+  EXPECT_EQ(a.edge_target.size(), a.firings);
+  for (std::uint32_t i = 0; i < a.states; ++i) EXPECT_EQ(a.marking(i), b.marking(i));
+}
+
+}  // namespace
+}  // namespace pfnav::petri

@@ -1,7 +1,8 @@
 #include "pfnav/petri/coverability.hpp"
 
 #include <algorithm>
-#include <map>
+#include <deque>
+#include <unordered_map>
 
 namespace pfnav::petri {
 
@@ -10,6 +11,14 @@ namespace {
 struct Node {
   Marking m;
   std::int64_t parent;
+};
+
+struct MarkingHash {
+  std::size_t operator()(const Marking& m) const {
+    std::uint64_t h = 0x9E3779B97F4A7C15ull;
+    for (auto v : m) h = (h ^ v) * 0xD6E8FEB86659FD93ull;
+    return static_cast<std::size_t>(h ^ (h >> 32));
+  }
 };
 
 bool covers(const Marking& big, const Marking& small) {
@@ -35,11 +44,12 @@ CoverabilityResult coverability(const Net& net, std::uint64_t max_nodes) {
   r.place_bound.assign(P, 0);
   r.transition_enabled.assign(net.transition_count(), false);
   std::vector<Node> nodes{{net.initial_marking(), -1}};
-  std::map<Marking, std::int64_t> seen{{net.initial_marking(), 0}};
-  std::vector<std::int64_t> work{0};
+  std::unordered_map<Marking, std::int64_t, MarkingHash> seen{{net.initial_marking(), 0}};
+  // Breadth-first, so that the ancestor chains walked for acceleration stay short.
+  std::deque<std::int64_t> work{0};
   while (!work.empty()) {
-    const auto i = work.back();
-    work.pop_back();
+    const auto i = work.front();
+    work.pop_front();
     const Marking m = nodes[static_cast<std::size_t>(i)].m;
     for (std::size_t t = 0; t < net.transition_count(); ++t) {
       if (!enabled_omega(net, m, t)) continue;

@@ -18,7 +18,7 @@ namespace pfnav::petri {
 struct AnalysisOptions {
   ExplorationLimits exploration;
   InvariantLimits invariants;
-  std::uint64_t max_coverability_nodes = 200'000;
+  std::uint64_t max_coverability_nodes = 100'000;
 };
 
 struct AnalysisReport {

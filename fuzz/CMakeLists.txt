@@ -1,0 +1,8 @@
+# libFuzzer targets (clang only): cmake --preset fuzz && cmake --build --preset fuzz
+add_executable(fuzz_pnml fuzz_pnml.cpp)
+target_link_libraries(fuzz_pnml PRIVATE pfnav::petri)
+target_compile_options(fuzz_pnml PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(fuzz_pnml PRIVATE -fsanitize=fuzzer,address,undefined)
+# The library under test is instrumented too, so coverage guides the fuzzer into the reader.
+target_compile_options(pfnav_petri PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+target_compile_options(pfnav_common PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
