@@ -25,7 +25,7 @@ void explore_model(benchmark::State& state, const std::string& model, bool graph
   // Layout hints come from the P-invariants, computed once outside the timed loop (like a
   // tool's pre-processing); the loop is the exploration itself.
   const auto pinv = p_invariants(net);
-  const LayoutHints hints{structural_bounds(net, pinv), one_hot_groups(net, pinv.vectors)};
+  const LayoutHints hints = layout_from_invariants(net, pinv.vectors);
   ExplorationLimits limits;
   limits.build_graph = graph;
   std::uint64_t states = 0;

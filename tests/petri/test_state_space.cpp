@@ -125,7 +125,7 @@ TEST(Explore, WidensFieldsWhenNoInvariantBoundsAPlace) {
   EXPECT_EQ(r.method, "reachability");
   EXPECT_EQ(r.markings, 4u);
   EXPECT_EQ(r.bound, 6u);
-  const auto narrow = explore(net, LayoutHints{{3, 1}, {}}, {});
+  const auto narrow = explore(net, LayoutHints{{3, 1}, {}, {}}, {});
   EXPECT_GT(narrow.layout_restarts, 0u);
   EXPECT_EQ(narrow.states, 4u);
   EXPECT_EQ(narrow.place_bound, (std::vector<Tokens>{3, 6}));

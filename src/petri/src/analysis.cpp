@@ -86,7 +86,7 @@ AnalysisReport analyse(const Net& net, const AnalysisOptions& options) {
   r.structure = structural_properties(net, r.p_invariants, r.t_invariants);
   r.structural_bound = structural_bounds(net, r.p_invariants);
 
-  LayoutHints hints{r.structural_bound, one_hot_groups(net, r.p_invariants.vectors)};
+  LayoutHints hints = layout_from_invariants(net, r.p_invariants.vectors);
   if (!all_bounded(r.structural_bound)) {
     // No invariant proves boundedness: let Karp–Miller decide before exploring.
     const auto cover = coverability(net, options.max_coverability_nodes);

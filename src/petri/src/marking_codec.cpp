@@ -25,8 +25,12 @@ std::uint64_t mask_of(unsigned width) {
 
 MarkingCodec::MarkingCodec(const Net& net, const std::vector<std::uint64_t>& bounds,
                            const std::vector<std::vector<std::uint32_t>>& one_hot_groups,
-                           unsigned default_bits) {
+                           const std::vector<ImpliedPlace>& implied, unsigned default_bits)
+    : implied_(implied) {
   fields_.resize(net.place_count());
+  for (std::size_t i = 0; i < implied_.size(); ++i) {
+    fields_[implied_[i].place].implied = static_cast<std::int32_t>(i);
+  }
   std::uint32_t offset = 0;
   for (const auto& places : one_hot_groups) {
     Group g;
@@ -46,7 +50,7 @@ MarkingCodec::MarkingCodec(const Net& net, const std::vector<std::uint64_t>& bou
   }
   for (std::size_t p = 0; p < fields_.size(); ++p) {
     auto& f = fields_[p];
-    if (f.group >= 0) continue;
+    if (f.group >= 0 || f.implied >= 0) continue;
     const std::uint64_t b = p < bounds.size() ? bounds[p] : std::numeric_limits<std::uint64_t>::max();
     unsigned width = b == std::numeric_limits<std::uint64_t>::max()
                          ? std::max(default_bits, bits_for(net.initial_marking()[p]))
@@ -66,19 +70,20 @@ MarkingCodec::MarkingCodec(const Net& net, const std::vector<std::uint64_t>& bou
 void MarkingCodec::decode(const std::uint64_t* state, Tokens* marking) const {
   for (std::size_t p = 0; p < fields_.size(); ++p) {
     const auto& f = fields_[p];
-    if (f.group < 0) marking[p] = static_cast<Tokens>(load(state, f.offset, f.mask));
+    if (f.group < 0 && f.implied < 0) marking[p] = static_cast<Tokens>(load(state, f.offset, f.mask));
   }
   for (const auto& g : groups_) {
     for (auto p : g.places) marking[p] = 0;
     marking[g.places[load(state, g.offset, g.mask)]] = 1;
   }
+  for (const auto& ip : implied_) marking[ip.place] = implied_value(state, ip);
 }
 
 bool MarkingCodec::encode(const Tokens* marking, std::uint64_t* state) const {
   std::fill(state, state + words(), std::uint64_t{0});
   for (std::size_t p = 0; p < fields_.size(); ++p) {
     const auto& f = fields_[p];
-    if (f.group >= 0) continue;
+    if (f.group >= 0 || f.implied >= 0) continue;
     if (marking[p] > f.max) return false;
     store(state, f.offset, f.mask, marking[p]);
   }
@@ -93,6 +98,46 @@ bool MarkingCodec::encode(const Tokens* marking, std::uint64_t* state) const {
     store(state, g.offset, g.mask, static_cast<std::uint64_t>(marked));
   }
   return true;
+}
+
+std::vector<ImpliedPlace> implied_places(const Net& net,
+                                         const std::vector<std::vector<std::int64_t>>& p_invariants,
+                                         const std::vector<std::vector<std::uint32_t>>& groups,
+                                         const std::vector<std::uint64_t>& bounds) {
+  std::vector<bool> taken(net.place_count(), false);  // grouped, or in a chosen invariant
+  for (const auto& g : groups) {
+    for (auto p : g) taken[p] = true;
+  }
+  std::vector<ImpliedPlace> out;
+  for (const auto& x : p_invariants) {
+    bool usable = true;
+    std::int64_t constant = 0;
+    for (std::uint32_t p = 0; p < x.size() && usable; ++p) {
+      if (x[p] == 0) continue;
+      if (taken[p] || bounds[p] == std::numeric_limits<std::uint64_t>::max()) usable = false;
+      constant += x[p] * static_cast<std::int64_t>(net.initial_marking()[p]);
+    }
+    if (!usable) continue;
+    // Give up the place with the widest field.
+    std::uint32_t best = 0;
+    unsigned best_bits = 0;
+    for (std::uint32_t p = 0; p < x.size(); ++p) {
+      if (x[p] != 0 && bits_for(bounds[p]) > best_bits) {
+        best = p;
+        best_bits = bits_for(bounds[p]);
+      }
+    }
+    // A one-bit place saves little and costs a computation in every guard that reads it.
+    if (best_bits < 2) continue;
+    ImpliedPlace ip{best, constant, x[best], {}};
+    for (std::uint32_t p = 0; p < x.size(); ++p) {
+      if (x[p] == 0) continue;
+      taken[p] = true;
+      if (p != best) ip.terms.push_back({p, x[p]});
+    }
+    out.push_back(std::move(ip));
+  }
+  return out;
 }
 
 std::vector<std::vector<std::uint32_t>> one_hot_groups(

@@ -1,5 +1,6 @@
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -140,9 +141,11 @@ std::string report_text(const Net& net, const AnalysisReport& r) {
   o << "structure\n"
     << "  pure                  " << yes_no(s.pure);
   if (!s.pure) {
-    o << " (self-loops:";
-    for (const auto& l : s.self_loops) o << ' ' << place_id(l.place) << "-" << transition_id(l.transition);
-    o << ")";
+    o << " (" << s.self_loops.size() << " self-loops:";
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, s.self_loops.size()); ++k) {
+      o << ' ' << place_id(s.self_loops[k].place) << "<->" << transition_id(s.self_loops[k].transition);
+    }
+    o << (s.self_loops.size() > 3 ? " ...)" : ")");
   }
   o << "\n  ordinary              " << yes_no(s.ordinary) << "\n"
     << "  state machine         " << yes_no(s.state_machine) << "\n"
@@ -165,14 +168,18 @@ std::string report_text(const Net& net, const AnalysisReport& r) {
   if (r.max_tokens_in_marking) o << "  max tokens / marking  " << *r.max_tokens_in_marking << "\n";
   if (r.deadlock_count) {
     o << "  deadlocks             " << *r.deadlock_count;
-    for (const auto& m : r.deadlocks) o << ' ' << format_marking(net, m);
-    o << "\n";
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, r.deadlocks.size()); ++k) {
+      o << ' ' << format_marking(net, r.deadlocks[k]);
+    }
+    o << (*r.deadlock_count > 3 ? " ...\n" : "\n");
   }
   o << "  reversible            " << yes_no(r.reversible) << "\n";
   if (r.home_marking_count) {
     o << "  home markings         " << *r.home_marking_count;
-    for (const auto& m : r.home_markings) o << ' ' << format_marking(net, m);
-    o << "\n";
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, r.home_markings.size()); ++k) {
+      o << ' ' << format_marking(net, r.home_markings[k]);
+    }
+    o << (*r.home_marking_count > 3 ? " ...\n" : "\n");
   }
   if (r.markings_reaching_initial) {
     o << "  can return to m0      from " << *r.markings_reaching_initial << " of " << r.markings

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <limits>
 
+#include "pfnav/petri/invariants.hpp"
 #include "transition_program.hpp"
 
 namespace pfnav::petri {
@@ -39,7 +40,8 @@ class Explorer {
     }
     store.insert(bytes_of(current_.data()));
     out_.place_bound = net_.initial_marking();
-    out_.transition_enabled.assign(net_.transition_count(), false);
+    ever_enabled_.assign(net_.transition_count(), 0);
+    implied_values_.assign(program_.implied.size(), 0);
     if (limits_.build_graph) out_.edge_start.push_back(0);
 
     // States are expanded a window at a time and their successors inserted together, in the
@@ -57,7 +59,7 @@ class Explorer {
       i = end;
       if (over_limits()) return std::nullopt;
     }
-    out_.states = store.size();
+    finish();
     return std::nullopt;
   }
 
@@ -69,23 +71,28 @@ class Explorer {
     std::vector<std::uint64_t> hashes;
     void reset(std::size_t state_words) {
       stride = state_words;
-      words.clear();
+      used = 0;
       hashes.clear();
     }
     // A copy of `state` to be edited in place.
     std::uint64_t* append(const std::uint64_t* state) {
-      const std::size_t at = words.size();
-      words.insert(words.end(), state, state + stride);
-      return words.data() + at;
+      const std::size_t at = used;
+      used += stride;
+      if (used > words.size()) words.resize(2 * used);
+      std::uint64_t* out = words.data() + at;
+      for (std::size_t w = 0; w < stride; ++w) out[w] = state[w];
+      return out;
     }
+    std::size_t used = 0;
     const std::uint8_t* state(std::size_t k) const { return bytes_of(words.data() + k * stride); }
+
   };
 
   static const std::uint8_t* bytes_of(const std::uint64_t* w) {
     return reinterpret_cast<const std::uint8_t*>(w);
   }
 
-  static constexpr std::uint32_t kWindow = 32;
+  static constexpr std::uint32_t kWindow = 128;
 
   // Queues the successors of state v's enabled transitions. Bounds are updated as successors
   // are made (every reachable marking but m0 is somebody's successor).
@@ -97,14 +104,19 @@ class Explorer {
     std::memcpy(state, store[v], L);
     std::uint64_t enabled = 0;
     const auto try_fire = [&](std::uint32_t t) -> std::optional<Overflow> {
-      const auto& ct = program_.transitions[t];
-      for (const auto& g : ct.guards) {
-        if (!g.holds(state)) return std::nullopt;
+      const auto& r = program_.ranges[t];
+      for (auto k = r.guard_begin; k < r.guard_end; ++k) {
+        if (!program_.guards[k].holds(state)) return std::nullopt;
+      }
+      for (auto k = r.implied_begin; k < r.implied_end; ++k) {
+        const auto& g = program_.implied_guards[k];
+        if (implied_values_[g.implied] < g.weight) return std::nullopt;
       }
       ++enabled;
-      out_.transition_enabled[t] = true;
+      ever_enabled_[t] = 1;
       std::uint64_t* next = batch_.append(state);
-      for (const auto& u : ct.updates) {
+      for (auto k = r.update_begin; k < r.update_end; ++k) {
+        const auto& u = program_.updates[k];
         auto& word = next[u.field.word];
         switch (u.kind) {
           case detail::Update::kAdd: {
@@ -135,6 +147,16 @@ class Explorer {
       return std::nullopt;
     };
     std::uint64_t tokens = program_.groups.size();
+    for (std::size_t i = 0; i < program_.implied.size(); ++i) {
+      const auto& ip = program_.implied[i];
+      const auto value = ip.value(state);
+      implied_values_[i] = value;
+      tokens += value;
+      if (value > out_.place_bound[ip.place]) out_.place_bound[ip.place] = static_cast<Tokens>(value);
+      if (value != 0) {
+        if (auto o = try_triggered(ip.place)) return o;
+      }
+    }
     for (const auto& g : program_.groups) {
       if (auto o = try_triggered(g.places[g.field.read(state)])) return o;
     }
@@ -160,42 +182,35 @@ class Explorer {
     return std::nullopt;
   }
 
-  // Software pipeline: the home slot of successor k+16 and the candidate state of k+8 are
-  // fetched while k is inserted, so about sixteen cache misses are in flight at once.
+  // Software pipeline: the home slot of the successor 32 ahead and the candidate state of the
+  // one 16 ahead are fetched while the current one is inserted, so many cache misses are in
+  // flight at once. Insertion keeps batch order: indices are those of a plain BFS.
   void flush_batch() {
-    constexpr std::size_t kSlotAhead = 16, kCandidateAhead = 8;
+    constexpr std::size_t kSlotAhead = 32, kCandidateAhead = 16;
     auto& store = *out_.store;
     const std::size_t n = batch_.hashes.size();
-    std::size_t inserted = 0, state_end = 0, window_state = 0;
-    const auto insert_next = [&] {
-      while (inserted == state_end && window_state < successors_in_window_.size()) {
-        if (window_state > 0 && limits_.build_graph) {
-          out_.edge_start.push_back(out_.edge_target.size());
-        }
-        state_end += successors_in_window_[window_state++];
-      }
-      const auto index = store
-                             .insert_hashed(batch_.state(inserted), batch_.hashes[inserted])
-                             .first;
-      if (limits_.build_graph) out_.edge_target.push_back(index);
-      ++inserted;
-    };
+    if (probes_.size() < n) probes_.resize(2 * n);
+    index_of_.resize(n);
     for (std::size_t k = 0; k < n + kSlotAhead; ++k) {
       if (k < n) store.prefetch_slot(batch_.hashes[k]);
       if (k >= kCandidateAhead && k - kCandidateAhead < n) {
-        store.prefetch_candidate(batch_.hashes[k - kCandidateAhead]);
+        probes_[k - kCandidateAhead] = store.probe_ahead(batch_.hashes[k - kCandidateAhead]);
       }
-      if (k >= kSlotAhead && k - kSlotAhead < n) insert_next();
+      if (k >= kSlotAhead && k - kSlotAhead < n) {
+        const auto at = k - kSlotAhead;
+        index_of_[at] = store.insert_from(batch_.state(at), batch_.hashes[at], probes_[at]).first;
+      }
     }
-    // Close the remaining states of the window (including those without successors).
     if (limits_.build_graph) {
-      while (window_state < successors_in_window_.size()) {
-        if (window_state > 0) out_.edge_start.push_back(out_.edge_target.size());
-        state_end += successors_in_window_[window_state++];
+      std::size_t k = 0;
+      for (const auto count : successors_in_window_) {
+        out_.edge_target.insert(out_.edge_target.end(), index_of_.begin() + static_cast<std::ptrdiff_t>(k),
+                                index_of_.begin() + static_cast<std::ptrdiff_t>(k + count));
+        k += count;
+        out_.edge_start.push_back(out_.edge_target.size());
       }
-      out_.edge_start.push_back(out_.edge_target.size());
     }
-    batch_.words.clear();
+    batch_.used = 0;
     batch_.hashes.clear();
   }
 
@@ -216,7 +231,12 @@ class Explorer {
   void stop(std::string reason) {
     out_.complete = false;
     out_.incomplete_reason = std::move(reason);
+    finish();
+  }
+
+  void finish() {
     out_.states = out_.store->size();
+    out_.transition_enabled.assign(ever_enabled_.begin(), ever_enabled_.end());
   }
 
   const Net& net_;
@@ -226,10 +246,25 @@ class Explorer {
   detail::TransitionProgram program_;
   Batch batch_;
   std::vector<std::size_t> successors_in_window_;
+  std::vector<StateStore::Probe> probes_;
+  std::vector<std::uint32_t> index_of_;
+  std::vector<std::uint8_t> ever_enabled_;
+  std::vector<std::uint64_t> implied_values_;  // of the state being expanded  // bytes, not vector<bool>: set once per firing
   std::vector<std::uint64_t> current_;
 };
 
 }  // namespace
+
+LayoutHints layout_from_invariants(const Net& net,
+                                   const std::vector<std::vector<std::int64_t>>& p_invariants) {
+  InvariantSet set;
+  set.vectors = p_invariants;
+  LayoutHints h;
+  h.bounds = structural_bounds(net, set);
+  h.one_hot_groups = one_hot_groups(net, p_invariants);
+  h.implied = implied_places(net, p_invariants, h.one_hot_groups, h.bounds);
+  return h;
+}
 
 Marking StateSpace::marking(std::uint32_t state) const {
   Marking m(codec->place_count());
@@ -246,7 +281,8 @@ StateSpace explore(const Net& net, const LayoutHints& hints, const ExplorationLi
   StateSpace result;
   for (unsigned restarts = 0;; ++restarts) {
     result = StateSpace{};
-    result.codec = std::make_unique<MarkingCodec>(net, bounds, hints.one_hot_groups);
+    // After a widening restart the implied places stay: they never overflow.
+    result.codec = std::make_unique<MarkingCodec>(net, bounds, hints.one_hot_groups, hints.implied);
     Explorer explorer(net, *result.codec, limits, result);
     const auto overflow = explorer.run();
     result.layout_restarts = restarts;

@@ -49,49 +49,29 @@ std::optional<std::uint32_t> StateStore::find(const std::uint8_t* state) const {
   }
 }
 
-void StateStore::prefetch_candidate(std::uint64_t h) const {
-  const std::uint32_t tag = tag_of(h);
-  for (std::uint64_t pos = h & slot_mask_;; pos = (pos + 1) & slot_mask_) {
-    const std::uint32_t slot = slots_[pos];
-    if (slot == 0) return;
-    if (tag_matches(slot, tag)) {
-      __builtin_prefetch((*this)[(slot & index_mask_) - 1]);
-      return;
-    }
-  }
-}
-
-std::pair<std::uint32_t, bool> StateStore::insert_hashed(const std::uint8_t* state,
-                                                         std::uint64_t h) {
-  const std::uint32_t tag = tag_of(h);
-  std::uint64_t pos = h & slot_mask_;
-  for (;; pos = (pos + 1) & slot_mask_) {
-    const std::uint32_t slot = slots_[pos];
-    if (slot == 0) break;
-    if (tag_matches(slot, tag)) {
-      const std::uint32_t index = (slot & index_mask_) - 1;
-      if (same(index, state)) return {index, false};
-    }
-  }
-  if (size_ >= std::size_t{0xFFFFFFFEu}) throw std::length_error("state store full (2^32 states)");
-  const auto index = static_cast<std::uint32_t>(size_);
-  if ((index >> block_shift_) == blocks_.size()) {
-    blocks_.emplace_back((std::size_t{1} << block_shift_) * bytes_ + 8);
-  }
-  std::memcpy(const_cast<std::uint8_t*>((*this)[index]), state, bytes_);
-  ++size_;
-  slots_[pos] = make_slot(tag, index);
-  if (size_ * 2 > slot_count_) grow();
-  return {index, true};
+void StateStore::add_block() {
+  blocks_.emplace_back((std::size_t{1} << block_shift_) * bytes_ + 8);
 }
 
 void StateStore::grow() {
   allocate_slots(slot_count_ * 2);
-  for (std::uint32_t i = 0; i < size_; ++i) {
-    const std::uint64_t h = hash((*this)[i]);
-    std::uint64_t pos = h & slot_mask_;
-    while (slots_[pos] != 0) pos = (pos + 1) & slot_mask_;
-    slots_[pos] = make_slot(tag_of(h), i);
+  ++generation_;
+  // Re-insert every state; hashes are computed 32 states ahead and their slots prefetched,
+  // so the random writes overlap.
+  constexpr std::uint32_t kAhead = 32;
+  std::uint64_t ahead[kAhead];
+  const auto n = static_cast<std::uint32_t>(size_);
+  for (std::uint32_t i = 0; i < n + kAhead; ++i) {
+    if (i >= kAhead) {
+      const std::uint64_t h = ahead[i % kAhead];
+      std::uint64_t pos = h & slot_mask_;
+      while (slots_[pos] != 0) pos = (pos + 1) & slot_mask_;
+      slots_[pos] = make_slot(tag_of(h), i - kAhead);
+    }
+    if (i < n) {
+      ahead[i % kAhead] = hash((*this)[i]);
+      prefetch_slot(ahead[i % kAhead]);
+    }
   }
 }
 

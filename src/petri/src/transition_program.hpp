@@ -3,6 +3,7 @@
 // a packed state, so the explorer never decodes a marking to expand it.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "pfnav/petri/marking_codec.hpp"
@@ -39,14 +40,29 @@ struct Update {
   std::uint32_t place;
 };
 
+// "implied place holds >= weight tokens", checked on the values computed for the state.
+struct ImpliedGuard {
+  std::uint32_t implied;  // index into TransitionProgram::implied
+  std::uint64_t weight;
+};
+
 struct CompiledTransition {
   std::vector<Guard> guards;
+  std::vector<ImpliedGuard> implied_guards;
   std::vector<Update> updates;
   bool never_enabled = false;  // needs more than one token on a one-token (grouped) place
 };
 
 struct TransitionProgram {
-  std::vector<CompiledTransition> transitions;
+  // Guards, implied guards and updates of all transitions in three flat arrays (one cache-
+  // friendly sweep per state); `ranges[t]` delimits transition t's parts.
+  struct Range {
+    std::uint32_t guard_begin, guard_end, implied_begin, implied_end, update_begin, update_end;
+  };
+  std::vector<Range> ranges;
+  std::vector<Guard> guards;
+  std::vector<ImpliedGuard> implied_guards;
+  std::vector<Update> updates;
   // Candidates: each transition is tried only when its trigger place is marked.
   std::vector<std::uint32_t> trigger_start;  // per place, into trigger_transitions
   std::vector<std::uint32_t> trigger_transitions;
@@ -61,9 +77,23 @@ struct TransitionProgram {
     FieldRef field;
     std::uint32_t place;
   };
-  std::vector<PlaceScan> ungrouped;
+  std::vector<PlaceScan> ungrouped;  // stored ones
+  struct ImpliedScan {
+    std::uint32_t place;
+    std::int64_t constant, divisor;
+    std::vector<std::pair<FieldRef, std::int64_t>> terms;
+    std::uint64_t value(const std::uint64_t* s) const {
+      std::int64_t v = constant;
+      for (const auto& [f, coef] : terms) v -= coef * static_cast<std::int64_t>(f.read(s));
+      return static_cast<std::uint64_t>(v / divisor);
+    }
+  };
+  std::vector<ImpliedScan> implied;
 
   TransitionProgram(const Net& net, const MarkingCodec& codec);
+
+ private:
+  void flatten(const std::vector<CompiledTransition>& transitions);
 };
 
 }  // namespace pfnav::petri::detail

@@ -5,6 +5,8 @@
 // the marked place. No field crosses a 64-bit word, so a field is read and written with one
 // aligned word operation on a word buffer (no store-forwarding stalls when a successor is
 // edited right after it was copied); stored, a state is the first bytes() bytes of its words.
+// A place that a P-invariant determines from places that are stored (an implied place) is not
+// stored at all: its value is (c - Σ coef·m(p)) / divisor, computed when a guard needs it.
 
 #include <cstdint>
 #include <cstring>
@@ -15,13 +17,21 @@
 
 namespace pfnav::petri {
 
+// m(place) = (constant - Σ coef·m(term)) / divisor, from a P-invariant x with x·m = constant.
+struct ImpliedPlace {
+  std::uint32_t place;
+  std::int64_t constant;
+  std::int64_t divisor;
+  std::vector<std::pair<std::uint32_t, std::int64_t>> terms;  // stored places only
+};
+
 class MarkingCodec {
  public:
   // `bounds[p]` is the largest value place p must hold (UINT64_MAX: unknown, given
   // `default_bits`); `one_hot_groups` are disjoint place sets with exactly one token.
   MarkingCodec(const Net& net, const std::vector<std::uint64_t>& bounds,
                const std::vector<std::vector<std::uint32_t>>& one_hot_groups,
-               unsigned default_bits = 8);
+               const std::vector<ImpliedPlace>& implied = {}, unsigned default_bits = 8);
 
   std::size_t bytes() const { return bytes_; }
   std::size_t words() const { return (bytes_ + 7) / 8; }
@@ -31,6 +41,8 @@ class MarkingCodec {
   // Largest value an ungrouped place can hold in its field.
   Tokens capacity(std::size_t p) const { return fields_[p].max; }
   bool grouped(std::size_t p) const { return fields_[p].group >= 0; }
+  bool implied(std::size_t p) const { return fields_[p].implied >= 0; }
+  const std::vector<ImpliedPlace>& implied_places() const { return implied_; }
   unsigned width(std::size_t p) const { return fields_[p].width; }
 
   // Where place p lives: the bit field to read, and for a grouped place the field value that
@@ -56,6 +68,7 @@ class MarkingCodec {
 
   Tokens get(const std::uint64_t* state, std::size_t p) const {
     const auto& f = fields_[p];
+    if (f.implied >= 0) return implied_value(state, implied_[static_cast<std::size_t>(f.implied)]);
     if (f.group < 0) return static_cast<Tokens>(load(state, f.offset, f.mask));
     const auto& g = groups_[static_cast<std::size_t>(f.group)];
     return load(state, g.offset, g.mask) == f.group_pos ? 1 : 0;
@@ -86,7 +99,15 @@ class MarkingCodec {
     Tokens max = 0;
     std::int32_t group = -1;
     std::uint32_t group_pos = 0;
+    std::int32_t implied = -1;
   };
+  Tokens implied_value(const std::uint64_t* state, const ImpliedPlace& ip) const {
+    std::int64_t v = ip.constant;
+    for (const auto& [q, coef] : ip.terms) {
+      v -= coef * static_cast<std::int64_t>(load(state, fields_[q].offset, fields_[q].mask));
+    }
+    return static_cast<Tokens>(v / ip.divisor);
+  }
   struct Group {
     std::uint32_t offset = 0;
     std::uint64_t mask = 0;
@@ -104,9 +125,17 @@ class MarkingCodec {
 
   std::vector<Field> fields_;
   std::vector<Group> groups_;
+  std::vector<ImpliedPlace> implied_;
   std::size_t bits_ = 0;
   std::size_t bytes_ = 0;
 };
+
+// Implied places from P-invariants: each chosen invariant has only ungrouped places, shares
+// none with another chosen one, and gives up one place (the widest field) to be computed.
+std::vector<ImpliedPlace> implied_places(const Net& net,
+                                         const std::vector<std::vector<std::int64_t>>& p_invariants,
+                                         const std::vector<std::vector<std::uint32_t>>& groups,
+                                         const std::vector<std::uint64_t>& bounds);
 
 // One-hot groups from P-invariants: invariants with 0/1 coefficients whose initial weighted sum
 // is 1, chosen greedily (largest saving first) so that no place is in two groups.

@@ -24,7 +24,11 @@ struct ExplorationLimits {
 struct LayoutHints {
   std::vector<std::uint64_t> bounds;
   std::vector<std::vector<std::uint32_t>> one_hot_groups;
+  std::vector<ImpliedPlace> implied;
 };
+
+// Every compression the P-invariants prove: bounds, one-hot groups, implied places.
+LayoutHints layout_from_invariants(const Net& net, const std::vector<std::vector<std::int64_t>>& p_invariants);
 
 struct StateSpace {
   bool complete = true;

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -29,11 +30,53 @@ class StateStore {
   std::pair<std::uint32_t, bool> insert(const std::uint8_t* state) {
     return insert_hashed(state, hash(state));
   }
-  std::pair<std::uint32_t, bool> insert_hashed(const std::uint8_t* state, std::uint64_t h);
   // Memory-level parallelism for a batch of lookups: first touch the home slots of all, then
   // the state bytes of each one's first tag match, then insert them in order.
   void prefetch_slot(std::uint64_t h) const { __builtin_prefetch(&slots_[h & slot_mask_]); }
-  void prefetch_candidate(std::uint64_t h) const;
+  // A probe made ahead of its insertion: the slots before `pos` hold other states (their tags
+  // differ), and full slots never change until the table grows, so the insertion may resume
+  // at `pos` while `generation` is current.
+  struct Probe {
+    std::uint64_t pos;
+    std::uint32_t generation;
+  };
+  Probe probe_ahead(std::uint64_t h) const {
+    const std::uint32_t tag = tag_of(h);
+    std::uint64_t pos = h & slot_mask_;
+    for (;; pos = (pos + 1) & slot_mask_) {
+      const std::uint32_t slot = slots_[pos];
+      if (slot == 0) break;
+      if (tag_matches(slot, tag)) {
+        __builtin_prefetch((*this)[(slot & index_mask_) - 1]);
+        break;
+      }
+    }
+    return {pos, generation_};
+  }
+  std::pair<std::uint32_t, bool> insert_hashed(const std::uint8_t* state, std::uint64_t h) {
+    return insert_from(state, h, {h & slot_mask_, generation_});
+  }
+  std::pair<std::uint32_t, bool> insert_from(const std::uint8_t* state, std::uint64_t h,
+                                             Probe probe) {
+    const std::uint32_t tag = tag_of(h);
+    std::uint64_t pos = probe.generation == generation_ ? probe.pos : h & slot_mask_;
+    for (;; pos = (pos + 1) & slot_mask_) {
+      const std::uint32_t slot = slots_[pos];
+      if (slot == 0) break;
+      if (tag_matches(slot, tag)) {
+        const std::uint32_t index = (slot & index_mask_) - 1;
+        if (same(index, state)) return {index, false};
+      }
+    }
+    if (size_ >= std::size_t{0xFFFFFFFEu}) throw std::length_error("state store full (2^32 states)");
+    const auto index = static_cast<std::uint32_t>(size_);
+    if ((index >> block_shift_) == blocks_.size()) add_block();
+    std::memcpy(const_cast<std::uint8_t*>((*this)[index]), state, bytes_);
+    ++size_;
+    slots_[pos] = make_slot(tag, index);
+    if (size_ * 2 > slot_count_) grow();
+    return {index, true};
+  }
   std::optional<std::uint32_t> find(const std::uint8_t* state) const;
   const std::uint8_t* operator[](std::uint32_t i) const {
     return blocks_[i >> block_shift_].data() + std::size_t{i & block_mask_} * bytes_;
@@ -44,25 +87,33 @@ class StateStore {
   // the last block is reserved address space only).
   std::size_t memory_bytes() const;
 
-  // A multiply-xorshift hash over 8-byte words (the state has 8 readable bytes past its end).
+  // A multiply-fold hash over 8-byte words (wyhash's "mum": the two halves of a 128-bit
+  // product xor-ed), one multiplication per 16 bytes; the state has 8 readable bytes past its
+  // end, which are masked off.
   std::uint64_t hash(const std::uint8_t* s) const {
-    constexpr std::uint64_t kMul1 = 0x9E3779B97F4A7C15ull;
-    constexpr std::uint64_t kMul2 = 0xD6E8FEB86659FD93ull;
+    constexpr std::uint64_t kK0 = 0xA0761D6478BD642Full, kK1 = 0xE7037ED1A0B428DBull;
     std::uint64_t h = 0x243F6A8885A308D3ull ^ bytes_;
-    for (std::size_t i = 0; i < bytes_; i += 8) {
-      std::uint64_t w;
-      std::memcpy(&w, s + i, 8);
-      if (i + 8 > bytes_) w &= tail_mask_;
-      h = (h ^ w) * kMul1;
-      h ^= h >> 29;
+    for (std::size_t i = 0; i < bytes_; i += 16) {
+      std::uint64_t a, b = 0;
+      std::memcpy(&a, s + i, 8);
+      if (i + 8 > bytes_) a &= tail_mask_;
+      if (i + 8 < bytes_) {
+        std::memcpy(&b, s + i + 8, 8);
+        if (i + 16 > bytes_) b &= tail_mask_;
+      }
+      h = mum(a ^ kK0 ^ h, b ^ kK1);
     }
-    h *= kMul2;
-    h ^= h >> 32;
-    return h;
+    return mum(h ^ kK0, bytes_ ^ kK1);
   }
 
  private:
+  static std::uint64_t mum(std::uint64_t a, std::uint64_t b) {
+    __extension__ using Wide = unsigned __int128;
+    const Wide r = static_cast<Wide>(a) * b;
+    return static_cast<std::uint64_t>(r) ^ static_cast<std::uint64_t>(r >> 64);
+  }
   void grow();
+  void add_block();
   void allocate_slots(std::size_t count);
   std::uint32_t tag_of(std::uint64_t h) const {
     return index_bits_ >= 32 ? 0 : static_cast<std::uint32_t>(h >> 32) >> index_bits_;
@@ -102,6 +153,7 @@ class StateStore {
   std::uint64_t slot_mask_ = 0;
   unsigned index_bits_ = 0;  // low bits of a slot that hold index + 1
   std::uint32_t index_mask_ = 0;
+  std::uint32_t generation_ = 0;  // bumped when the table grows
 };
 
 }  // namespace pfnav::petri
