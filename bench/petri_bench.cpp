@@ -4,9 +4,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include <deque>
 #include <filesystem>
+#include <unordered_set>
 
 #include "pfnav/petri/analysis.hpp"
+#include "pfnav/petri/firing.hpp"
 #include "pfnav/petri/pnml.hpp"
 #include "support/mcc_oracle.hpp"
 
@@ -43,10 +46,50 @@ void explore_model(benchmark::State& state, const std::string& model, bool graph
     benchmark::DoNotOptimize(space.firings);
   }
   state.counters["states"] = static_cast<double>(states);
-  state.counters["states_per_s"] =
-      benchmark::Counter(static_cast<double>(states), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["states_per_s"] = benchmark::Counter(
+      static_cast<double>(states), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["bytes_per_state"] = bytes_per_state;
   state.counters["bits_per_marking"] = static_cast<double>(bits);
+}
+
+// The peer measured in the same run: the textbook explorer (a hash set of marking vectors and
+// a FIFO queue), as most tools start out.
+struct VectorHash {
+  std::size_t operator()(const Marking& m) const {
+    std::size_t h = 0;
+    for (auto v : m) h = h * 1000003u ^ v;
+    return h;
+  }
+};
+
+void explore_naive(benchmark::State& state, const std::string& model) {
+  const auto dir = pfnav::testing::mcc_dir() + "/" + model;
+  const auto net = read_pnml_file(dir + "/model.pnml");
+  const auto oracle = pfnav::testing::read_mcc_oracle(dir + "/oracle.txt");
+  std::uint64_t states = 0;
+  for (auto _ : state) {
+    std::unordered_set<Marking, VectorHash> seen{net.initial_marking()};
+    std::deque<Marking> queue{net.initial_marking()};
+    std::uint64_t firings = 0;
+    while (!queue.empty()) {
+      const Marking m = std::move(queue.front());
+      queue.pop_front();
+      for (std::size_t t = 0; t < net.transition_count(); ++t) {
+        auto next = fire(net, m, t);
+        if (!next) continue;
+        ++firings;
+        if (seen.insert(*next).second) queue.push_back(std::move(*next));
+      }
+    }
+    states = seen.size();
+    if (states != oracle.value("STATES") || firings != oracle.value("TRANSITIONS")) {
+      state.SkipWithError("naive state space differs from the contest's answer");
+      return;
+    }
+  }
+  state.counters["states"] = static_cast<double>(states);
+  state.counters["states_per_s"] = benchmark::Counter(
+      static_cast<double>(states), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void register_all() {
@@ -58,6 +101,10 @@ void register_all() {
         ->Iterations(3);
     benchmark::RegisterBenchmark((std::string("explore_with_graph/") + model).c_str(),
                                  [model](benchmark::State& s) { explore_model(s, model, true); })
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1);
+    benchmark::RegisterBenchmark((std::string("explore_naive/") + model).c_str(),
+                                 [model](benchmark::State& s) { explore_naive(s, model); })
         ->Unit(benchmark::kMillisecond)
         ->Iterations(1);
   }

@@ -2,11 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "support/net_fixtures.hpp"
 
@@ -72,7 +72,9 @@ TEST(Cli, AnalyzeJsonFollowsTheContract) {
 TEST(Cli, MatrixPrintsEquation2) {
   const auto r = run("analyze --matrix " + pfnav::testing::paper_net_path());
   ASSERT_EQ(r.exit_code, 0);
-  EXPECT_NE(r.out.find("P2    1  -1   0   0   1   0   0   1   0   0  -1   0   0   1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("P2    1  -1   0   0   1   0   0   1   0   0  -1   0   0   1"),
+            std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("deadlocks             1 {P8: 1}"), std::string::npos);
 }
 
@@ -93,11 +95,14 @@ TEST(Cli, FirePrintsTheStateEquation) {
   EXPECT_NE(r.out.find("  m2^T    = (0 0 0 0 0 0 0 0 1 0)  {P9: 1}"), std::string::npos) << r.out;
   const auto bad = run("fire " + pfnav::testing::paper_net_path() + " T2");
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("error: [firing] transition 'T2' is not enabled in marking {P1: 1}"), std::string::npos);
+  EXPECT_NE(bad.err.find("error: [firing] transition 'T2' is not enabled in marking {P1: 1}"),
+            std::string::npos);
 }
 
 TEST(Cli, BadPnmlExitsWithTwoAndALocatedMessage) {
-  const auto path = write_temp("bad.pnml", "<pnml>\n<net id=\"x\">\n<page id=\"p\">\n<arc id=\"a\" source=\"nowhere\" target=\"t\"/>\n</page></net></pnml>\n");
+  const auto path = write_temp("bad.pnml",
+                               "<pnml>\n<net id=\"x\">\n<page id=\"p\">\n<arc id=\"a\" "
+                               "source=\"nowhere\" target=\"t\"/>\n</page></net></pnml>\n");
   const auto r = run("analyze " + path);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, path + ":4:1: error: [pnml] arc 'a' has unknown source 'nowhere'\n" + path +

@@ -15,8 +15,18 @@ using V = std::vector<std::int64_t>;
 // Two processes sharing a mutex: idle_i -> crit_i takes the mutex, back gives it.
 Net mutex_net() {
   return make_net({{"I1", 1}, {"C1", 0}, {"I2", 1}, {"C2", 0}, {"M", 1}}, {"E1", "X1", "E2", "X2"},
-                  {{"I1", "E1"}, {"M", "E1"}, {"E1", "C1"}, {"C1", "X1"}, {"X1", "I1"}, {"X1", "M"},
-                   {"I2", "E2"}, {"M", "E2"}, {"E2", "C2"}, {"C2", "X2"}, {"X2", "I2"}, {"X2", "M"}});
+                  {{"I1", "E1"},
+                   {"M", "E1"},
+                   {"E1", "C1"},
+                   {"C1", "X1"},
+                   {"X1", "I1"},
+                   {"X1", "M"},
+                   {"I2", "E2"},
+                   {"M", "E2"},
+                   {"E2", "C2"},
+                   {"C2", "X2"},
+                   {"X2", "I2"},
+                   {"X2", "M"}});
 }
 
 TEST(Invariants, MutexHasThreeMinimalPInvariants) {
@@ -50,7 +60,8 @@ TEST(Invariants, WeightedInvariantIsScaledToGcdOne) {
 TEST(Invariants, NoneWhenTokensAreCreated) {
   const auto net = make_net({{"A", 1}}, {"T"}, {{"A", "T"}, {"T", "A", 2}});
   EXPECT_TRUE(p_invariants(net).vectors.empty());
-  EXPECT_EQ(structural_bounds(net, p_invariants(net))[0], std::numeric_limits<std::uint64_t>::max());
+  EXPECT_EQ(structural_bounds(net, p_invariants(net))[0],
+            std::numeric_limits<std::uint64_t>::max());
 }
 
 TEST(Invariants, OverflowIsDetectedNotWrapped) {
@@ -95,7 +106,8 @@ TEST(Structure, ClassesOfSmallNets) {
   EXPECT_FALSE(l.conservative);
   EXPECT_FALSE(l.strictly_conservative);
 
-  const auto ring = make_net({{"A", 1}, {"B", 0}}, {"T", "U"}, {{"A", "T"}, {"T", "B"}, {"B", "U"}, {"U", "A"}});
+  const auto ring =
+      make_net({{"A", 1}, {"B", 0}}, {"T", "U"}, {{"A", "T"}, {"T", "B"}, {"B", "U"}, {"U", "A"}});
   const auto r = structural_properties(ring, p_invariants(ring), t_invariants(ring));
   EXPECT_TRUE(r.state_machine);
   EXPECT_TRUE(r.marked_graph);

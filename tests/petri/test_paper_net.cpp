@@ -40,7 +40,8 @@ TEST(PaperNet, IncidenceMatrixIsEquation2) {
   ASSERT_EQ(net.transition_count(), 14u);
   for (std::size_t p = 0; p < 10; ++p) {
     EXPECT_EQ(net.place(p).id, "P" + std::to_string(p + 1));
-    for (std::size_t t = 0; t < 14; ++t) EXPECT_EQ(net.incidence(p, t), kEquation2[p][t]) << p << "," << t;
+    for (std::size_t t = 0; t < 14; ++t)
+      EXPECT_EQ(net.incidence(p, t), kEquation2[p][t]) << p << "," << t;
   }
   EXPECT_EQ(net.transition(9).id, "T10");
   EXPECT_EQ(net.transition(0).name, "Instruction received");
@@ -67,8 +68,8 @@ TEST(PaperNet, StateEquationReproducesSection35) {
 
 TEST(PaperNet, StructuralClaimsHold) {
   const auto& s = paper_report().structure;
-  EXPECT_TRUE(s.pure);       // "PN-pure, since it has no loops"
-  EXPECT_TRUE(s.ordinary);   // "all the arcs have unitary weight"
+  EXPECT_TRUE(s.pure);      // "PN-pure, since it has no loops"
+  EXPECT_TRUE(s.ordinary);  // "all the arcs have unitary weight"
   EXPECT_TRUE(s.conservative);
   EXPECT_TRUE(s.strictly_conservative);
   EXPECT_TRUE(s.state_machine);  // not stated by the paper; it is why the net is sequential
@@ -88,7 +89,7 @@ TEST(PaperNet, BehaviouralClaims) {
   EXPECT_TRUE(r.dead_transitions.empty());
   EXPECT_EQ(r.live, false);
   EXPECT_EQ(r.not_live_transitions.size(), 14u);  // all die once T10 fires
-  EXPECT_EQ(r.deadlock_count, 1u);               // "when T10 is fired the PN is blocked"
+  EXPECT_EQ(r.deadlock_count, 1u);                // "when T10 is fired the PN is blocked"
   ASSERT_EQ(r.deadlocks.size(), 1u);
   EXPECT_EQ(r.deadlocks[0], (Marking{0, 0, 0, 0, 0, 0, 0, 1, 0, 0}));
   EXPECT_EQ(r.reversible, false);

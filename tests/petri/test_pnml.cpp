@@ -9,7 +9,8 @@ namespace {
 
 std::string wrap(const std::string& body) {
   return "<?xml version=\"1.0\"?>\n<pnml xmlns=\"http://www.pnml.org/version-2009/grammar/pnml\">\n"
-         "<net id=\"n\" type=\"http://www.pnml.org/version-2009/grammar/ptnet\">\n<page id=\"pg\">\n" +
+         "<net id=\"n\" type=\"http://www.pnml.org/version-2009/grammar/ptnet\">\n<page "
+         "id=\"pg\">\n" +
          body + "</page>\n</net>\n</pnml>\n";
 }
 
@@ -72,16 +73,23 @@ TEST(Pnml, DuplicateIdPointsAtBothDefinitions) {
 }
 
 TEST(Pnml, BadMarkingsAndWeights) {
-  EXPECT_EQ(error_of(wrap("<place id=\"p1\"><initialMarking><text>-1</text></initialMarking></place>\n")),
-            "net.pnml:5:16: error: [pnml] initial marking of 'p1' is negative: '-1'");
-  EXPECT_EQ(error_of(wrap("<place id=\"p1\"><initialMarking><text>two</text></initialMarking></place>\n")),
-            "net.pnml:5:16: error: [pnml] initial marking of 'p1' is not a non-negative integer: 'two'");
-  EXPECT_EQ(error_of(wrap("<place id=\"p1\"><initialMarking><text>99999999999</text></initialMarking></place>\n")),
-            "net.pnml:5:16: error: [pnml] initial marking of 'p1' exceeds 4294967295: '99999999999'");
-  EXPECT_EQ(error_of(wrap("<place id=\"p\"/><transition id=\"t\"/>\n<arc id=\"a\" source=\"p\" target=\"t\">"
-                          "<inscription><text>0</text></inscription></arc>\n")),
+  EXPECT_EQ(
+      error_of(wrap("<place id=\"p1\"><initialMarking><text>-1</text></initialMarking></place>\n")),
+      "net.pnml:5:16: error: [pnml] initial marking of 'p1' is negative: '-1'");
+  EXPECT_EQ(
+      error_of(
+          wrap("<place id=\"p1\"><initialMarking><text>two</text></initialMarking></place>\n")),
+      "net.pnml:5:16: error: [pnml] initial marking of 'p1' is not a non-negative integer: 'two'");
+  EXPECT_EQ(
+      error_of(wrap(
+          "<place id=\"p1\"><initialMarking><text>99999999999</text></initialMarking></place>\n")),
+      "net.pnml:5:16: error: [pnml] initial marking of 'p1' exceeds 4294967295: '99999999999'");
+  EXPECT_EQ(error_of(wrap(
+                "<place id=\"p\"/><transition id=\"t\"/>\n<arc id=\"a\" source=\"p\" target=\"t\">"
+                "<inscription><text>0</text></inscription></arc>\n")),
             "net.pnml:6:35: error: [pnml] arc 'a' has weight 0 (weights must be positive)");
-  EXPECT_EQ(error_of(wrap("<place id=\"p\"/><place id=\"q\"/>\n<arc id=\"a\" source=\"p\" target=\"q\"/>\n")),
+  EXPECT_EQ(error_of(wrap(
+                "<place id=\"p\"/><place id=\"q\"/>\n<arc id=\"a\" source=\"p\" target=\"q\"/>\n")),
             "net.pnml:6:1: error: [pnml] arc 'a' joins two places ('p' -> 'q')");
 }
 
@@ -101,11 +109,15 @@ TEST(Pnml, StructuralErrors) {
   EXPECT_EQ(error_of("<?xml version=\"1.0\"?>\n<petri/>\n"),
             "net.pnml:2:1: error: [pnml] the root element must be <pnml>");
   EXPECT_EQ(error_of("<pnml>\n</pnml>\n"), "net.pnml:1:1: error: [pnml] <pnml> has no <net>");
-  EXPECT_EQ(error_of("<pnml><net id=\"n\" type=\"http://www.pnml.org/version-2009/grammar/symmetricnet\"/></pnml>"),
-            "net.pnml:1:7: error: [pnml] unsupported net type "
-            "'http://www.pnml.org/version-2009/grammar/symmetricnet' (only P/T nets, 'ptnet', are read)");
-  EXPECT_EQ(error_of(wrap("<referencePlace id=\"r1\" ref=\"r2\"/>\n<referencePlace id=\"r2\" ref=\"r1\"/>\n")),
-            "net.pnml:5:1: error: [pnml] reference 'r1' is part of a reference cycle");
+  EXPECT_EQ(
+      error_of("<pnml><net id=\"n\" "
+               "type=\"http://www.pnml.org/version-2009/grammar/symmetricnet\"/></pnml>"),
+      "net.pnml:1:7: error: [pnml] unsupported net type "
+      "'http://www.pnml.org/version-2009/grammar/symmetricnet' (only P/T nets, 'ptnet', are read)");
+  EXPECT_EQ(
+      error_of(
+          wrap("<referencePlace id=\"r1\" ref=\"r2\"/>\n<referencePlace id=\"r2\" ref=\"r1\"/>\n")),
+      "net.pnml:5:1: error: [pnml] reference 'r1' is part of a reference cycle");
 }
 
 TEST(Pnml, MissingFileIsAnInputError) {
@@ -137,13 +149,15 @@ TEST(Pnml, RoundTripKeepsTheNet) {
 TEST(Dot, DrawsEveryNodeAndArcWithPinnedPositions) {
   const auto net = read_pnml_file(pfnav::testing::paper_net_path());
   const auto dot = write_dot(net);
-  EXPECT_NE(dot.find("\"P1\" [shape=circle, label=\"P1\n●\", tooltip=\"Robot waiting instruction\", pos=\"40,-200!\"]"),
+  EXPECT_NE(dot.find("\"P1\" [shape=circle, label=\"P1\n●\", tooltip=\"Robot waiting "
+                     "instruction\", pos=\"40,-200!\"]"),
             std::string::npos)
       << dot;
   EXPECT_NE(dot.find("\"P4\" -> \"T6\";"), std::string::npos);
   EXPECT_NE(dot.find("\"T10\" -> \"P8\";"), std::string::npos);
   std::size_t arcs = 0;
-  for (std::size_t at = dot.find(" -> "); at != std::string::npos; at = dot.find(" -> ", at + 1)) ++arcs;
+  for (std::size_t at = dot.find(" -> "); at != std::string::npos; at = dot.find(" -> ", at + 1))
+    ++arcs;
   EXPECT_EQ(arcs, 28u);
 }
 

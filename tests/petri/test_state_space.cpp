@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "pfnav/petri/analysis.hpp"
+#include "pfnav/petri/invariants.hpp"
 #include "pfnav/petri/marking_codec.hpp"
 #include "pfnav/petri/state_store.hpp"
 #include "support/net_fixtures.hpp"
@@ -71,8 +72,14 @@ TEST(StateStore, InsertsFindsAndGrows) {
 // A producer/consumer with a buffer of capacity 3.
 Net bounded_buffer() {
   return make_net({{"Ready", 1}, {"Buf", 0}, {"Free", 3}, {"Idle", 1}}, {"Put", "Get"},
-                  {{"Ready", "Put"}, {"Free", "Put"}, {"Put", "Ready"}, {"Put", "Buf"},
-                   {"Buf", "Get"}, {"Idle", "Get"}, {"Get", "Idle"}, {"Get", "Free"}});
+                  {{"Ready", "Put"},
+                   {"Free", "Put"},
+                   {"Put", "Ready"},
+                   {"Put", "Buf"},
+                   {"Buf", "Get"},
+                   {"Idle", "Get"},
+                   {"Get", "Idle"},
+                   {"Get", "Free"}});
 }
 
 TEST(Explore, CountsMarkingsFiringsAndBounds) {
@@ -92,7 +99,8 @@ TEST(Explore, CountsMarkingsFiringsAndBounds) {
 
 TEST(Explore, DeadlocksAndDeadTransitions) {
   // A -> T -> B; U needs C which is never marked.
-  const auto net = make_net({{"A", 1}, {"B", 0}, {"C", 0}}, {"T", "U"}, {{"A", "T"}, {"T", "B"}, {"C", "U"}});
+  const auto net =
+      make_net({{"A", 1}, {"B", 0}, {"C", 0}}, {"T", "U"}, {{"A", "T"}, {"T", "B"}, {"C", "U"}});
   const auto r = analyse(net);
   EXPECT_EQ(r.markings, 2u);
   EXPECT_EQ(r.deadlock_count, 1u);
@@ -108,7 +116,8 @@ TEST(Explore, DeadlocksAndDeadTransitions) {
 
 TEST(Explore, UnboundedNetGoesToCoverability) {
   // T: A -> A + B (B grows without limit); U: B -> C.
-  const auto net = make_net({{"A", 1}, {"B", 0}, {"C", 0}}, {"T", "U"}, {{"A", "T"}, {"T", "A"}, {"T", "B"}, {"B", "U"}, {"U", "C"}});
+  const auto net = make_net({{"A", 1}, {"B", 0}, {"C", 0}}, {"T", "U"},
+                            {{"A", "T"}, {"T", "A"}, {"T", "B"}, {"B", "U"}, {"U", "C"}});
   const auto r = analyse(net);
   EXPECT_EQ(r.method, "coverability");
   EXPECT_TRUE(r.complete);
@@ -129,6 +138,21 @@ TEST(Explore, WidensFieldsWhenNoInvariantBoundsAPlace) {
   EXPECT_GT(narrow.layout_restarts, 0u);
   EXPECT_EQ(narrow.states, 4u);
   EXPECT_EQ(narrow.place_bound, (std::vector<Tokens>{3, 6}));
+}
+
+TEST(Explore, ImpliedPlacesGiveTheSameStateSpace) {
+  const auto net = bounded_buffer();
+  const auto hints = layout_from_invariants(net, p_invariants(net).vectors);
+  ASSERT_FALSE(hints.implied.empty());  // Buf + Free = 3 determines one of them
+  const auto packed = explore(net, hints, {});
+  const auto plain = explore(net, {}, {});
+  EXPECT_LT(packed.codec->bits(), plain.codec->bits());
+  ASSERT_EQ(packed.states, plain.states);
+  EXPECT_EQ(packed.firings, plain.firings);
+  EXPECT_EQ(packed.place_bound, plain.place_bound);
+  EXPECT_EQ(packed.max_tokens_in_marking, plain.max_tokens_in_marking);
+  EXPECT_EQ(packed.edge_target, plain.edge_target);
+  for (std::uint32_t i = 0; i < packed.states; ++i) EXPECT_EQ(packed.marking(i), plain.marking(i));
 }
 
 TEST(Explore, StateLimitStopsAndSaysIncomplete) {

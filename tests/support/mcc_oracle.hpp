@@ -38,6 +38,8 @@ inline MccOracle read_mcc_oracle(const std::string& path) {
   return o;
 }
 
-inline std::string mcc_dir() { return std::string(PFNAV_SOURCE_DIR) + "/../shared/benchmarks/mcc"; }
+inline std::string mcc_dir() {
+  return std::string(PFNAV_SOURCE_DIR) + "/../shared/benchmarks/mcc";
+}
 
 }  // namespace pfnav::testing

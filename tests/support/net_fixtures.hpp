@@ -37,7 +37,8 @@ inline petri::Net make_net(const std::vector<std::pair<std::string, petri::Token
   for (const auto& a : arcs) {
     const auto p = index(place_ids, a.from);
     if (p >= 0) {
-      b.add_input_arc(static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(index(transition_ids, a.to)), a.weight);
+      b.add_input_arc(static_cast<std::uint32_t>(p),
+                      static_cast<std::uint32_t>(index(transition_ids, a.to)), a.weight);
     } else {
       b.add_output_arc(static_cast<std::uint32_t>(index(transition_ids, a.from)),
                        static_cast<std::uint32_t>(index(place_ids, a.to)), a.weight);
@@ -46,6 +47,8 @@ inline petri::Net make_net(const std::vector<std::pair<std::string, petri::Token
   return std::move(b).build();
 }
 
-inline std::string paper_net_path() { return std::string(PFNAV_SOURCE_DIR) + "/models/supervisor-paper.pnml"; }
+inline std::string paper_net_path() {
+  return std::string(PFNAV_SOURCE_DIR) + "/models/supervisor-paper.pnml";
+}
 
 }  // namespace pfnav::testing

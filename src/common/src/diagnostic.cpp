@@ -35,8 +35,8 @@ InputError::InputError(Diagnostic diagnostic)
 
 SourcePosition position_of_offset(std::string_view text, std::ptrdiff_t offset) {
   if (offset < 0) return {};
-  const auto end = static_cast<std::size_t>(std::min<std::ptrdiff_t>(
-      offset, static_cast<std::ptrdiff_t>(text.size())));
+  const auto end = static_cast<std::size_t>(
+      std::min<std::ptrdiff_t>(offset, static_cast<std::ptrdiff_t>(text.size())));
   SourcePosition pos{1, 1};
   for (std::size_t i = 0; i < end; ++i) {
     if (text[i] == '\n') {

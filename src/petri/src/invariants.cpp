@@ -63,7 +63,8 @@ Row combine(const Row& pos, const Row& neg, std::size_t col) {
   r.constraint.resize(pos.constraint.size());
   r.item.resize(pos.item.size());
   for (std::size_t k = 0; k < r.constraint.size(); ++k) {
-    r.constraint[k] = checked_add(checked_mul(fp, pos.constraint[k]), checked_mul(fn, neg.constraint[k]));
+    r.constraint[k] =
+        checked_add(checked_mul(fp, pos.constraint[k]), checked_mul(fn, neg.constraint[k]));
   }
   for (std::size_t k = 0; k < r.item.size(); ++k) {
     r.item[k] = checked_add(checked_mul(fp, pos.item[k]), checked_mul(fn, neg.item[k]));
@@ -107,9 +108,8 @@ struct Budget {
 // Drops candidates whose support contains the support of a kept row or of an earlier
 // candidate (equal supports mean proportional minimal invariants: keep one).
 void keep_minimal(std::vector<Row>& kept, std::vector<Row>& candidates, Budget& budget) {
-  std::sort(candidates.begin(), candidates.end(), [](const Row& a, const Row& b) {
-    return popcount(a.support) < popcount(b.support);
-  });
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Row& a, const Row& b) { return popcount(a.support) < popcount(b.support); });
   for (auto& c : candidates) {
     budget.spend(kept.size() * c.support.size() + 1);
     bool minimal = true;
@@ -217,7 +217,8 @@ std::vector<std::uint64_t> structural_bounds(const Net& net, const InvariantSet&
     std::uint64_t weighted = 0;
     for (std::size_t p = 0; p < x.size(); ++p) {
       std::uint64_t term;
-      if (__builtin_mul_overflow(static_cast<std::uint64_t>(x[p]), net.initial_marking()[p], &term) ||
+      if (__builtin_mul_overflow(static_cast<std::uint64_t>(x[p]), net.initial_marking()[p],
+                                 &term) ||
           __builtin_add_overflow(weighted, term, &weighted)) {
         weighted = kSaturated;
         break;

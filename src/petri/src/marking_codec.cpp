@@ -51,7 +51,8 @@ MarkingCodec::MarkingCodec(const Net& net, const std::vector<std::uint64_t>& bou
   for (std::size_t p = 0; p < fields_.size(); ++p) {
     auto& f = fields_[p];
     if (f.group >= 0 || f.implied >= 0) continue;
-    const std::uint64_t b = p < bounds.size() ? bounds[p] : std::numeric_limits<std::uint64_t>::max();
+    const std::uint64_t b =
+        p < bounds.size() ? bounds[p] : std::numeric_limits<std::uint64_t>::max();
     unsigned width = b == std::numeric_limits<std::uint64_t>::max()
                          ? std::max(default_bits, bits_for(net.initial_marking()[p]))
                          : bits_for(b);
@@ -70,7 +71,8 @@ MarkingCodec::MarkingCodec(const Net& net, const std::vector<std::uint64_t>& bou
 void MarkingCodec::decode(const std::uint64_t* state, Tokens* marking) const {
   for (std::size_t p = 0; p < fields_.size(); ++p) {
     const auto& f = fields_[p];
-    if (f.group < 0 && f.implied < 0) marking[p] = static_cast<Tokens>(load(state, f.offset, f.mask));
+    if (f.group < 0 && f.implied < 0)
+      marking[p] = static_cast<Tokens>(load(state, f.offset, f.mask));
   }
   for (const auto& g : groups_) {
     for (auto p : g.places) marking[p] = 0;

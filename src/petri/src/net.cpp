@@ -24,8 +24,12 @@ void flatten(std::vector<std::vector<T>>& rows, std::vector<T>& flat,
 }
 }  // namespace
 
-Tokens Net::pre_weight(std::size_t p, std::size_t t) const { return weight_in(pre(t), p); }
-Tokens Net::post_weight(std::size_t p, std::size_t t) const { return weight_in(post(t), p); }
+Tokens Net::pre_weight(std::size_t p, std::size_t t) const {
+  return weight_in(pre(t), p);
+}
+Tokens Net::post_weight(std::size_t p, std::size_t t) const {
+  return weight_in(post(t), p);
+}
 
 std::optional<std::uint32_t> Net::find_place(std::string_view id) const {
   const auto it = place_index_.find(std::string(id));

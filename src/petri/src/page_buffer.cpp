@@ -16,7 +16,8 @@ PageBuffer::PageBuffer(std::size_t bytes) : size_(bytes) {
   // Large buffers get a 2 MiB-aligned start so that the kernel can back them with huge pages.
   const bool huge = bytes >= kHugePage;
   mapping_size_ = huge ? bytes + kHugePage : bytes;
-  mapping_ = mmap(nullptr, mapping_size_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  mapping_ =
+      mmap(nullptr, mapping_size_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (mapping_ == MAP_FAILED) {
     mapping_ = nullptr;
     throw std::bad_alloc();

@@ -58,8 +58,8 @@ class PnmlReader {
   };
 
   Diagnostic diag(std::ptrdiff_t offset, std::string category, std::string message) const {
-    return Diagnostic{file_, position_of_offset(text_, offset), std::move(category),
-                      std::move(message), {}};
+    return Diagnostic{
+        file_, position_of_offset(text_, offset), std::move(category), std::move(message), {}};
   }
   // pugixml's offset is the element name's; point at its '<' instead.
   Diagnostic diag(pugi::xml_node node, std::string category, std::string message) const {
@@ -74,8 +74,8 @@ class PnmlReader {
   void check_type(pugi::xml_node net) {
     const std::string type = net.attribute("type").value();
     if (!type.empty() && type.find("ptnet") == std::string::npos) {
-      throw InputError(diag(net, "pnml",
-                            "unsupported net type '" + type + "' (only P/T nets, 'ptnet', are read)"));
+      throw InputError(diag(
+          net, "pnml", "unsupported net type '" + type + "' (only P/T nets, 'ptnet', are read)"));
     }
   }
 

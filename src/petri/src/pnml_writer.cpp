@@ -48,10 +48,13 @@ std::string write_pnml(const Net& net) {
       add_text_label(page.last_child(), "initialMarking", std::to_string(net.initial_marking()[p]));
     }
   }
-  for (std::size_t t = 0; t < net.transition_count(); ++t) add_node(page, "transition", net.transition(t));
+  for (std::size_t t = 0; t < net.transition_count(); ++t)
+    add_node(page, "transition", net.transition(t));
   for (std::size_t t = 0; t < net.transition_count(); ++t) {
-    for (const auto& a : net.pre(t)) add_arc(page, net.place(a.place).id, net.transition(t).id, a.weight);
-    for (const auto& a : net.post(t)) add_arc(page, net.transition(t).id, net.place(a.place).id, a.weight);
+    for (const auto& a : net.pre(t))
+      add_arc(page, net.place(a.place).id, net.transition(t).id, a.weight);
+    for (const auto& a : net.post(t))
+      add_arc(page, net.transition(t).id, net.place(a.place).id, a.weight);
   }
   std::ostringstream out;
   doc.save(out, "  ");

@@ -26,8 +26,7 @@ ordered_json marking_json(const Net& net, const Marking& m) {
   return j;
 }
 
-ordered_json invariants_json(const std::vector<std::vector<std::int64_t>>& vs,
-                             const auto& id_of) {
+ordered_json invariants_json(const std::vector<std::vector<std::int64_t>>& vs, const auto& id_of) {
   ordered_json a = ordered_json::array();
   for (const auto& v : vs) {
     ordered_json j = ordered_json::object();
@@ -45,8 +44,12 @@ ordered_json ids_json(const std::vector<std::uint32_t>& items, const auto& id_of
   return a;
 }
 
-std::string yes_no(bool b) { return b ? "yes" : "no"; }
-std::string yes_no(const std::optional<bool>& b) { return b ? yes_no(*b) : "unknown"; }
+std::string yes_no(bool b) {
+  return b ? "yes" : "no";
+}
+std::string yes_no(const std::optional<bool>& b) {
+  return b ? yes_no(*b) : "unknown";
+}
 
 std::string invariant_text(const std::vector<std::int64_t>& v, const auto& id_of) {
   std::string out;
@@ -85,8 +88,8 @@ std::string report_json(const Net& net, const AnalysisReport& r) {
       {"conservative", s.conservative_known || s.conservative ? ordered_json(s.conservative)
                                                               : ordered_json(nullptr)},
       {"strictly_conservative", s.strictly_conservative},
-      {"consistent", s.consistent_known || s.consistent ? ordered_json(s.consistent)
-                                                        : ordered_json(nullptr)},
+      {"consistent",
+       s.consistent_known || s.consistent ? ordered_json(s.consistent) : ordered_json(nullptr)},
   };
   ordered_json deadlocks = ordered_json::array();
   for (const auto& m : r.deadlocks) deadlocks.push_back(marking_json(net, m));
@@ -101,8 +104,8 @@ std::string report_json(const Net& net, const AnalysisReport& r) {
       {"firings", r.method == "reachability" ? ordered_json(r.firings) : ordered_json(nullptr)},
       {"bounded", optional_json(r.bounded)},
       {"bound", optional_json(r.bound)},
-      {"safe", r.bound ? ordered_json(safe) : (r.bounded == false ? ordered_json(false)
-                                                                   : ordered_json(nullptr))},
+      {"safe", r.bound ? ordered_json(safe)
+                       : (r.bounded == false ? ordered_json(false) : ordered_json(nullptr))},
       {"max_tokens_in_marking", optional_json(r.max_tokens_in_marking)},
       {"deadlock_count", optional_json(r.deadlock_count)},
       {"deadlocks", deadlocks},
@@ -112,17 +115,17 @@ std::string report_json(const Net& net, const AnalysisReport& r) {
       {"markings_reaching_initial", optional_json(r.markings_reaching_initial)},
       {"unbounded_places", ids_json(r.unbounded_places, place_id)},
       {"state_bits", r.state_bits},
-      {"store_bytes_per_marking",
-       r.markings ? ordered_json(static_cast<double>(r.store_bytes) / static_cast<double>(r.markings))
-                  : ordered_json(nullptr)},
+      {"store_bytes_per_marking", r.markings ? ordered_json(static_cast<double>(r.store_bytes) /
+                                                            static_cast<double>(r.markings))
+                                             : ordered_json(nullptr)},
       {"seconds", r.exploration_seconds},
   };
   j["liveness"] = {
       {"quasi_live", optional_json(r.quasi_live)},
       {"live", optional_json(r.live)},
       {"dead_transitions", ids_json(r.dead_transitions, transition_id)},
-      {"not_live_transitions", r.live ? ids_json(r.not_live_transitions, transition_id)
-                                      : ordered_json(nullptr)},
+      {"not_live_transitions",
+       r.live ? ids_json(r.not_live_transitions, transition_id) : ordered_json(nullptr)},
   };
   j["p_invariants"] = invariants_json(r.p_invariants.vectors, place_id);
   j["p_invariants_complete"] = r.p_invariants.complete;
@@ -143,7 +146,8 @@ std::string report_text(const Net& net, const AnalysisReport& r) {
   if (!s.pure) {
     o << " (" << s.self_loops.size() << " self-loops:";
     for (std::size_t k = 0; k < std::min<std::size_t>(3, s.self_loops.size()); ++k) {
-      o << ' ' << place_id(s.self_loops[k].place) << "<->" << transition_id(s.self_loops[k].transition);
+      o << ' ' << place_id(s.self_loops[k].place) << "<->"
+        << transition_id(s.self_loops[k].transition);
     }
     o << (s.self_loops.size() > 3 ? " ...)" : ")");
   }
@@ -163,7 +167,8 @@ std::string report_text(const Net& net, const AnalysisReport& r) {
   if (r.method == "reachability") o << "  firings               " << r.firings << "\n";
   o << "  bounded               " << yes_no(r.bounded);
   if (r.bound) o << " (bound " << *r.bound << (*r.bound <= 1 ? ", safe" : ", not safe") << ")";
-  if (!r.unbounded_places.empty()) o << " (unbounded: " << id_list(r.unbounded_places, place_id) << ")";
+  if (!r.unbounded_places.empty())
+    o << " (unbounded: " << id_list(r.unbounded_places, place_id) << ")";
   o << "\n";
   if (r.max_tokens_in_marking) o << "  max tokens / marking  " << *r.max_tokens_in_marking << "\n";
   if (r.deadlock_count) {
@@ -188,7 +193,8 @@ std::string report_text(const Net& net, const AnalysisReport& r) {
   if (r.state_bytes) {
     o << "  stored as             " << r.state_bits << " bits/marking (" << r.one_hot_groups
       << " one-hot groups), " << std::fixed << std::setprecision(1)
-      << static_cast<double>(r.store_bytes) / static_cast<double>(std::max<std::uint64_t>(1, r.markings))
+      << static_cast<double>(r.store_bytes) /
+             static_cast<double>(std::max<std::uint64_t>(1, r.markings))
       << " bytes/marking with the index, " << std::setprecision(3) << r.exploration_seconds
       << " s\n";
   }
@@ -196,7 +202,8 @@ std::string report_text(const Net& net, const AnalysisReport& r) {
     << "  quasi-live            " << yes_no(r.quasi_live) << "\n"
     << "  live                  " << yes_no(r.live) << "\n"
     << "  dead transitions      " << id_list(r.dead_transitions, transition_id) << "\n";
-  if (r.live) o << "  not live              " << id_list(r.not_live_transitions, transition_id) << "\n";
+  if (r.live)
+    o << "  not live              " << id_list(r.not_live_transitions, transition_id) << "\n";
 
   o << "\nP-invariants (minimal support, x^T·W = 0)"
     << (r.p_invariants.complete ? "" : " INCOMPLETE: " + r.p_invariants.incomplete_reason) << "\n";
@@ -208,7 +215,8 @@ std::string report_text(const Net& net, const AnalysisReport& r) {
   if (r.p_invariants.vectors.empty()) o << "  none\n";
   o << "T-invariants (minimal support, W·y = 0)"
     << (r.t_invariants.complete ? "" : " INCOMPLETE: " + r.t_invariants.incomplete_reason) << "\n";
-  for (const auto& v : r.t_invariants.vectors) o << "  " << invariant_text(v, transition_id) << "\n";
+  for (const auto& v : r.t_invariants.vectors)
+    o << "  " << invariant_text(v, transition_id) << "\n";
   if (r.t_invariants.vectors.empty()) o << "  none\n";
   return o.str();
 }
@@ -222,7 +230,8 @@ std::string incidence_matrix_text(const Net& net) {
     }
   }
   std::size_t label = 1;
-  for (std::size_t p = 0; p < net.place_count(); ++p) label = std::max(label, net.place(p).id.size());
+  for (std::size_t p = 0; p < net.place_count(); ++p)
+    label = std::max(label, net.place(p).id.size());
   std::ostringstream o;
   o << "W = Post - Pre (" << net.place_count() << " places x " << net.transition_count()
     << " transitions)\n"

@@ -47,8 +47,8 @@ class Explorer {
     // States are expanded a window at a time and their successors inserted together, in the
     // same order as one by one, so indices (and the graph) are those of a plain BFS.
     for (std::uint32_t i = 0; i < store.size();) {
-      const auto end = static_cast<std::uint32_t>(
-          std::min<std::size_t>(store.size(), std::size_t{i} + kWindow));
+      const auto end =
+          static_cast<std::uint32_t>(std::min<std::size_t>(store.size(), std::size_t{i} + kWindow));
       successors_in_window_.clear();
       for (std::uint32_t v = i; v < end; ++v) {
         const std::size_t before = batch_.hashes.size();
@@ -85,7 +85,6 @@ class Explorer {
     }
     std::size_t used = 0;
     const std::uint8_t* state(std::size_t k) const { return bytes_of(words.data() + k * stride); }
-
   };
 
   static const std::uint8_t* bytes_of(const std::uint64_t* w) {
@@ -123,7 +122,8 @@ class Explorer {
             const std::uint64_t value = ((word >> u.field.shift) & u.field.mask) + u.amount;
             if (value > u.max) return Overflow{u.place, value};
             word += u.amount << u.field.shift;
-            if (value > out_.place_bound[u.place]) out_.place_bound[u.place] = static_cast<Tokens>(value);
+            if (value > out_.place_bound[u.place])
+              out_.place_bound[u.place] = static_cast<Tokens>(value);
             break;
           }
           case detail::Update::kSubtract:
@@ -152,7 +152,8 @@ class Explorer {
       const auto value = ip.value(state);
       implied_values_[i] = value;
       tokens += value;
-      if (value > out_.place_bound[ip.place]) out_.place_bound[ip.place] = static_cast<Tokens>(value);
+      if (value > out_.place_bound[ip.place])
+        out_.place_bound[ip.place] = static_cast<Tokens>(value);
       if (value != 0) {
         if (auto o = try_triggered(ip.place)) return o;
       }
@@ -204,7 +205,8 @@ class Explorer {
     if (limits_.build_graph) {
       std::size_t k = 0;
       for (const auto count : successors_in_window_) {
-        out_.edge_target.insert(out_.edge_target.end(), index_of_.begin() + static_cast<std::ptrdiff_t>(k),
+        out_.edge_target.insert(out_.edge_target.end(),
+                                index_of_.begin() + static_cast<std::ptrdiff_t>(k),
                                 index_of_.begin() + static_cast<std::ptrdiff_t>(k + count));
         k += count;
         out_.edge_start.push_back(out_.edge_target.size());
@@ -221,8 +223,7 @@ class Explorer {
       return true;
     }
     if (store.memory_bytes() + out_.graph_bytes() > limits_.max_memory_bytes) {
-      stop("memory limit " + std::to_string(limits_.max_memory_bytes >> 20) +
-                         " MiB reached");
+      stop("memory limit " + std::to_string(limits_.max_memory_bytes >> 20) + " MiB reached");
       return true;
     }
     return false;
@@ -249,7 +250,8 @@ class Explorer {
   std::vector<StateStore::Probe> probes_;
   std::vector<std::uint32_t> index_of_;
   std::vector<std::uint8_t> ever_enabled_;
-  std::vector<std::uint64_t> implied_values_;  // of the state being expanded  // bytes, not vector<bool>: set once per firing
+  std::vector<std::uint64_t> implied_values_;  // of the state being expanded  // bytes, not
+                                               // vector<bool>: set once per firing
   std::vector<std::uint64_t> current_;
 };
 
@@ -304,8 +306,7 @@ StateSpace explore(const Net& net, const LayoutHints& hints, const ExplorationLi
     result.edge_start = {};
     result.edge_target = {};
   }
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

@@ -16,7 +16,8 @@ StateStore::StateStore(std::size_t state_bytes)
                                       : (std::uint64_t{1} << (8 * (state_bytes % 8))) - 1) {
   // Blocks of 4 to 8 MiB: whole huge pages.
   block_shift_ = 12;
-  while ((std::size_t{1} << block_shift_) * std::max<std::size_t>(bytes_, 1) < (std::size_t{4} << 20)) {
+  while ((std::size_t{1} << block_shift_) * std::max<std::size_t>(bytes_, 1) <
+         (std::size_t{4} << 20)) {
     ++block_shift_;
   }
   block_mask_ = (1u << block_shift_) - 1;

@@ -17,7 +17,8 @@ TransitionProgram::TransitionProgram(const Net& net, const MarkingCodec& codec) 
   for (const auto& ip : codec.implied_places()) {
     implied_index[ip.place] = static_cast<std::int64_t>(implied.size());
     ImpliedScan scan{ip.place, ip.constant, ip.divisor, {}};
-    for (const auto& [q, coef] : ip.terms) scan.terms.push_back({field_of(codec.location(q)), coef});
+    for (const auto& [q, coef] : ip.terms)
+      scan.terms.push_back({field_of(codec.location(q)), coef});
     implied.push_back(std::move(scan));
   }
   std::vector<CompiledTransition> transitions(net.transition_count());
@@ -42,12 +43,15 @@ TransitionProgram::TransitionProgram(const Net& net, const MarkingCodec& codec) 
       Update u{Update::kNone, field_of(loc), 0, loc.mask, e.place};
       if (loc.grouped) {
         // +1 moves the group's token here; -1 is implied by the +1 elsewhere in the group.
-        if (e.delta > 0) u = {Update::kMoveGroupToken, field_of(loc), loc.value_if_marked, 1, e.place};
-        if (e.delta > 1) u = {Update::kAdd, field_of(loc), static_cast<std::uint64_t>(e.delta), 1, e.place};
+        if (e.delta > 0)
+          u = {Update::kMoveGroupToken, field_of(loc), loc.value_if_marked, 1, e.place};
+        if (e.delta > 1)
+          u = {Update::kAdd, field_of(loc), static_cast<std::uint64_t>(e.delta), 1, e.place};
       } else if (e.delta > 0) {
         u = {Update::kAdd, field_of(loc), static_cast<std::uint64_t>(e.delta), loc.mask, e.place};
       } else {
-        u = {Update::kSubtract, field_of(loc), static_cast<std::uint64_t>(-e.delta), loc.mask, e.place};
+        u = {Update::kSubtract, field_of(loc), static_cast<std::uint64_t>(-e.delta), loc.mask,
+             e.place};
       }
       if (u.kind != Update::kNone) ct.updates.push_back(u);
     }
@@ -81,7 +85,8 @@ TransitionProgram::TransitionProgram(const Net& net, const MarkingCodec& codec) 
     groups.push_back({field_of(codec.location(places.front())), places});
   }
   for (std::uint32_t p = 0; p < P; ++p) {
-    if (!codec.grouped(p) && !codec.implied(p)) ungrouped.push_back({field_of(codec.location(p)), p});
+    if (!codec.grouped(p) && !codec.implied(p))
+      ungrouped.push_back({field_of(codec.location(p)), p});
   }
 }
 

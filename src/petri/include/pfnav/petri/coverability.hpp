@@ -18,9 +18,9 @@ struct CoverabilityResult {
   std::string incomplete_reason;
   std::uint64_t nodes = 0;
   bool bounded = true;
-  std::vector<bool> unbounded_place;    // ω appears in some node
-  std::vector<Tokens> place_bound;      // the largest finite value (meaningful when bounded)
-  std::vector<bool> transition_enabled; // quasi-liveness is exact on the coverability graph
+  std::vector<bool> unbounded_place;     // ω appears in some node
+  std::vector<Tokens> place_bound;       // the largest finite value (meaningful when bounded)
+  std::vector<bool> transition_enabled;  // quasi-liveness is exact on the coverability graph
 };
 
 CoverabilityResult coverability(const Net& net, std::uint64_t max_nodes);

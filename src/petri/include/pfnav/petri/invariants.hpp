@@ -16,8 +16,8 @@ namespace pfnav::petri {
 // The Farkas algorithm can create exponentially many rows; these bounds make it stop and say
 // "incomplete" deterministically (the same answer on every machine) instead of running away.
 struct InvariantLimits {
-  std::size_t max_rows = 50000;                  // rows alive after any step
-  std::uint64_t max_work = 2'000'000'000;        // entry operations (combining, support checks)
+  std::size_t max_rows = 50000;            // rows alive after any step
+  std::uint64_t max_work = 2'000'000'000;  // entry operations (combining, support checks)
 };
 
 struct InvariantSet {

@@ -97,8 +97,8 @@ class NetBuilder {
   Net build() &&;
 
  private:
-  static bool accumulate(std::vector<std::vector<ArcEnd>>& arcs, std::uint32_t t,
-                         std::uint32_t p, Tokens w);
+  static bool accumulate(std::vector<std::vector<ArcEnd>>& arcs, std::uint32_t t, std::uint32_t p,
+                         Tokens w);
   Net net_;
   std::vector<std::vector<ArcEnd>> pre_, post_;
 };

@@ -15,7 +15,7 @@ namespace pfnav::petri {
 struct ExplorationLimits {
   std::uint64_t max_states = 100'000'000;
   std::uint64_t max_memory_bytes = std::uint64_t{16} << 30;  // store + graph
-  bool build_graph = true;        // keep the edges (needed for liveness and reversibility)
+  bool build_graph = true;  // keep the edges (needed for liveness and reversibility)
   std::size_t max_deadlocks_kept = 10;
 };
 
@@ -28,7 +28,8 @@ struct LayoutHints {
 };
 
 // Every compression the P-invariants prove: bounds, one-hot groups, implied places.
-LayoutHints layout_from_invariants(const Net& net, const std::vector<std::vector<std::int64_t>>& p_invariants);
+LayoutHints layout_from_invariants(const Net& net,
+                                   const std::vector<std::vector<std::int64_t>>& p_invariants);
 
 struct StateSpace {
   bool complete = true;
@@ -38,10 +39,11 @@ struct StateSpace {
   std::vector<Tokens> place_bound;
   std::uint64_t max_tokens_in_marking = 0;
   std::uint64_t deadlock_count = 0;
-  std::vector<Marking> deadlocks;       // the first few
+  std::vector<Marking> deadlocks;        // the first few
   std::vector<bool> transition_enabled;  // enabled in some reachable marking
   bool graph = false;                    // edges below are filled
-  std::vector<std::uint64_t> edge_start;  // CSR: edges of state i are [edge_start[i], edge_start[i+1])
+  std::vector<std::uint64_t>
+      edge_start;  // CSR: edges of state i are [edge_start[i], edge_start[i+1])
   std::vector<std::uint32_t> edge_target;
   std::unique_ptr<MarkingCodec> codec;
   std::unique_ptr<StateStore> store;

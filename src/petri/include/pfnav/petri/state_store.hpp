@@ -68,7 +68,8 @@ class StateStore {
         if (same(index, state)) return {index, false};
       }
     }
-    if (size_ >= std::size_t{0xFFFFFFFEu}) throw std::length_error("state store full (2^32 states)");
+    if (size_ >= std::size_t{0xFFFFFFFEu})
+      throw std::length_error("state store full (2^32 states)");
     const auto index = static_cast<std::uint32_t>(size_);
     if ((index >> block_shift_) == blocks_.size()) add_block();
     std::memcpy(const_cast<std::uint8_t*>((*this)[index]), state, bytes_);

@@ -15,8 +15,8 @@ struct StructuralProperties {
   bool state_machine = true;  // ordinary, every transition has one input and one output place
   bool marked_graph = true;   // ordinary, every place has one input and one output transition
   bool free_choice = true;    // ordinary, and a place shared by two transitions is their only input
-  bool extended_free_choice = true;  // transitions sharing an input place share all of them
-  bool strictly_conservative = true; // every transition consumes as many tokens as it produces
+  bool extended_free_choice = true;   // transitions sharing an input place share all of them
+  bool strictly_conservative = true;  // every transition consumes as many tokens as it produces
   // x > 0 with x^T·W = 0 exists (every place is in the support of a P-invariant); unknown
   // (false, with conservative_known false) when the invariant computation was incomplete.
   bool conservative = false;
