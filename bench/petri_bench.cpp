@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <deque>
 #include <filesystem>
 #include <unordered_set>
@@ -16,6 +17,31 @@
 namespace {
 
 using namespace pfnav::petri;
+
+// Every answer of oracle.txt that the exploration determines; liveness only with the graph.
+std::string check_against_oracle(const Net& net, const StateSpace& space,
+                                 const pfnav::testing::MccOracle& oracle) {
+  Tokens bound = 0;
+  for (auto b : space.place_bound) bound = std::max(bound, b);
+  if (space.states != oracle.value("STATES")) return "STATES differs from the contest's answer";
+  if (space.firings != oracle.value("TRANSITIONS")) return "TRANSITIONS differs";
+  if (bound != oracle.value("MAX_TOKEN_IN_PLACE")) return "MAX_TOKEN_IN_PLACE differs";
+  if (space.max_tokens_in_marking != oracle.value("MAX_TOKEN_PER_MARKING")) {
+    return "MAX_TOKEN_PER_MARKING differs";
+  }
+  if (auto v = oracle.formula("ReachabilityDeadlock"); v && (space.deadlock_count > 0) != *v) {
+    return "ReachabilityDeadlock differs";
+  }
+  if (auto v = oracle.formula("OneSafe"); v && (bound <= 1) != *v) return "OneSafe differs";
+  const bool quasi = std::all_of(space.transition_enabled.begin(), space.transition_enabled.end(),
+                                 [](bool b) { return b; });
+  if (auto v = oracle.formula("QuasiLiveness"); v && quasi != *v) return "QuasiLiveness differs";
+  if (space.graph) {
+    const auto scc = analyse_components(net, space);
+    if (auto v = oracle.formula("Liveness"); v && scc.live != *v) return "Liveness differs";
+  }
+  return {};
+}
 
 void explore_model(benchmark::State& state, const std::string& model, bool graph) {
   const auto dir = pfnav::testing::mcc_dir() + "/" + model;
@@ -39,8 +65,11 @@ void explore_model(benchmark::State& state, const std::string& model, bool graph
     states = space.states;
     bytes_per_state = static_cast<double>(space.store_bytes()) / static_cast<double>(space.states);
     bits = space.codec->bits();
-    if (space.states != oracle.value("STATES") || space.firings != oracle.value("TRANSITIONS")) {
-      state.SkipWithError("state space differs from the contest's answer");
+    state.PauseTiming();
+    const auto error = check_against_oracle(net, space, oracle);
+    state.ResumeTiming();
+    if (!error.empty()) {
+      state.SkipWithError(error.c_str());
       return;
     }
     benchmark::DoNotOptimize(space.firings);

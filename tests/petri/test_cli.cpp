@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -18,8 +19,12 @@ struct Run {
 };
 
 Run run(const std::string& args) {
-  const auto dir = ::testing::TempDir();
-  const std::string out = dir + "/pfnav_out.txt", err = dir + "/pfnav_err.txt";
+  static int run_count = 0;
+  // ctest runs tests in parallel processes: every run gets files of its own.
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string stem = ::testing::TempDir() + "/pfnav_" + test->name() + "_" +
+                           std::to_string(getpid()) + "_" + std::to_string(++run_count);
+  const std::string out = stem + ".out", err = stem + ".err";
   const std::string cmd = std::string(PFNAV_BINARY) + " " + args + " >" + out + " 2>" + err;
   const int status = std::system(cmd.c_str());
   const auto slurp = [](const std::string& path) {
@@ -32,7 +37,7 @@ Run run(const std::string& args) {
 }
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const auto path = ::testing::TempDir() + "/" + name;
+  const auto path = ::testing::TempDir() + "/" + std::to_string(getpid()) + "_" + name;
   std::ofstream(path) << text;
   return path;
 }
@@ -79,7 +84,7 @@ TEST(Cli, MatrixPrintsEquation2) {
 }
 
 TEST(Cli, DotFileIsWritten) {
-  const auto dot = ::testing::TempDir() + "/paper.dot";
+  const auto dot = ::testing::TempDir() + "/paper_" + std::to_string(getpid()) + ".dot";
   const auto r = run("analyze --dot " + dot + " " + pfnav::testing::paper_net_path());
   ASSERT_EQ(r.exit_code, 0);
   std::ifstream in(dot);
