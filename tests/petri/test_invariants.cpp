@@ -86,6 +86,14 @@ TEST(Invariants, WorkLimitStopsCleanly) {
   EXPECT_TRUE(r.vectors.empty());
 }
 
+TEST(Invariants, RowLimitStopsCleanly) {
+  InvariantLimits tight;
+  tight.max_rows = 1;
+  const auto r = p_invariants(mutex_net(), tight);
+  EXPECT_FALSE(r.complete);
+  EXPECT_EQ(r.incomplete_reason, "row limit 1 reached");
+}
+
 TEST(Structure, ClassesOfSmallNets) {
   const auto mutex = mutex_net();
   const auto s = structural_properties(mutex, p_invariants(mutex), t_invariants(mutex));

@@ -1,6 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include "pfnav/common/diagnostic.hpp"
+#include "pfnav/petri/analysis.hpp"
 #include "pfnav/petri/pnml.hpp"
 #include "support/net_fixtures.hpp"
 
@@ -144,6 +149,29 @@ TEST(Pnml, RoundTripKeepsTheNet) {
     }
   }
   EXPECT_EQ(again.initial_marking(), net.initial_marking());
+}
+
+TEST(Pnml, FuzzerRegressionsLoadAndAnalyse) {
+  // Inputs that once crashed the fuzz target (fuzz/regressions): each must load or be refused,
+  // and a net that loads must be analysed within small limits.
+  const auto dir = std::string(PFNAV_SOURCE_DIR) + "/fuzz/regressions";
+  std::size_t count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    ++count;
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    try {
+      const auto net = read_pnml(text.str(), entry.path().string());
+      AnalysisOptions options;
+      options.exploration.max_states = 2000;
+      options.invariants.max_work = 200000;
+      options.max_coverability_nodes = 2000;
+      (void)analyse(net, options);
+    } catch (const InputError&) {
+    }
+  }
+  EXPECT_GT(count, 0u);
 }
 
 TEST(Dot, DrawsEveryNodeAndArcWithPinnedPositions) {

@@ -46,6 +46,24 @@ TEST(MarkingCodec, FieldsNeverCrossAWord) {
   EXPECT_EQ(back, m);
 }
 
+TEST(MarkingCodec, ZeroWidthFieldAfterAFullWord) {
+  // Found by the fuzzer: 64 bits of fields, then an always-empty place.
+  std::vector<std::pair<std::string, Tokens>> places;
+  for (int i = 0; i < 9; ++i) places.push_back({"P" + std::to_string(i), 0});
+  const auto net = make_net(places, {}, {});
+  std::vector<std::uint64_t> bounds(8, 255);
+  bounds.push_back(0);
+  const MarkingCodec codec(net, bounds, {});
+  ASSERT_EQ(codec.bits(), 64u);
+  ASSERT_EQ(codec.words(), 1u);
+  std::vector<std::uint64_t> words(codec.words(), 0);
+  const Marking m{1, 2, 3, 4, 5, 6, 7, 255, 0};
+  ASSERT_TRUE(codec.encode(m.data(), words.data()));
+  Marking back(9);
+  codec.decode(words.data(), back.data());
+  EXPECT_EQ(back, m);
+}
+
 TEST(StateStore, InsertsFindsAndGrows) {
   StateStore store(5);
   std::vector<std::uint8_t> s(16, 0);
@@ -153,6 +171,27 @@ TEST(Explore, ImpliedPlacesGiveTheSameStateSpace) {
   EXPECT_EQ(packed.max_tokens_in_marking, plain.max_tokens_in_marking);
   EXPECT_EQ(packed.edge_target, plain.edge_target);
   for (std::uint32_t i = 0; i < packed.states; ++i) EXPECT_EQ(packed.marking(i), plain.marking(i));
+}
+
+TEST(Explore, EdgeCaseNets) {
+  // No places, no transitions: one (empty) marking, a deadlock.
+  const auto empty = analyse(make_net({}, {}, {}));
+  EXPECT_EQ(empty.markings, 1u);
+  EXPECT_EQ(empty.deadlock_count, 1u);
+  EXPECT_EQ(empty.live, true);  // vacuously: there is no transition
+  // A source transition (no input place) makes its output unbounded.
+  const auto source = analyse(make_net({{"P", 0}}, {"T"}, {{"T", "P"}}));
+  EXPECT_EQ(source.method, "coverability");
+  EXPECT_EQ(source.unbounded_places, (std::vector<std::uint32_t>{0}));
+  // A sink transition (no output place) consumes the only token.
+  const auto sink = analyse(make_net({{"P", 1}}, {"T"}, {{"P", "T"}}));
+  EXPECT_EQ(sink.markings, 2u);
+  EXPECT_EQ(sink.deadlock_count, 1u);
+  // A transition that can never fire: needs two tokens on a one-token place.
+  const auto never =
+      analyse(make_net({{"A", 1}, {"B", 0}}, {"T", "U"},
+                       {{"A", "T"}, {"T", "B"}, {"B", "T"}, {"T", "A"}, {"A", "U", 2}}));
+  EXPECT_EQ(never.dead_transitions, (std::vector<std::uint32_t>{0, 1}));
 }
 
 TEST(Explore, StateLimitStopsAndSaysIncomplete) {

@@ -10,6 +10,7 @@ namespace pfnav::petri {
 namespace {
 
 struct OverflowError {};
+struct RowLimit {};
 
 std::int64_t checked_mul(std::int64_t a, std::int64_t b) {
   std::int64_t r;
@@ -161,20 +162,22 @@ InvariantSet minimal_semiflows(const std::vector<std::vector<std::int64_t>>& mat
           }
           if (dominated) continue;
           budget.spend(p.constraint.size() + p.item.size());
+          // Candidates are held until the minimality filter: bound their memory too.
+          if (made.size() >= 4 * limits.max_rows) throw RowLimit{};
           made.push_back(combine(p, n, col));
         }
       }
       keep_minimal(zero, made, budget);
       rows = std::move(zero);
-      if (rows.size() > limits.max_rows) {
-        result.complete = false;
-        result.incomplete_reason = "row limit " + std::to_string(limits.max_rows);
-        return result;
-      }
+      if (rows.size() > limits.max_rows) throw RowLimit{};
     }
   } catch (const OverflowError&) {
     result.complete = false;
     result.incomplete_reason = "integer overflow in exact arithmetic";
+    return result;
+  } catch (const RowLimit&) {
+    result.complete = false;
+    result.incomplete_reason = "row limit " + std::to_string(limits.max_rows) + " reached";
     return result;
   } catch (const Budget::BudgetExceeded&) {
     result.complete = false;

@@ -57,8 +57,10 @@ MarkingCodec::MarkingCodec(const Net& net, const std::vector<std::uint64_t>& bou
                          ? std::max(default_bits, bits_for(net.initial_marking()[p]))
                          : bits_for(b);
     width = std::min(width, kMaxFieldBits);
+    // A zero-width field (a place that is always empty) reads word 0 through a zero mask: it
+    // must not point past the last word.
     offset = place_field(offset, width);
-    f.offset = offset;
+    f.offset = width == 0 ? 0 : offset;
     f.width = static_cast<std::uint8_t>(width);
     f.mask = mask_of(width);
     f.max = static_cast<Tokens>(f.mask);
