@@ -152,8 +152,8 @@ TEST(Pnml, RoundTripKeepsTheNet) {
 }
 
 TEST(Pnml, FuzzerRegressionsLoadAndAnalyse) {
-  // Inputs that once crashed the fuzz target (fuzz/regressions): each must load or be refused,
-  // and a net that loads must be analysed within small limits.
+  // Inputs that once crashed the fuzz target (fuzz/regressions): each must load or be refused;
+  // a net that loads must survive a PNML round trip and be analysed within small limits.
   const auto dir = std::string(PFNAV_SOURCE_DIR) + "/fuzz/regressions";
   std::size_t count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
@@ -163,6 +163,8 @@ TEST(Pnml, FuzzerRegressionsLoadAndAnalyse) {
     text << in.rdbuf();
     try {
       const auto net = read_pnml(text.str(), entry.path().string());
+      const auto written = write_pnml(net);
+      EXPECT_EQ(write_pnml(read_pnml(written, "again.pnml")), written) << entry.path();
       AnalysisOptions options;
       options.exploration.max_states = 2000;
       options.invariants.max_work = 200000;

@@ -37,9 +37,11 @@ std::string write_pnml(const Net& net) {
   auto root = doc.append_child("pnml");
   root.append_attribute("xmlns").set_value("http://www.pnml.org/version-2009/grammar/pnml");
   auto xnet = root.append_child("net");
-  xnet.append_attribute("id").set_value(net.id().empty() ? "net" : net.id().c_str());
+  const std::string id = net.id().empty() ? "net" : net.id();
+  xnet.append_attribute("id").set_value(id.c_str());
   xnet.append_attribute("type").set_value("http://www.pnml.org/version-2009/grammar/ptnet");
-  if (!net.name().empty()) add_text_label(xnet, "name", net.name());
+  // The reader defaults a missing name to the id: write only a name that says more.
+  if (!net.name().empty() && net.name() != id) add_text_label(xnet, "name", net.name());
   auto page = xnet.append_child("page");
   page.append_attribute("id").set_value("page0");
   for (std::size_t p = 0; p < net.place_count(); ++p) {
