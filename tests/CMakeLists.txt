@@ -1,1 +1,2 @@
 add_subdirectory(petri)
+add_subdirectory(fuzzy)

@@ -41,7 +41,9 @@ std::vector<Token> tokenize(const std::string& s, int first_column) {
       continue;
     }
     const std::size_t b = i;
-    while (i < s.size() && !std::isspace(static_cast<unsigned char>(s[i])) && s[i] != '(' && s[i] != ')') ++i;
+    while (i < s.size() && !std::isspace(static_cast<unsigned char>(s[i])) && s[i] != '(' &&
+           s[i] != ')')
+      ++i;
     out.push_back({s.substr(b, i - b), first_column + static_cast<int>(b)});
   }
   return out;
@@ -81,9 +83,10 @@ class FllReader {
       }
       const std::string key = trim(raw.substr(b, colon - b));
       const std::string value = trim(raw.substr(colon + 1));
-      const int value_col = static_cast<int>(raw.find_first_not_of(" \t", colon + 1) == std::string::npos
-                                                 ? colon + 2
-                                                 : raw.find_first_not_of(" \t", colon + 1) + 1);
+      const int value_col =
+          static_cast<int>(raw.find_first_not_of(" \t", colon + 1) == std::string::npos
+                               ? colon + 2
+                               : raw.find_first_not_of(" \t", colon + 1) + 1);
       line(key, value, {line_no, static_cast<int>(b) + 1}, value_col);
     }
     resolve_rules();
@@ -172,8 +175,8 @@ class FllReader {
   }
 
   template <class Variable>
-  bool variable_key(Variable& v, const std::string& key, const std::string& value, SourcePosition at,
-                    int col) {
+  bool variable_key(Variable& v, const std::string& key, const std::string& value,
+                    SourcePosition at, int col) {
     if (key == "description") {
       v.description = value;
     } else if (key == "enabled") {
@@ -193,8 +196,8 @@ class FllReader {
     return true;
   }
 
-  bool input_key(InputVariable& v, const std::string& key, const std::string& value, SourcePosition at,
-                 int col) {
+  bool input_key(InputVariable& v, const std::string& key, const std::string& value,
+                 SourcePosition at, int col) {
     return variable_key(v, key, value, at, col);
   }
 
@@ -225,8 +228,8 @@ class FllReader {
     return true;
   }
 
-  bool rule_block_key(RuleBlock& b, const std::string& key, const std::string& value, SourcePosition at,
-                      int col) {
+  bool rule_block_key(RuleBlock& b, const std::string& key, const std::string& value,
+                      SourcePosition at, int col) {
     const auto norm = [](const std::string& v) { return v == "none" ? std::string() : v; };
     if (key == "description") {
       b.description = value;
@@ -236,7 +239,7 @@ class FllReader {
       b.conjunction = norm(value);
     } else if (key == "disjunction") {
       b.disjunction = norm(value);
-    } else if (key == "implication" || key == "activation" && value != "General" && value.find(' ') == std::string::npos && is_norm_name(value)) {
+    } else if (key == "implication" || (key == "activation" && is_norm_name(value))) {
       b.implication = norm(value);
     } else if (key == "activation") {
       b.activation = norm(value);
@@ -280,7 +283,8 @@ class FllReader {
         t.height = t.parameters.back();
         t.parameters.pop_back();
       }
-      if (t.parameters.empty()) fail(at.line, words[1].column, "Discrete needs pairs of x y values");
+      if (t.parameters.empty())
+        fail(at.line, words[1].column, "Discrete needs pairs of x y values");
     } else if (n >= 0) {
       if (count == n + 1) {
         t.height = t.parameters.back();
@@ -324,9 +328,11 @@ class FllReader {
     Rule rule;
 
     [[noreturn]] void fail_at(std::size_t k, const std::string& message) {
-      const int col = k < tokens.size() ? tokens[k].column
-                                        : (tokens.empty() ? 1 : tokens.back().column +
-                                                                    static_cast<int>(tokens.back().text.size()));
+      const int col = k < tokens.size()
+                          ? tokens[k].column
+                          : (tokens.empty() ? 1
+                                            : tokens.back().column +
+                                                  static_cast<int>(tokens.back().text.size()));
       reader.fail(line, col, "rule: " + message);
     }
     const std::string& peek() const {
@@ -338,7 +344,8 @@ class FllReader {
       ++next;
     }
     std::string found() const {
-      return next < tokens.size() ? ", found '" + tokens[next].text + "'" : " at the end of the rule";
+      return next < tokens.size() ? ", found '" + tokens[next].text + "'"
+                                  : " at the end of the rule";
     }
 
     Proposition proposition(bool consequent) {
@@ -360,7 +367,8 @@ class FllReader {
         }
       }
       if (!found_var) {
-        fail_at(next, std::string("unknown ") + (consequent ? "output" : "input") + " variable '" + name + "'");
+        fail_at(next, std::string("unknown ") + (consequent ? "output" : "input") + " variable '" +
+                          name + "'");
       }
       ++next;
       expect("is");
@@ -423,7 +431,8 @@ class FllReader {
       expect("if");
       const int root = or_expression();
       // Make the root the last element, as evaluation expects.
-      if (root != static_cast<int>(rule.antecedent.size()) - 1) fail_at(next, "malformed antecedent");
+      if (root != static_cast<int>(rule.antecedent.size()) - 1)
+        fail_at(next, "malformed antecedent");
       expect("then");
       rule.consequent.push_back(proposition(true));
       while (peek() == "and") {
@@ -458,7 +467,9 @@ class FllReader {
 
 }  // namespace
 
-Engine read_fll(std::string_view text, const std::string& file) { return FllReader(text, file).read(); }
+Engine read_fll(std::string_view text, const std::string& file) {
+  return FllReader(text, file).read();
+}
 
 Engine read_fll_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

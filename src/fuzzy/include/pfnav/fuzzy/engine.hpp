@@ -12,9 +12,26 @@ namespace pfnav::fuzzy {
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 enum class TermKind {
-  kTriangle, kTrapezoid, kRectangle, kRamp, kGaussian, kGaussianProduct, kBell, kSigmoid,
-  kSigmoidDifference, kSigmoidProduct, kPiShape, kSShape, kZShape, kCosine, kConcave, kSpike,
-  kDiscrete, kConstant, kLinear, kFunction
+  kTriangle,
+  kTrapezoid,
+  kRectangle,
+  kRamp,
+  kGaussian,
+  kGaussianProduct,
+  kBell,
+  kSigmoid,
+  kSigmoidDifference,
+  kSigmoidProduct,
+  kPiShape,
+  kSShape,
+  kZShape,
+  kCosine,
+  kConcave,
+  kSpike,
+  kDiscrete,
+  kConstant,
+  kLinear,
+  kFunction
 };
 
 struct Term {
@@ -39,7 +56,8 @@ struct InputVariable {
 struct Defuzzifier {
   std::string kind;  // Centroid, Bisector, SmallestOfMaximum, ..., WeightedAverage, WeightedSum
   int resolution = 100;
-  std::string type = "Automatic";  // WeightedAverage/WeightedSum: TakagiSugeno, Tsukamoto, Automatic
+  std::string type =
+      "Automatic";  // WeightedAverage/WeightedSum: TakagiSugeno, Tsukamoto, Automatic
 };
 
 struct OutputVariable {

@@ -1,0 +1,108 @@
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "pfnav/common/diagnostic.hpp"
+#include "pfnav/fuzzy/evaluator.hpp"
+#include "pfnav/fuzzy/fll.hpp"
+
+namespace pfnav::cli {
+
+namespace {
+
+struct FisEvalOptions {
+  std::string model;
+  std::string fld;
+  std::vector<std::string> inputs;  // NAME=VALUE
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(Diagnostic{path, {}, "io", "cannot open file", {}});
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run_fis_eval(const FisEvalOptions& o) {
+  fuzzy::Evaluator ev(fuzzy::read_fll(slurp(o.model), o.model), o.model);
+  const auto& engine = ev.engine();
+  // Header: inputs then outputs, like `fuzzylite -of fld -dheader true -dinputs true`.
+  std::string header;
+  for (const auto& v : engine.inputs) header += (header.empty() ? "" : " ") + v.name;
+  for (const auto& v : engine.outputs) header += " " + v.name;
+  std::cout << header << "\n";
+  const auto emit = [&](const std::vector<double>& values) {
+    std::string line;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      ev.set_input(i, values[i]);
+      line += (i ? " " : "") + fuzzy::format_fld_value(values[i]);
+    }
+    ev.process();
+    for (std::size_t k = 0; k < engine.outputs.size(); ++k)
+      line += " " + fuzzy::format_fld_value(ev.output(k));
+    std::cout << line << "\n";
+  };
+  if (!o.fld.empty()) {
+    const auto table = fuzzy::read_fld(slurp(o.fld), o.fld);
+    std::vector<long> column(engine.inputs.size(), -1);
+    for (std::size_t c = 0; c < table.header.size(); ++c) {
+      if (auto i = ev.find_input(table.header[c])) column[*i] = static_cast<long>(c);
+    }
+    for (std::size_t i = 0; i < column.size(); ++i) {
+      if (column[i] < 0) {
+        throw InputError(Diagnostic{
+            o.fld, {1, 1}, "fld", "no column for input '" + engine.inputs[i].name + "'", {}});
+      }
+    }
+    std::vector<double> values(engine.inputs.size());
+    for (const auto& row : table.rows) {
+      for (std::size_t i = 0; i < values.size(); ++i)
+        values[i] = row[static_cast<std::size_t>(column[i])];
+      emit(values);
+    }
+    return kExitOk;
+  }
+  std::vector<double> values(engine.inputs.size(), fuzzy::kNaN);
+  for (const auto& assignment : o.inputs) {
+    const auto eq = assignment.find('=');
+    const auto name = assignment.substr(0, eq);
+    const auto i = ev.find_input(name);
+    if (eq == std::string::npos || !i) {
+      throw InputError(
+          Diagnostic{"--input",
+                     {},
+                     "cli",
+                     "expected INPUT=VALUE with a known input, got '" + assignment + "'",
+                     {}});
+    }
+    try {
+      values[*i] = std::stod(assignment.substr(eq + 1));
+    } catch (const std::exception&) {
+      throw InputError(
+          Diagnostic{"--input", {}, "cli", "not a number in '" + assignment + "'", {}});
+    }
+  }
+  emit(values);
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_fis_command(CLI::App& app, int& exit_code) {
+  auto* fis = app.add_subcommand("fis", "Fuzzy inference systems (FLL, fuzzylite 6 semantics).");
+  fis->require_subcommand(1);
+  auto o = std::make_shared<FisEvalOptions>();
+  auto* eval = fis->add_subcommand(
+      "eval", "Evaluate a FIS and print an FLD table (inputs then outputs, 9 decimals).");
+  eval->add_option("model", o->model, "the FIS, an FLL file")->required()->check(CLI::ExistingFile);
+  eval->add_option("--fld", o->fld,
+                   "rows of input values; columns named after inputs are read, others ignored")
+      ->check(CLI::ExistingFile);
+  eval->add_option("--input", o->inputs, "NAME=VALUE, for one evaluation (repeatable)");
+  eval->callback([o, &exit_code] { exit_code = run_fis_eval(*o); });
+}
+
+}  // namespace pfnav::cli

@@ -1,0 +1,77 @@
+#pragma once
+// Evaluates an Engine with fuzzylite 6 semantics. Built once from the model (validated: unknown
+// norms or defuzzifiers, a rule with "and" but no conjunction, ... are InputErrors naming the
+// rule or variable); process() then allocates nothing.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pfnav/fuzzy/engine.hpp"
+#include "pfnav/fuzzy/operators.hpp"
+
+namespace pfnav::fuzzy {
+
+class Evaluator {
+ public:
+  explicit Evaluator(Engine engine, std::string file = "<engine>");
+  ~Evaluator();
+  Evaluator(const Evaluator&) = delete;
+  Evaluator& operator=(const Evaluator&) = delete;
+
+  const Engine& engine() const { return engine_; }
+  std::optional<std::size_t> find_input(const std::string& name) const;
+  std::optional<std::size_t> find_output(const std::string& name) const;
+
+  void set_input(std::size_t i, double value);  // applies the variable's lock-range
+  void process();
+  double output(std::size_t o) const { return output_values_[o]; }
+
+ private:
+  struct Activated {
+    std::uint32_t term;
+    double degree;
+    Norm implication;
+  };
+  struct CompiledProposition {
+    std::size_t variable;
+    bool output;
+    std::size_t term;
+    bool any;
+    std::vector<Hedge> hedges;  // applied right to left
+  };
+  struct CompiledBlock {
+    Norm conjunction, disjunction, implication;
+  };
+  struct FunctionSlot;
+
+  double term_membership(const Term& t, double x) const;
+  double output_membership(std::size_t o, double x) const;
+  double proposition_degree(const CompiledProposition& p) const;
+  double antecedent_degree(const Rule& rule, const std::vector<CompiledProposition>& props,
+                           int node, const CompiledBlock& block) const;
+  double defuzzify(std::size_t o) const;
+  void compile(const std::string& file);
+
+  Engine engine_;
+  std::vector<double> input_values_, output_values_, previous_values_;
+  std::vector<Norm> aggregation_;
+  std::vector<CompiledBlock> blocks_;
+  // Per rule block, per rule: antecedent propositions (parallel to Expression nodes) and
+  // consequents.
+  std::vector<std::vector<std::vector<CompiledProposition>>> antecedents_, consequents_;
+  std::vector<std::vector<Activated>> activated_;         // per output, capacity reserved
+  std::vector<std::unique_ptr<FunctionSlot>> functions_;  // muparser formulas
+  mutable double function_x_ = 0;
+};
+
+// fuzzylite-style table: a header of variable names, then one row of values per line.
+struct FldTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+};
+FldTable read_fld(const std::string& text, const std::string& file = "<fld>");
+std::string format_fld_value(double v);  // 9 decimals, "nan", "inf", "-inf"
+
+}  // namespace pfnav::fuzzy

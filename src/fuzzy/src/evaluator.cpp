@@ -1,0 +1,387 @@
+#include "pfnav/fuzzy/evaluator.hpp"
+
+#include <muParser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace pfnav::fuzzy {
+
+namespace {
+bool is_eq(double a, double b) {
+  return a == b || std::fabs(a - b) < kTolerance || (std::isnan(a) && std::isnan(b));
+}
+bool is_gt(double a, double b) {
+  return !is_eq(a, b) && a > b;
+}
+bool is_ge(double a, double b) {
+  return is_eq(a, b) || a > b;
+}
+bool is_le(double a, double b) {
+  return is_eq(a, b) || a < b;
+}
+
+double fabs_fn(double v) {
+  return std::fabs(v);
+}
+}  // namespace
+
+// A Function term's formula, bound to the evaluator's variable values and `x`.
+struct Evaluator::FunctionSlot {
+  mu::Parser parser;
+};
+
+Evaluator::Evaluator(Engine engine, std::string file) : engine_(std::move(engine)) {
+  compile(file);
+}
+Evaluator::~Evaluator() = default;
+
+void Evaluator::compile(const std::string& file) {
+  std::vector<Diagnostic> problems;
+  const auto problem = [&](SourcePosition at, std::string message) {
+    problems.push_back(Diagnostic{file, at, "fis", std::move(message), {}});
+  };
+  input_values_.assign(engine_.inputs.size(), kNaN);
+  output_values_.assign(engine_.outputs.size(), kNaN);
+  previous_values_.assign(engine_.outputs.size(), kNaN);
+  activated_.resize(engine_.outputs.size());
+  for (const auto& o : engine_.outputs) {
+    Norm n;
+    if (!norm_from_name(o.aggregation, n) || (n != Norm::kNone && is_tnorm(n))) {
+      problem({}, "output '" + o.name + "': unknown aggregation '" + o.aggregation + "'");
+    }
+    aggregation_.push_back(n);
+    static const char* kDefuzzifiers[] = {
+        "Centroid",         "Bisector",        "MeanOfMaximum", "SmallestOfMaximum",
+        "LargestOfMaximum", "WeightedAverage", "WeightedSum",   ""};
+    bool known = false;
+    for (const char* d : kDefuzzifiers) known = known || o.defuzzifier.kind == d;
+    if (!known)
+      problem({}, "output '" + o.name + "': unknown defuzzifier '" + o.defuzzifier.kind + "'");
+  }
+  // Function terms: one muparser each, over x and every variable by name.
+  const auto bind_functions = [&](std::vector<Term>& terms) {
+    for (auto& t : terms) {
+      if (t.kind != TermKind::kFunction) continue;
+      auto slot = std::make_unique<FunctionSlot>();
+      try {
+        slot->parser.DefineFun("fabs", fabs_fn);
+        slot->parser.DefineVar("x", &function_x_);
+        for (std::size_t i = 0; i < engine_.inputs.size(); ++i) {
+          slot->parser.DefineVar(engine_.inputs[i].name, &input_values_[i]);
+        }
+        for (std::size_t i = 0; i < engine_.outputs.size(); ++i) {
+          slot->parser.DefineVar(engine_.outputs[i].name, &output_values_[i]);
+        }
+        slot->parser.SetExpr(t.formula);
+        slot->parser.Eval();  // parses now, so that errors surface here
+      } catch (const mu::Parser::exception_type& e) {
+        problem(t.position,
+                "term '" + t.name + "': bad formula '" + t.formula + "': " + e.GetMsg());
+      }
+      t.parameters.assign(1, static_cast<double>(functions_.size()));  // slot index
+      functions_.push_back(std::move(slot));
+    }
+  };
+  for (auto& v : engine_.inputs) bind_functions(v.terms);
+  for (auto& v : engine_.outputs) bind_functions(v.terms);
+
+  std::vector<std::size_t> consequents_per_output(engine_.outputs.size(), 0);
+  for (const auto& block : engine_.rule_blocks) {
+    CompiledBlock cb{};
+    if (!norm_from_name(block.conjunction, cb.conjunction) ||
+        (cb.conjunction != Norm::kNone && !is_tnorm(cb.conjunction)))
+      problem({},
+              "rule block '" + block.name + "': unknown conjunction '" + block.conjunction + "'");
+    if (!norm_from_name(block.disjunction, cb.disjunction) || is_tnorm(cb.disjunction))
+      problem({},
+              "rule block '" + block.name + "': unknown disjunction '" + block.disjunction + "'");
+    if (!norm_from_name(block.implication, cb.implication) ||
+        (cb.implication != Norm::kNone && !is_tnorm(cb.implication)))
+      problem({},
+              "rule block '" + block.name + "': unknown implication '" + block.implication + "'");
+    if (block.activation != "General" && !block.activation.empty()) {
+      problem({}, "rule block '" + block.name + "': activation '" + block.activation +
+                      "' is not supported yet (only General)");
+    }
+    blocks_.push_back(cb);
+    auto& ants = antecedents_.emplace_back();
+    auto& cons = consequents_.emplace_back();
+    const auto compile_prop = [&](const Proposition& p, const Rule& rule) {
+      CompiledProposition c{p.variable, p.output, p.term, p.any, {}};
+      for (const auto& h : p.hedges) {
+        Hedge hedge;
+        if (!hedge_from_name(h, hedge)) problem(rule.position, "unknown hedge '" + h + "'");
+        c.hedges.push_back(hedge);
+      }
+      return c;
+    };
+    for (const auto& rule : block.rules) {
+      auto& a = ants.emplace_back();
+      for (const auto& node : rule.antecedent) {
+        a.push_back(compile_prop(node.proposition, rule));
+        if (node.kind == Expression::Kind::kAnd && cb.conjunction == Norm::kNone)
+          problem(rule.position,
+                  "rule '" + rule.text + "' uses 'and' but the block has no conjunction");
+        if (node.kind == Expression::Kind::kOr && cb.disjunction == Norm::kNone)
+          problem(rule.position,
+                  "rule '" + rule.text + "' uses 'or' but the block has no disjunction");
+      }
+      auto& c = cons.emplace_back();
+      for (const auto& p : rule.consequent) {
+        c.push_back(compile_prop(p, rule));
+        ++consequents_per_output[p.variable];
+      }
+    }
+  }
+  for (std::size_t o = 0; o < activated_.size(); ++o)
+    activated_[o].reserve(consequents_per_output[o]);
+  if (!problems.empty()) throw InputError(std::move(problems));
+}
+
+std::optional<std::size_t> Evaluator::find_input(const std::string& name) const {
+  for (std::size_t i = 0; i < engine_.inputs.size(); ++i) {
+    if (engine_.inputs[i].name == name) return i;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::size_t> Evaluator::find_output(const std::string& name) const {
+  for (std::size_t i = 0; i < engine_.outputs.size(); ++i) {
+    if (engine_.outputs[i].name == name) return i;
+  }
+  return std::nullopt;
+}
+
+void Evaluator::set_input(std::size_t i, double value) {
+  const auto& v = engine_.inputs[i];
+  if (v.lock_range && !std::isnan(value)) value = std::clamp(value, v.minimum, v.maximum);
+  input_values_[i] = value;
+}
+
+double Evaluator::term_membership(const Term& t, double x) const {
+  if (t.kind == TermKind::kLinear) {
+    double result = 0.0;
+    const std::size_t n = engine_.inputs.size();
+    for (std::size_t i = 0; i < n && i < t.parameters.size(); ++i)
+      result += t.parameters[i] * input_values_[i];
+    if (t.parameters.size() > n) result += t.parameters.back();
+    return result;
+  }
+  if (t.kind == TermKind::kFunction) {
+    function_x_ = x;
+    return functions_[static_cast<std::size_t>(t.parameters[0])]->parser.Eval();
+  }
+  return membership(t, x);
+}
+
+double Evaluator::proposition_degree(const CompiledProposition& p) const {
+  double result;
+  if (p.any) {
+    result = 1.0;
+  } else if (!p.output) {
+    const auto& v = engine_.inputs[p.variable];
+    if (!v.enabled) return 0.0;
+    result = term_membership(v.terms[p.term], input_values_[p.variable]);
+  } else {
+    // An output in an antecedent: the degree its term has been activated with so far.
+    result = 0.0;
+    for (const auto& a : activated_[p.variable]) {
+      if (a.term != p.term) continue;
+      result = aggregation_[p.variable] == Norm::kNone
+                   ? result + a.degree
+                   : apply_norm(aggregation_[p.variable], result, a.degree);
+    }
+  }
+  for (auto it = p.hedges.rbegin(); it != p.hedges.rend(); ++it) result = apply_hedge(*it, result);
+  return result;
+}
+
+double Evaluator::antecedent_degree(const Rule& rule, const std::vector<CompiledProposition>& props,
+                                    int node, const CompiledBlock& block) const {
+  const auto& e = rule.antecedent[static_cast<std::size_t>(node)];
+  if (e.kind == Expression::Kind::kProposition)
+    return proposition_degree(props[static_cast<std::size_t>(node)]);
+  const double a = antecedent_degree(rule, props, e.left, block);
+  const double b = antecedent_degree(rule, props, e.right, block);
+  return apply_norm(e.kind == Expression::Kind::kAnd ? block.conjunction : block.disjunction, a, b);
+}
+
+double Evaluator::output_membership(std::size_t o, double x) const {
+  const auto& v = engine_.outputs[o];
+  double mu = 0.0;
+  for (const auto& a : activated_[o]) {
+    const double y = apply_norm(a.implication, term_membership(v.terms[a.term], x), a.degree);
+    mu = aggregation_[o] == Norm::kNone ? mu + y : apply_norm(aggregation_[o], mu, y);
+  }
+  return mu;
+}
+
+double Evaluator::defuzzify(std::size_t o) const {
+  const auto& v = engine_.outputs[o];
+  const auto& d = v.defuzzifier;
+  const double lo = v.minimum, hi = v.maximum;
+  if (d.kind == "WeightedAverage" || d.kind == "WeightedSum") {
+    if (activated_[o].empty()) return kNaN;
+    const auto& first = v.terms[activated_[o].front().term];
+    bool sugeno = d.type == "TakagiSugeno";
+    if (d.type == "Automatic") {
+      sugeno = first.kind == TermKind::kConstant || first.kind == TermKind::kLinear ||
+               first.kind == TermKind::kFunction;
+    }
+    double sum = 0.0, weights = 0.0;
+    for (const auto& a : activated_[o]) {
+      const auto& t = v.terms[a.term];
+      const double z = sugeno ? term_membership(t, a.degree) : tsukamoto(t, a.degree, lo, hi);
+      sum += a.degree * z;
+      weights += a.degree;
+    }
+    return d.kind == "WeightedAverage" ? sum / weights : sum;
+  }
+  if (!std::isfinite(lo + hi)) return kNaN;
+  const int resolution = d.resolution;
+  const double dx = (hi - lo) / resolution;
+  if (d.kind == "Centroid") {
+    double area = 0.0, xc = 0.0;
+    for (int i = 0; i < resolution; ++i) {
+      const double x = lo + (i + 0.5) * dx;
+      const double y = output_membership(o, x);
+      xc += y * x;
+      area += y;
+    }
+    return xc / area;
+  }
+  if (d.kind == "Bisector") {
+    int counter = resolution, left = 0, right = 0;
+    double left_area = 0, right_area = 0, x_left = lo, x_right = hi;
+    while (counter-- > 0) {
+      if (is_le(left_area, right_area)) {
+        x_left = lo + (left + 0.5) * dx;
+        left_area += output_membership(o, x_left);
+        ++left;
+      } else {
+        x_right = hi - (right + 0.5) * dx;
+        right_area += output_membership(o, x_right);
+        ++right;
+      }
+    }
+    return (left_area * x_right + right_area * x_left) / (left_area + right_area);
+  }
+  double ymax = -1.0, x_smallest = lo, x_largest = hi;
+  bool same_plateau = false;
+  for (int i = 0; i < resolution; ++i) {
+    const double x = lo + (i + 0.5) * dx;
+    const double y = output_membership(o, x);
+    if (d.kind == "SmallestOfMaximum") {
+      if (is_gt(y, ymax)) {
+        ymax = y;
+        x_smallest = x;
+      }
+    } else if (d.kind == "LargestOfMaximum") {
+      if (is_ge(y, ymax)) {
+        ymax = y;
+        x_largest = x;
+      }
+    } else if (is_gt(y, ymax)) {  // MeanOfMaximum
+      ymax = y;
+      x_smallest = x_largest = x;
+      same_plateau = true;
+    } else if (same_plateau && is_eq(y, ymax)) {
+      x_largest = x;
+    } else if (y < ymax) {
+      same_plateau = false;
+    }
+  }
+  if (d.kind == "SmallestOfMaximum") return x_smallest;
+  if (d.kind == "LargestOfMaximum") return x_largest;
+  return 0.5 * (x_largest + x_smallest);
+}
+
+void Evaluator::process() {
+  for (auto& a : activated_) a.clear();
+  for (std::size_t b = 0; b < engine_.rule_blocks.size(); ++b) {
+    const auto& block = engine_.rule_blocks[b];
+    if (!block.enabled) continue;
+    for (std::size_t r = 0; r < block.rules.size(); ++r) {
+      const auto& rule = block.rules[r];
+      const double degree =
+          rule.weight * antecedent_degree(rule, antecedents_[b][r],
+                                          static_cast<int>(rule.antecedent.size()) - 1, blocks_[b]);
+      if (!is_gt(degree, 0.0)) continue;
+      // fuzzylite 6 hedges the degree in place, so a hedge on one conclusion carries over to the
+      // conclusions after it in the same rule; kept for compatibility (docs/fis-design.md).
+      double d = degree;
+      for (const auto& c : consequents_[b][r]) {
+        if (!engine_.outputs[c.variable].enabled) continue;
+        for (auto it = c.hedges.rbegin(); it != c.hedges.rend(); ++it) d = apply_hedge(*it, d);
+        activated_[c.variable].push_back(
+            {static_cast<std::uint32_t>(c.term), d, blocks_[b].implication});
+      }
+    }
+  }
+  for (std::size_t o = 0; o < engine_.outputs.size(); ++o) {
+    const auto& v = engine_.outputs[o];
+    if (!v.enabled) continue;
+    if (std::isfinite(output_values_[o])) previous_values_[o] = output_values_[o];
+    double result = kNaN;
+    if (!activated_[o].empty() && !v.defuzzifier.kind.empty()) {
+      result = defuzzify(o);
+    } else if (v.lock_previous && !std::isnan(previous_values_[o])) {
+      result = previous_values_[o];
+    } else {
+      result = v.default_value;
+    }
+    if (v.lock_range && !std::isnan(result)) result = std::clamp(result, v.minimum, v.maximum);
+    output_values_[o] = result;
+  }
+}
+
+FldTable read_fld(const std::string& text, const std::string& file) {
+  FldTable t;
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string s; words >> s;) w.push_back(s);
+    if (w.empty()) continue;
+    if (t.header.empty()) {
+      t.header = w;
+      continue;
+    }
+    std::vector<double> row;
+    for (const auto& s : w) {
+      char* end = nullptr;
+      const double v = std::strtod(s.c_str(), &end);
+      if (end == s.c_str() || *end != '\0') {
+        throw InputError(Diagnostic{file, {line_no, 1}, "fld", "not a number: '" + s + "'", {}});
+      }
+      row.push_back(v);
+    }
+    if (row.size() != t.header.size()) {
+      throw InputError(Diagnostic{file,
+                                  {line_no, 1},
+                                  "fld",
+                                  "row has " + std::to_string(row.size()) + " values, the header " +
+                                      std::to_string(t.header.size()),
+                                  {}});
+    }
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+std::string format_fld_value(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.9f", v);
+  return buffer;
+}
+
+}  // namespace pfnav::fuzzy

@@ -1,0 +1,288 @@
+#include "pfnav/fuzzy/operators.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace pfnav::fuzzy {
+
+namespace {
+
+bool is_eq(double a, double b) {
+  return a == b || std::fabs(a - b) < kTolerance || (std::isnan(a) && std::isnan(b));
+}
+bool is_lt(double a, double b) {
+  return !is_eq(a, b) && a < b;
+}
+bool is_le(double a, double b) {
+  return is_eq(a, b) || a < b;
+}
+bool is_gt(double a, double b) {
+  return !is_eq(a, b) && a > b;
+}
+bool is_ge(double a, double b) {
+  return is_eq(a, b) || a > b;
+}
+
+double scale(double x, double from_min, double from_max, double to_min, double to_max) {
+  return (to_max - to_min) / (from_max - from_min) * (x - from_min) + to_min;
+}
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double triangle(const double* p, double x) {
+  const double a = p[0], b = p[1], c = p[2];
+  if (is_lt(x, a) || is_gt(x, c)) return 0.0;
+  if (is_eq(x, b)) return 1.0;
+  if (is_lt(x, b)) return a == -kInf ? 1.0 : (x - a) / (b - a);
+  return c == kInf ? 1.0 : (c - x) / (c - b);
+}
+
+double trapezoid(const double* p, double x) {
+  const double a = p[0], b = p[1], c = p[2], d = p[3];
+  if (is_lt(x, a) || is_gt(x, d)) return 0.0;
+  if (is_lt(x, b)) return a == -kInf ? 1.0 : std::min(1.0, (x - a) / (b - a));
+  if (is_le(x, c)) return 1.0;
+  if (is_lt(x, d)) return d == kInf ? 1.0 : (d - x) / (d - c);
+  return d == kInf ? 1.0 : 0.0;
+}
+
+double ramp(const double* p, double x) {
+  const double start = p[0], end = p[1];
+  if (is_eq(start, end)) return 0.0;
+  if (is_lt(start, end)) {
+    if (is_le(x, start)) return 0.0;
+    if (is_ge(x, end)) return 1.0;
+    return (x - start) / (end - start);
+  }
+  if (is_ge(x, start)) return 0.0;
+  if (is_le(x, end)) return 1.0;
+  return (start - x) / (start - end);
+}
+
+double s_shape(double start, double end, double x) {
+  if (is_le(x, start)) return 0.0;
+  if (is_le(x, 0.5 * (start + end))) return 2.0 * std::pow((x - start) / (end - start), 2);
+  if (is_lt(x, end)) return 1.0 - 2.0 * std::pow((x - end) / (end - start), 2);
+  return 1.0;
+}
+
+double z_shape(double start, double end, double x) {
+  if (is_le(x, start)) return 1.0;
+  if (is_le(x, 0.5 * (start + end))) return 1.0 - 2.0 * std::pow((x - start) / (end - start), 2);
+  if (is_lt(x, end)) return 2.0 * std::pow((x - end) / (end - start), 2);
+  return 0.0;
+}
+
+double concave(const double* p, double x) {
+  const double i = p[0], e = p[1];
+  if (is_le(i, e)) return is_lt(x, e) ? (e - i) / (2.0 * e - i - x) : 1.0;
+  return is_gt(x, e) ? (i - e) / (-2.0 * e + i + x) : 1.0;
+}
+
+double discrete(const std::vector<double>& xy, double x) {
+  const std::size_t n = xy.size() / 2;
+  if (n == 1) return xy[1];
+  if (is_le(x, xy[0])) return xy[1];
+  if (is_ge(x, xy[2 * (n - 1)])) return xy[2 * n - 1];
+  std::size_t upper = 0;
+  while (upper < n && xy[2 * upper] <= x) ++upper;  // first with x_i > x
+  const std::size_t lower = upper - 1;
+  return scale(x, xy[2 * lower], xy[2 * upper], xy[2 * lower + 1], xy[2 * upper + 1]);
+}
+
+double sigmoid(double inflection, double slope, double x) {
+  return 1.0 / (1.0 + std::exp(-slope * (x - inflection)));
+}
+
+}  // namespace
+
+double membership(const Term& t, double x) {
+  if (std::isnan(x)) return std::numeric_limits<double>::quiet_NaN();
+  const double* p = t.parameters.data();
+  const double h = t.height;
+  switch (t.kind) {
+    case TermKind::kTriangle:
+      return h * triangle(p, x);
+    case TermKind::kTrapezoid:
+      return h * trapezoid(p, x);
+    case TermKind::kRectangle:
+      return h * ((is_ge(x, p[0]) && is_le(x, p[1])) ? 1.0 : 0.0);
+    case TermKind::kRamp:
+      return h * ramp(p, x);
+    case TermKind::kGaussian:
+      return h * std::exp((-(x - p[0]) * (x - p[0])) / (2.0 * p[1] * p[1]));
+    case TermKind::kGaussianProduct: {
+      double a = 1.0, b = 1.0;
+      if (is_lt(x, p[0])) a = std::exp((-(x - p[0]) * (x - p[0])) / (2.0 * p[1] * p[1]));
+      if (is_gt(x, p[2])) b = std::exp((-(x - p[2]) * (x - p[2])) / (2.0 * p[3] * p[3]));
+      return h * a * b;
+    }
+    case TermKind::kBell:
+      return h * (1.0 / (1.0 + std::pow(std::fabs((x - p[0]) / p[1]), 2.0 * p[2])));
+    case TermKind::kSigmoid:
+      return h * sigmoid(p[0], p[1], x);
+    case TermKind::kSigmoidDifference:
+      return h * std::fabs(sigmoid(p[0], p[1], x) - sigmoid(p[3], p[2], x));
+    case TermKind::kSigmoidProduct:
+      return h * sigmoid(p[0], p[1], x) * sigmoid(p[3], p[2], x);
+    case TermKind::kPiShape:
+      return h * s_shape(p[0], p[1], x) * z_shape(p[2], p[3], x);
+    case TermKind::kSShape:
+      return h * s_shape(p[0], p[1], x);
+    case TermKind::kZShape:
+      return h * z_shape(p[0], p[1], x);
+    case TermKind::kCosine: {
+      if (is_lt(x, p[0] - 0.5 * p[1]) || is_gt(x, p[0] + 0.5 * p[1])) return 0.0;
+      return h * (0.5 * (1.0 + std::cos(2.0 / p[1] * std::numbers::pi * (x - p[0]))));
+    }
+    case TermKind::kConcave:
+      return h * concave(p, x);
+    case TermKind::kSpike:
+      return h * std::exp(-std::fabs(10.0 / p[1] * (x - p[0])));
+    case TermKind::kDiscrete:
+      return h * discrete(t.parameters, x);
+    case TermKind::kConstant:
+      return p[0];
+    case TermKind::kLinear:
+    case TermKind::kFunction:
+      break;  // need the engine's variables: see Evaluator
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+bool norm_from_name(const std::string& name, Norm& norm) {
+  static const std::pair<const char*, Norm> kNames[] = {
+      {"", Norm::kNone},
+      {"Minimum", Norm::kMinimum},
+      {"AlgebraicProduct", Norm::kAlgebraicProduct},
+      {"BoundedDifference", Norm::kBoundedDifference},
+      {"DrasticProduct", Norm::kDrasticProduct},
+      {"EinsteinProduct", Norm::kEinsteinProduct},
+      {"HamacherProduct", Norm::kHamacherProduct},
+      {"NilpotentMinimum", Norm::kNilpotentMinimum},
+      {"Maximum", Norm::kMaximum},
+      {"AlgebraicSum", Norm::kAlgebraicSum},
+      {"BoundedSum", Norm::kBoundedSum},
+      {"DrasticSum", Norm::kDrasticSum},
+      {"EinsteinSum", Norm::kEinsteinSum},
+      {"HamacherSum", Norm::kHamacherSum},
+      {"NilpotentMaximum", Norm::kNilpotentMaximum},
+      {"NormalizedSum", Norm::kNormalizedSum},
+      {"UnboundedSum", Norm::kUnboundedSum}};
+  for (const auto& [n, v] : kNames) {
+    if (name == n) {
+      norm = v;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool is_tnorm(Norm n) {
+  return n >= Norm::kMinimum && n <= Norm::kNilpotentMinimum;
+}
+
+double apply_norm(Norm n, double a, double b) {
+  switch (n) {
+    case Norm::kNone:
+      return std::numeric_limits<double>::quiet_NaN();
+    case Norm::kMinimum:
+      return std::min(a, b);
+    case Norm::kAlgebraicProduct:
+      return a * b;
+    case Norm::kBoundedDifference:
+      return std::max(0.0, a + b - 1.0);
+    case Norm::kDrasticProduct:
+      return is_eq(std::max(a, b), 1.0) ? std::min(a, b) : 0.0;
+    case Norm::kEinsteinProduct:
+      return (a * b) / (2.0 - (a + b - a * b));
+    case Norm::kHamacherProduct:
+      return (a + b != 0.0) ? (a * b) / (a + b - a * b) : 0.0;
+    case Norm::kNilpotentMinimum:
+      return is_gt(a + b, 1.0) ? std::min(a, b) : 0.0;
+    case Norm::kMaximum:
+      return std::max(a, b);
+    case Norm::kAlgebraicSum:
+      return a + b - (a * b);
+    case Norm::kBoundedSum:
+      return std::min(1.0, a + b);
+    case Norm::kDrasticSum:
+      return is_eq(std::min(a, b), 0.0) ? std::max(a, b) : 1.0;
+    case Norm::kEinsteinSum:
+      return (a + b) / (1.0 + a * b);
+    case Norm::kHamacherSum:
+      return (a * b != 1.0) ? (a + b - 2.0 * a * b) / (1.0 - a * b) : 1.0;
+    case Norm::kNilpotentMaximum:
+      return is_lt(a + b, 1.0) ? std::max(a, b) : 1.0;
+    case Norm::kNormalizedSum:
+      return (a + b) / std::max(1.0, std::max(a, b));
+    case Norm::kUnboundedSum:
+      return a + b;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+bool hedge_from_name(const std::string& name, Hedge& hedge) {
+  if (name == "not")
+    hedge = Hedge::kNot;
+  else if (name == "extremely")
+    hedge = Hedge::kExtremely;
+  else if (name == "seldom")
+    hedge = Hedge::kSeldom;
+  else if (name == "somewhat")
+    hedge = Hedge::kSomewhat;
+  else if (name == "very")
+    hedge = Hedge::kVery;
+  else
+    return false;
+  return true;
+}
+
+double apply_hedge(Hedge h, double x) {
+  switch (h) {
+    case Hedge::kNot:
+      return 1.0 - x;
+    case Hedge::kExtremely:
+      return is_le(x, 0.5) ? 2.0 * x * x : 1.0 - 2.0 * (1.0 - x) * (1.0 - x);
+    case Hedge::kSeldom:
+      return is_le(x, 0.5) ? std::sqrt(0.5 * x) : 1.0 - std::sqrt(0.5 * (1.0 - x));
+    case Hedge::kSomewhat:
+      return std::sqrt(x);
+    case Hedge::kVery:
+      return x * x;
+  }
+  return x;
+}
+
+double tsukamoto(const Term& t, double w, double minimum, double maximum) {
+  const double* p = t.parameters.data();
+  switch (t.kind) {
+    case TermKind::kRamp:
+      return scale(w, 0.0, 1.0, p[0], p[1]);
+    case TermKind::kSigmoid: {
+      if (is_eq(w, 1.0)) return is_ge(p[1], 0.0) ? maximum : minimum;
+      if (is_eq(w, 0.0)) return is_ge(p[1], 0.0) ? minimum : maximum;
+      return p[0] + (std::log(1.0 / w - 1.0) / -p[1]);
+    }
+    // fuzzylite 6 inverts S and Z shapes by taking, of two candidate points, the one whose
+    // membership is closer to w (its second candidate lies past the end of the shape, which
+    // matters on the upper half); reproduced for compatibility.
+    case TermKind::kSShape:
+    case TermKind::kZShape: {
+      const double diff = p[1] - p[0];
+      const bool s_shape = t.kind == TermKind::kSShape;
+      const double a = p[0] + std::sqrt((s_shape ? 0.5 * w : -0.5 * (w - 1.0)) * diff * diff);
+      const double b = p[1] + std::sqrt((s_shape ? -0.5 * (w - 1.0) : 0.5 * w) * diff * diff);
+      return std::fabs(w - membership(t, a)) < std::fabs(w - membership(t, b)) ? a : b;
+    }
+    case TermKind::kConcave: {
+      const double i = p[0], e = p[1];
+      return (i - e) / membership(t, w) + 2.0 * e - i;
+    }
+    default:
+      return membership(t, w);
+  }
+}
+
+}  // namespace pfnav::fuzzy

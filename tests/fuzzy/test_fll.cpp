@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pfnav/common/diagnostic.hpp"
+#include "pfnav/fuzzy/evaluator.hpp"
+#include "pfnav/fuzzy/fll.hpp"
+
+namespace pfnav::fuzzy {
+namespace {
+
+const char* kDimmer = R"(Engine: SimpleDimmer
+InputVariable: Ambient
+  enabled: true
+  range: 0.000 1.000
+  term: DARK Triangle 0.000 0.250 0.500
+  term: MEDIUM Triangle 0.250 0.500 0.750
+  term: BRIGHT Triangle 0.500 0.750 1.000
+OutputVariable: Power
+  range: 0.000 1.000
+  aggregation: Maximum
+  defuzzifier: Centroid 200
+  default: nan
+  term: LOW Triangle 0.000 0.250 0.500
+  term: MEDIUM Triangle 0.250 0.500 0.750
+  term: HIGH Triangle 0.500 0.750 1.000
+RuleBlock:
+  conjunction: none
+  implication: Minimum
+  activation: General
+  rule: if Ambient is DARK then Power is HIGH
+  rule: if Ambient is MEDIUM then Power is MEDIUM
+  rule: if Ambient is BRIGHT then Power is LOW
+)";
+
+std::string error_of(const std::string& text) {
+  try {
+    Evaluator ev(read_fll(text, "m.fll"), "m.fll");
+  } catch (const InputError& e) {
+    return e.diagnostics().front().to_string();
+  }
+  return "accepted";
+}
+
+TEST(Fll, ReadsTheDimmer) {
+  const auto e = read_fll(kDimmer, "dimmer.fll");
+  EXPECT_EQ(e.name, "SimpleDimmer");
+  ASSERT_EQ(e.inputs.size(), 1u);
+  EXPECT_EQ(e.inputs[0].terms.size(), 3u);
+  EXPECT_EQ(e.outputs[0].defuzzifier.kind, "Centroid");
+  EXPECT_EQ(e.outputs[0].defuzzifier.resolution, 200);
+  ASSERT_EQ(e.rule_blocks[0].rules.size(), 3u);
+  EXPECT_EQ(e.rule_blocks[0].rules[2].consequent[0].term, 0u);
+}
+
+TEST(Fll, EvaluatesTheDimmer) {
+  Evaluator ev(read_fll(kDimmer, "dimmer.fll"));
+  ev.set_input(0, 0.25);  // fully DARK -> Power HIGH, centroid of the HIGH triangle = 0.75
+  ev.process();
+  EXPECT_NEAR(ev.output(0), 0.75, 1e-9);
+  ev.set_input(0, 0.0);  // no term fires: default (nan)
+  ev.process();
+  EXPECT_TRUE(std::isnan(ev.output(0)));
+}
+
+TEST(Fll, ErrorsNameLineAndColumn) {
+  EXPECT_EQ(error_of("  enabled: true\n"),
+            "m.fll:1:3: error: [fll] 'enabled' before any 'Engine:' section");
+  EXPECT_EQ(error_of("Engine: e\nInputVariable: x\n  range: 0 one\n"),
+            "m.fll:3:12: error: [fll] expected a number, found 'one'");
+  EXPECT_EQ(error_of("Engine: e\nInputVariable: x\n  term: A Triangel 0 1 2\n"),
+            "m.fll:3:11: error: [fll] unknown term type 'Triangel'");
+  EXPECT_EQ(
+      error_of("Engine: e\nInputVariable: x\n  term: A Triangle 0 1\n"),
+      "m.fll:3:11: error: [fll] Triangle takes 3 parameters (and an optional height), found 2");
+  EXPECT_EQ(error_of("Engine: e\nInputVariable: x\n  term: A Triangle 0 1 2\nOutputVariable: y\n"
+                     "  term: B Constant 1\nRuleBlock: r\n  rule: if z is A then y is B\n"),
+            "m.fll:7:12: error: [fll] rule: unknown input variable 'z'");
+  EXPECT_EQ(error_of("Engine: e\nInputVariable: x\n  term: A Triangle 0 1 2\nOutputVariable: y\n"
+                     "  term: B Constant 1\nRuleBlock: r\n  rule: if x is C then y is B\n"),
+            "m.fll:7:17: error: [fll] rule: 'x' has no term 'C'");
+  EXPECT_EQ(
+      error_of("Engine: e\nInputVariable: x\n  term: A Triangle 0 1 2\nOutputVariable: y\n"
+               "  defuzzifier: WeightedAverage TakagiSugeno\n  term: B Constant 1\nRuleBlock: r\n"
+               "  rule: if x is A and x is A then y is B\n"),
+      "m.fll:8:9: error: [fis] rule 'if x is A and x is A then y is B' uses 'and' but the block "
+      "has no conjunction");
+  EXPECT_EQ(error_of("Engine: e\n  frobnicate: yes\n"),
+            "m.fll:2:3: error: [fll] unknown key 'frobnicate' here");
+}
+
+}  // namespace
+}  // namespace pfnav::fuzzy

@@ -1,0 +1,97 @@
+// Agreement with the fuzzylite 6 command line (the test oracle; pfnav does not link it) on 1000
+// seeded random inputs per bundled example, drawn over each input's range, evaluated in order.
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "pfnav/fuzzy/evaluator.hpp"
+#include "pfnav/fuzzy/fll.hpp"
+
+namespace pfnav::fuzzy {
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> example_models() {
+  std::vector<std::string> out;
+  const std::filesystem::path root = PFNAV_FUZZYLITE_EXAMPLES;
+  if (!std::filesystem::exists(root)) return out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+    if (e.path().extension() == ".fll" &&
+        e.path().string().find("/original/") == std::string::npos) {
+      out.push_back(std::filesystem::relative(e.path(), root).string());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+class FuzzyliteOracle : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FuzzyliteOracle, AgreesOnRandomInputs) {
+  ASSERT_EQ(std::system("command -v fuzzylite >/dev/null"), 0)
+      << "the fuzzylite CLI is needed (scripts/setup)";
+  const std::filesystem::path fll = std::filesystem::path(PFNAV_FUZZYLITE_EXAMPLES) / GetParam();
+  Evaluator ev(read_fll(slurp(fll), fll.string()), fll.string());
+  const auto& engine = ev.engine();
+  std::mt19937_64 rng(20261212);
+  std::ostringstream inputs;
+  for (std::size_t i = 0; i < engine.inputs.size(); ++i)
+    inputs << (i ? " " : "") << engine.inputs[i].name;
+  inputs << "\n";
+  std::vector<std::vector<double>> rows(1000, std::vector<double>(engine.inputs.size()));
+  for (auto& row : rows) {
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      const auto& v = engine.inputs[i];
+      std::uniform_real_distribution<double> d(v.minimum, v.maximum);
+      row[i] = std::round(d(rng) * 1e9) / 1e9;  // exactly representable in the 9-decimal file
+      inputs << (i ? " " : "") << format_fld_value(row[i]);
+    }
+    inputs << "\n";
+  }
+  const std::string stem = ::testing::TempDir() + "/oracle_" + std::to_string(getpid());
+  std::ofstream(stem + ".in.fld") << inputs.str();
+  const std::string cmd = "fuzzylite -i '" + fll.string() + "' -of fld -d " + stem + ".in.fld -o " +
+                          stem + ".out.fld -decimals 9 -dheader true -dinputs true >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const auto expected = read_fld(slurp(stem + ".out.fld"), stem + ".out.fld");
+  ASSERT_EQ(expected.rows.size(), rows.size());
+  std::size_t mismatches = 0;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    for (std::size_t i = 0; i < rows[r].size(); ++i) ev.set_input(i, expected.rows[r][i]);
+    ev.process();
+    for (std::size_t o = 0; o < engine.outputs.size(); ++o) {
+      const double want = expected.rows[r][engine.inputs.size() + o], got = ev.output(o);
+      const bool same =
+          (std::isnan(want) && std::isnan(got)) || want == got || std::fabs(want - got) <= 1e-6;
+      if (!same && ++mismatches <= 5) {
+        ADD_FAILURE() << "row " << r + 1 << " " << engine.outputs[o].name << ": fuzzylite " << want
+                      << ", pfnav " << got;
+      }
+    }
+  }
+  EXPECT_EQ(mismatches, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fuzzylite6, FuzzyliteOracle, ::testing::ValuesIn(example_models()),
+                         [](const ::testing::TestParamInfo<std::string>& param) {
+                           std::string name = param.param;
+                           for (auto& c : name) {
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           }
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace pfnav::fuzzy
