@@ -18,16 +18,8 @@ struct FisEvalOptions {
   std::vector<std::string> inputs;  // NAME=VALUE
 };
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(Diagnostic{path, {}, "io", "cannot open file", {}});
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 int run_fis_eval(const FisEvalOptions& o) {
-  fuzzy::Evaluator ev(fuzzy::read_fll(slurp(o.model), o.model), o.model);
+  fuzzy::Evaluator ev(fuzzy::read_fll_file(o.model), o.model);
   const auto& engine = ev.engine();
   // Header: inputs then outputs, like `fuzzylite -of fld -dheader true -dinputs true`.
   std::string header;
@@ -46,7 +38,7 @@ int run_fis_eval(const FisEvalOptions& o) {
     std::cout << line << "\n";
   };
   if (!o.fld.empty()) {
-    const auto table = fuzzy::read_fld(slurp(o.fld), o.fld);
+    const auto table = fuzzy::read_fld(read_text_file(o.fld), o.fld);
     std::vector<long> column(engine.inputs.size(), -1);
     for (std::size_t c = 0; c < table.header.size(); ++c) {
       if (auto i = ev.find_input(table.header[c])) column[*i] = static_cast<long>(c);

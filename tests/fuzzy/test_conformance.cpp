@@ -11,41 +11,20 @@
 
 #include "pfnav/fuzzy/evaluator.hpp"
 #include "pfnav/fuzzy/fll.hpp"
+#include "support/fuzzylite_examples.hpp"
+#include "support/param_names.hpp"
 
 namespace pfnav::fuzzy {
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> examples_with_fld() {
-  std::vector<std::string> out;
-  const std::filesystem::path root = PFNAV_FUZZYLITE_EXAMPLES;
-  if (!std::filesystem::exists(root)) return out;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
-    if (e.path().extension() != ".fll") continue;
-    if (e.path().string().find("/original/") != std::string::npos) continue;  // fuzzylite 5 copies
-    auto fld = e.path();
-    fld.replace_extension(".fld");
-    if (std::filesystem::exists(fld))
-      out.push_back(std::filesystem::relative(e.path(), root).string());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 class FuzzyliteExample : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(FuzzyliteExample, MatchesItsReferenceTable) {
-  const std::filesystem::path fll = std::filesystem::path(PFNAV_FUZZYLITE_EXAMPLES) / GetParam();
+  const std::filesystem::path fll = pfnav::testing::fuzzylite_examples() / GetParam();
   auto fld_path = fll;
   fld_path.replace_extension(".fld");
-  Evaluator ev(read_fll(slurp(fll), fll.string()), fll.string());
-  const auto table = read_fld(slurp(fld_path), fld_path.string());
+  Evaluator ev(read_fll(read_text_file(fll.string()), fll.string()), fll.string());
+  const auto table = read_fld(read_text_file(fld_path.string()), fld_path.string());
   std::vector<std::pair<std::size_t, std::size_t>> inputs, outputs;  // column -> variable
   for (std::size_t c = 0; c < table.header.size(); ++c) {
     if (auto i = ev.find_input(table.header[c]))
@@ -72,14 +51,9 @@ TEST_P(FuzzyliteExample, MatchesItsReferenceTable) {
   EXPECT_EQ(mismatches, 0u) << "of " << table.rows.size() << " rows";
 }
 
-INSTANTIATE_TEST_SUITE_P(Fuzzylite6, FuzzyliteExample, ::testing::ValuesIn(examples_with_fld()),
-                         [](const ::testing::TestParamInfo<std::string>& param) {
-                           std::string name = param.param;
-                           for (auto& c : name) {
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           }
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Fuzzylite6, FuzzyliteExample,
+                         ::testing::ValuesIn(pfnav::testing::fuzzylite_example_models(true)),
+                         pfnav::testing::sanitized_param_name);
 
 }  // namespace
 }  // namespace pfnav::fuzzy

@@ -12,38 +12,19 @@
 
 #include "pfnav/fuzzy/evaluator.hpp"
 #include "pfnav/fuzzy/fll.hpp"
+#include "support/fuzzylite_examples.hpp"
+#include "support/param_names.hpp"
 
 namespace pfnav::fuzzy {
 namespace {
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> example_models() {
-  std::vector<std::string> out;
-  const std::filesystem::path root = PFNAV_FUZZYLITE_EXAMPLES;
-  if (!std::filesystem::exists(root)) return out;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
-    if (e.path().extension() == ".fll" &&
-        e.path().string().find("/original/") == std::string::npos) {
-      out.push_back(std::filesystem::relative(e.path(), root).string());
-    }
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 class FuzzyliteOracle : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(FuzzyliteOracle, AgreesOnRandomInputs) {
   ASSERT_EQ(std::system("command -v fuzzylite >/dev/null"), 0)
       << "the fuzzylite CLI is needed (scripts/setup)";
-  const std::filesystem::path fll = std::filesystem::path(PFNAV_FUZZYLITE_EXAMPLES) / GetParam();
-  Evaluator ev(read_fll(slurp(fll), fll.string()), fll.string());
+  const std::filesystem::path fll = pfnav::testing::fuzzylite_examples() / GetParam();
+  Evaluator ev(read_fll(read_text_file(fll.string()), fll.string()), fll.string());
   const auto& engine = ev.engine();
   std::mt19937_64 rng(20261212);
   std::ostringstream inputs;
@@ -65,7 +46,7 @@ TEST_P(FuzzyliteOracle, AgreesOnRandomInputs) {
   const std::string cmd = "fuzzylite -i '" + fll.string() + "' -of fld -d " + stem + ".in.fld -o " +
                           stem + ".out.fld -decimals 9 -dheader true -dinputs true >/dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  const auto expected = read_fld(slurp(stem + ".out.fld"), stem + ".out.fld");
+  const auto expected = read_fld(read_text_file(stem + ".out.fld"), stem + ".out.fld");
   ASSERT_EQ(expected.rows.size(), rows.size());
   std::size_t mismatches = 0;
   for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -84,14 +65,9 @@ TEST_P(FuzzyliteOracle, AgreesOnRandomInputs) {
   EXPECT_EQ(mismatches, 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Fuzzylite6, FuzzyliteOracle, ::testing::ValuesIn(example_models()),
-                         [](const ::testing::TestParamInfo<std::string>& param) {
-                           std::string name = param.param;
-                           for (auto& c : name) {
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           }
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Fuzzylite6, FuzzyliteOracle,
+                         ::testing::ValuesIn(pfnav::testing::fuzzylite_example_models(false)),
+                         pfnav::testing::sanitized_param_name);
 
 }  // namespace
 }  // namespace pfnav::fuzzy

@@ -9,6 +9,7 @@
 #include "pfnav/petri/analysis.hpp"
 #include "pfnav/petri/pnml.hpp"
 #include "support/mcc_oracle.hpp"
+#include "support/param_names.hpp"
 
 namespace pfnav::petri {
 namespace {
@@ -65,13 +66,7 @@ TEST_P(MccModel, MatchesTheContestOracle) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Contest, MccModel, ::testing::ValuesIn(models_in_budget()),
-                         [](const ::testing::TestParamInfo<std::string>& param) {
-                           std::string name = param.param;
-                           for (auto& c : name) {
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           }
-                           return name;
-                         });
+                         pfnav::testing::sanitized_param_name);
 
 TEST(MccModels, AreAllPresentAndLoad) {
   const auto dir = pfnav::testing::mcc_dir();

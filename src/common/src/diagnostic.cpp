@@ -1,6 +1,8 @@
 #include "pfnav/common/diagnostic.hpp"
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 
 namespace pfnav {
 
@@ -32,6 +34,14 @@ InputError::InputError(std::vector<Diagnostic> diagnostics)
 
 InputError::InputError(Diagnostic diagnostic)
     : InputError(std::vector<Diagnostic>{std::move(diagnostic)}) {}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(Diagnostic{path, {}, "io", "cannot open file", {}});
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
 
 SourcePosition position_of_offset(std::string_view text, std::ptrdiff_t offset) {
   if (offset < 0) return {};

@@ -472,11 +472,7 @@ Engine read_fll(std::string_view text, const std::string& file) {
 }
 
 Engine read_fll_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(Diagnostic{path, {}, "io", "cannot open file", {}});
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return read_fll(buffer.str(), path);
+  return read_fll(read_text_file(path), path);
 }
 
 }  // namespace pfnav::fuzzy

@@ -264,11 +264,7 @@ Net read_pnml(std::string_view text, const std::string& file) {
 }
 
 Net read_pnml_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(Diagnostic{path, {}, "io", "cannot open file", {}});
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return read_pnml(buffer.str(), path);
+  return read_pnml(read_text_file(path), path);
 }
 
 }  // namespace pfnav::petri

@@ -36,6 +36,9 @@ class InputError : public std::runtime_error {
   std::vector<Diagnostic> diagnostics_;
 };
 
+// The whole file as bytes; an InputError "[io] cannot open file" when it cannot be read.
+std::string read_text_file(const std::string& path);
+
 // Line/column (1-based, column counts bytes) of a byte offset in `text`.
 SourcePosition position_of_offset(std::string_view text, std::ptrdiff_t offset);
 
