@@ -6,3 +6,9 @@ target_link_options(fuzz_pnml PRIVATE -fsanitize=fuzzer,address,undefined)
 # The library under test is instrumented too, so coverage guides the fuzzer into the reader.
 target_compile_options(pfnav_petri PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
 target_compile_options(pfnav_common PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+
+add_executable(fuzz_fll fuzz_fll.cpp)
+target_link_libraries(fuzz_fll PRIVATE pfnav::fuzzy)
+target_compile_options(fuzz_fll PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(fuzz_fll PRIVATE -fsanitize=fuzzer,address,undefined)
+target_compile_options(pfnav_fuzzy PRIVATE -fsanitize=fuzzer-no-link,address,undefined)

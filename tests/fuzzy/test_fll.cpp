@@ -5,6 +5,8 @@
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/fuzzy/evaluator.hpp"
 #include "pfnav/fuzzy/fll.hpp"
+#include "support/fuzzylite_examples.hpp"
+#include "support/param_names.hpp"
 
 namespace pfnav::fuzzy {
 namespace {
@@ -87,6 +89,38 @@ TEST(Fll, ErrorsNameLineAndColumn) {
       "has no conjunction");
   EXPECT_EQ(error_of("Engine: e\n  frobnicate: yes\n"),
             "m.fll:2:3: error: [fll] unknown key 'frobnicate' here");
+  EXPECT_EQ(error_of("Engine: e\nOutputVariable: y\n  defuzzifier: Centroid 0\n"),
+            "m.fll: error: [fis] output 'y': defuzzifier resolution must be 1..1000000, not 0");
+  const std::string deep =
+      "Engine: e\nInputVariable: x\n  term: A Triangle 0 1 2\nOutputVariable: y\n"
+      "  term: B Constant 1\nRuleBlock: r\n  rule: if " +
+      std::string(100, '(') + "x is A";
+  EXPECT_EQ(error_of(deep), "m.fll:7:76: error: [fll] rule: parentheses nested deeper than 64");
+}
+
+class FllExample : public ::testing::TestWithParam<std::string> {};
+
+// FLL is the canonical text: the writer reproduces fuzzylite's own export of every example byte
+// for byte, and write → read → write is stable.
+TEST_P(FllExample, WriterReproducesTheFile) {
+  const auto path = (pfnav::testing::fuzzylite_examples() / GetParam()).string();
+  std::string text = read_text_file(path);
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  const auto written = write_fll(read_fll(text, path));
+  EXPECT_EQ(written, text + "\n");
+  EXPECT_EQ(write_fll(read_fll(written, "again.fll")), written);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fuzzylite6, FllExample,
+                         ::testing::ValuesIn(pfnav::testing::fuzzylite_example_models(false)),
+                         pfnav::testing::sanitized_param_name);
+
+TEST(Fll, WriterKeepsValuesThatThreeDecimalsWouldChange) {
+  auto e = read_fll(kDimmer, "dimmer.fll");
+  e.inputs[0].terms[0].parameters[1] = 0.123456789;
+  const auto text = write_fll(e);
+  EXPECT_NE(text.find("term: DARK Triangle 0.000 0.123456789 0.500"), std::string::npos) << text;
+  EXPECT_EQ(read_fll(text, "x.fll").inputs[0].terms[0].parameters[1], 0.123456789);
 }
 
 }  // namespace

@@ -25,6 +25,9 @@ bool is_le(double a, double b) {
 double fabs_fn(double v) {
   return std::fabs(v);
 }
+
+// Integral defuzzifiers cost one aggregated membership per sample: bound the work.
+constexpr int kMaxResolution = 1000000;
 }  // namespace
 
 // A Function term's formula, bound to the evaluator's variable values and `x`.
@@ -57,8 +60,14 @@ void Evaluator::compile(const std::string& file) {
         "LargestOfMaximum", "WeightedAverage", "WeightedSum",   ""};
     bool known = false;
     for (const char* d : kDefuzzifiers) known = known || o.defuzzifier.kind == d;
-    if (!known)
+    if (!known) {
       problem({}, "output '" + o.name + "': unknown defuzzifier '" + o.defuzzifier.kind + "'");
+    }
+    if (o.defuzzifier.resolution < 1 || o.defuzzifier.resolution > kMaxResolution) {
+      problem({}, "output '" + o.name + "': defuzzifier resolution must be 1.." +
+                      std::to_string(kMaxResolution) + ", not " +
+                      std::to_string(o.defuzzifier.resolution));
+    }
   }
   // Function terms: one muparser each, over x and every variable by name.
   const auto bind_functions = [&](std::vector<Term>& terms) {

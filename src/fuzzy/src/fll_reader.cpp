@@ -12,6 +12,7 @@ namespace pfnav::fuzzy {
 
 namespace {
 
+constexpr int kMaxNesting = 64;
 constexpr const char* kHedges[] = {"any", "not", "extremely", "seldom", "somewhat", "very"};
 
 bool is_hedge(const std::string& w) {
@@ -394,11 +395,15 @@ class FllReader {
       fail_at(next, "'" + name + "' has no term '" + tokens[next].text + "'");
     }
 
+    int depth = 0;
     int primary() {
       if (peek() == "(") {
+        if (++depth > kMaxNesting)
+          fail_at(next, "parentheses nested deeper than " + std::to_string(kMaxNesting));
         ++next;
         const int e = or_expression();
         expect(")");
+        --depth;
         return e;
       }
       rule.antecedent.push_back({Expression::Kind::kProposition, proposition(false), -1, -1});
