@@ -18,6 +18,16 @@
 namespace pfnav::fuzzy {
 namespace {
 
+// The bundled examples (relative to the examples folder) and pfnav's own models (absolute).
+std::vector<std::string> models_and_examples() {
+  auto all = pfnav::testing::fuzzylite_example_models(false);
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(PFNAV_SOURCE_DIR) + "/models")) {
+    if (e.path().extension() == ".fll") all.push_back(e.path().string());
+  }
+  return all;
+}
+
 class FuzzyliteOracle : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(FuzzyliteOracle, AgreesOnRandomInputs) {
@@ -65,8 +75,7 @@ TEST_P(FuzzyliteOracle, AgreesOnRandomInputs) {
   EXPECT_EQ(mismatches, 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Fuzzylite6, FuzzyliteOracle,
-                         ::testing::ValuesIn(pfnav::testing::fuzzylite_example_models(false)),
+INSTANTIATE_TEST_SUITE_P(Fuzzylite6, FuzzyliteOracle, ::testing::ValuesIn(models_and_examples()),
                          pfnav::testing::sanitized_param_name);
 
 }  // namespace

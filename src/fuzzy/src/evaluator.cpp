@@ -185,6 +185,16 @@ double Evaluator::term_membership(const Term& t, double x) const {
   return membership(t, x);
 }
 
+double Evaluator::term_activation(std::size_t o, std::size_t term) const {
+  double result = 0.0;
+  for (const auto& a : activated_[o]) {
+    if (a.term != term) continue;
+    result = aggregation_[o] == Norm::kNone ? result + a.degree
+                                            : apply_norm(aggregation_[o], result, a.degree);
+  }
+  return result;
+}
+
 double Evaluator::proposition_degree(const CompiledProposition& p) const {
   double result;
   if (p.any) {
@@ -195,13 +205,7 @@ double Evaluator::proposition_degree(const CompiledProposition& p) const {
     result = term_membership(v.terms[p.term], input_values_[p.variable]);
   } else {
     // An output in an antecedent: the degree its term has been activated with so far.
-    result = 0.0;
-    for (const auto& a : activated_[p.variable]) {
-      if (a.term != p.term) continue;
-      result = aggregation_[p.variable] == Norm::kNone
-                   ? result + a.degree
-                   : apply_norm(aggregation_[p.variable], result, a.degree);
-    }
+    result = term_activation(p.variable, p.term);
   }
   for (auto it = p.hedges.rbegin(); it != p.hedges.rend(); ++it) result = apply_hedge(*it, result);
   return result;

@@ -27,6 +27,10 @@ class Evaluator {
   void set_input(std::size_t i, double value);  // applies the variable's lock-range
   void process();
   double output(std::size_t o) const { return output_values_[o]; }
+  // After process(): the degree output o's term was activated with, aggregated over the rules
+  // (its aggregation norm; a sum when none). A navigator reads these to see ties that a
+  // defuzzified value hides.
+  double term_activation(std::size_t o, std::size_t term) const;
 
  private:
   struct Activated {

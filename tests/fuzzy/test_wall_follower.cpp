@@ -1,0 +1,100 @@
+// The paper's wall follower (models/wall-follower.fll, docs/fis-design.md): coverage of the 36
+// input combinations, and the behaviour in situations the design names.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <tuple>
+
+#include "pfnav/fuzzy/evaluator.hpp"
+#include "pfnav/fuzzy/fll.hpp"
+
+namespace pfnav::fuzzy {
+namespace {
+
+enum Action { kTurnAround = 0, kTurnLeft = 1, kTurnRight = 2, kForward = 3 };
+
+class WallFollower : public ::testing::Test {
+ protected:
+  WallFollower()
+      : ev_(read_fll_file(std::string(PFNAV_SOURCE_DIR) + "/models/wall-follower.fll")) {}
+
+  Action act(double front, double left, double right) {
+    ev_.set_input(0, front);
+    ev_.set_input(1, left);
+    ev_.set_input(2, right);
+    ev_.process();
+    return static_cast<Action>(static_cast<int>(std::floor(ev_.output(0))));
+  }
+  double walk() const { return ev_.output(1); }
+
+  Evaluator ev_;
+};
+
+TEST_F(WallFollower, HasExactlyOneRuleForEachOfThe36Combinations) {
+  const auto& e = ev_.engine();
+  ASSERT_EQ(e.inputs.size(), 3u);
+  EXPECT_EQ(e.inputs[0].terms.size(), 4u);  // front: four sets
+  EXPECT_EQ(e.inputs[1].terms.size(), 3u);
+  EXPECT_EQ(e.inputs[2].terms.size(), 3u);
+  ASSERT_EQ(e.rule_blocks.size(), 1u);
+  const auto& rules = e.rule_blocks[0].rules;
+  ASSERT_EQ(rules.size(), 36u);
+  std::set<std::tuple<std::size_t, std::size_t, std::size_t>> seen;
+  for (const auto& r : rules) {
+    // if front is F and left is L and right is R: three propositions under two ANDs.
+    std::vector<std::size_t> term_of(3, 99);
+    for (const auto& node : r.antecedent) {
+      if (node.kind != Expression::Kind::kProposition) {
+        EXPECT_EQ(node.kind, Expression::Kind::kAnd) << r.text;
+        continue;
+      }
+      EXPECT_TRUE(node.proposition.hedges.empty()) << r.text;
+      term_of[node.proposition.variable] = node.proposition.term;
+    }
+    EXPECT_TRUE(seen.insert({term_of[0], term_of[1], term_of[2]}).second)
+        << "duplicate: " << r.text;
+  }
+  EXPECT_EQ(seen.size(), 36u);
+}
+
+TEST_F(WallFollower, ClearPathWithAWallOnTheRightWalksLong) {
+  EXPECT_EQ(act(130, 60, 55), kForward);
+  EXPECT_DOUBLE_EQ(walk(), 30.0);
+}
+
+TEST_F(WallFollower, KeepsOffAWallThatIsTooClose) {
+  EXPECT_EQ(act(130, 80, 22), kTurnLeft);
+  EXPECT_EQ(act(130, 22, 80), kTurnRight);
+}
+
+TEST_F(WallFollower, TurnsAwayFromAnObstacleTowardTheFreerSide) {
+  EXPECT_EQ(act(45, 110, 30), kTurnLeft);
+  EXPECT_EQ(act(45, 30, 110), kTurnRight);
+  EXPECT_LT(walk(), 10.0);  // short steps near obstacles
+}
+
+TEST_F(WallFollower, TurnsAroundWhenBoxedIn) {
+  EXPECT_EQ(act(25, 25, 25), kTurnAround);
+  EXPECT_EQ(act(20, 20, 20), kTurnAround);
+  EXPECT_NE(act(25, 25, 120), kTurnAround);  // a free side is taken instead
+}
+
+TEST_F(WallFollower, ObstacleAheadWithBothSidesClearIsATieForTheNavigator) {
+  // §3.4: the FIS cannot choose; both turns get the same strength, and the navigator reuses
+  // the last turn. The defuzzified default of a tie is TurnLeft (the lower category).
+  EXPECT_EQ(act(50, 120, 120), kTurnLeft);
+  const double left = ev_.term_activation(0, kTurnLeft);
+  const double right = ev_.term_activation(0, kTurnRight);
+  EXPECT_GT(left, 0.5);
+  EXPECT_DOUBLE_EQ(left, right);
+}
+
+TEST_F(WallFollower, OutOfRangeReadingsAreClipped) {
+  EXPECT_EQ(act(500, 60, 55), kForward);   // beyond 130 cm: as far as the sensor sees
+  EXPECT_EQ(act(5, 25, 25), kTurnAround);  // below 20 cm: as close as it sees
+}
+
+}  // namespace
+}  // namespace pfnav::fuzzy
