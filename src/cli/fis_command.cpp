@@ -1,3 +1,7 @@
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -81,6 +85,66 @@ int run_fis_eval(const FisEvalOptions& o) {
   return kExitOk;
 }
 
+struct FisBenchOptions {
+  std::string model, fld;
+  int runs = 100;
+  bool json = false;
+};
+
+// Like `fuzzylite benchmark`: each run sets the inputs of every FLD row and processes the
+// engine; the timed loop holds nothing else. Outputs are checked against the FLD's output
+// columns when it has them (tolerance 1e-6).
+int run_fis_bench(const FisBenchOptions& o) {
+  fuzzy::Evaluator ev(fuzzy::read_fll_file(o.model), o.model);
+  const auto table = fuzzy::read_fld(read_text_file(o.fld), o.fld);
+  std::vector<std::pair<std::size_t, std::size_t>> inputs, outputs;
+  for (std::size_t c = 0; c < table.header.size(); ++c) {
+    if (auto i = ev.find_input(table.header[c]))
+      inputs.push_back({c, *i});
+    else if (auto k = ev.find_output(table.header[c]))
+      outputs.push_back({c, *k});
+  }
+  std::size_t errors = 0;
+  for (const auto& row : table.rows) {
+    for (auto [c, i] : inputs) ev.set_input(i, row[c]);
+    ev.process();
+    for (auto [c, k] : outputs) {
+      const double want = row[c], got = ev.output(k);
+      if (!((std::isnan(want) && std::isnan(got)) || std::fabs(want - got) <= 1e-6)) ++errors;
+    }
+  }
+  std::vector<double> run_ns;
+  double sink = 0;
+  for (int r = 0; r < o.runs; ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    for (const auto& row : table.rows) {
+      for (auto [c, i] : inputs) ev.set_input(i, row[c]);
+      ev.process();
+    }
+    run_ns.push_back(
+        std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count());
+    sink += ev.output(0);
+  }
+  std::sort(run_ns.begin(), run_ns.end());
+  const double rows = static_cast<double>(std::max<std::size_t>(1, table.rows.size()));
+  double mean = 0;
+  for (double t : run_ns) mean += t;
+  mean /= static_cast<double>(std::max<std::size_t>(1, run_ns.size()));
+  const double median = run_ns.empty() ? 0 : run_ns[run_ns.size() / 2];
+  if (o.json) {
+    std::printf(
+        "{ \"model\": \"%s\", \"evaluations\": %zu, \"runs\": %d, \"ns_per_evaluation\": %.3f, "
+        "\"median_ns_per_evaluation\": %.3f, \"errors\": %zu }\n",
+        o.model.c_str(), table.rows.size(), o.runs, mean / rows, median / rows, errors);
+  } else {
+    std::printf(
+        "%s: %zu evaluations x %d runs: %.1f ns per evaluation (median run %.1f), %zu errors\n",
+        o.model.c_str(), table.rows.size(), o.runs, mean / rows, median / rows, errors);
+  }
+  if (std::isnan(sink)) std::fflush(stdout);  // keeps the evaluations observable
+  return errors == 0 ? kExitOk : kExitInternal;
+}
+
 }  // namespace
 
 void add_fis_command(CLI::App& app, int& exit_code) {
@@ -95,6 +159,22 @@ void add_fis_command(CLI::App& app, int& exit_code) {
       ->check(CLI::ExistingFile);
   eval->add_option("--input", o->inputs, "NAME=VALUE, for one evaluation (repeatable)");
   eval->callback([o, &exit_code] { exit_code = run_fis_eval(*o); });
+
+  auto b = std::make_shared<FisBenchOptions>();
+  auto* bench = fis->add_subcommand(
+      "bench", "Time evaluations like `fuzzylite benchmark`: each run evaluates every FLD row.");
+  bench->add_option("model", b->model, "the FIS, an FLL file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  bench
+      ->add_option("inputs", b->fld, "FLD file of input rows (output columns, if any, are checked)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  bench->add_option("runs", b->runs, "number of runs")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  bench->add_flag("--json", b->json, "print the result as JSON");
+  bench->callback([b, &exit_code] { exit_code = run_fis_bench(*b); });
 }
 
 }  // namespace pfnav::cli
