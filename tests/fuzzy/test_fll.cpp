@@ -89,6 +89,10 @@ TEST(Fll, ErrorsNameLineAndColumn) {
       "has no conjunction");
   EXPECT_EQ(error_of("Engine: e\n  frobnicate: yes\n"),
             "m.fll:2:3: error: [fll] unknown key 'frobnicate' here");
+  EXPECT_EQ(error_of("Engine: e\nOutputVariable: y\n  defuzzifier: WeightedAverage Foo\n"),
+            "m.fll: error: [fis] output 'y': unknown weighted defuzzifier type 'Foo'");
+  EXPECT_EQ(error_of("Engine: e\nOutputVariable: y\n  aggregation: Minimum\n"),
+            "m.fll: error: [fis] output 'y': unknown aggregation 'Minimum'");
   EXPECT_EQ(error_of("Engine: e\nOutputVariable: y\n  defuzzifier: Centroid 0\n"),
             "m.fll: error: [fis] output 'y': defuzzifier resolution must be 1..1000000, not 0");
   const std::string deep =

@@ -55,13 +55,32 @@ void Evaluator::compile(const std::string& file) {
       problem({}, "output '" + o.name + "': unknown aggregation '" + o.aggregation + "'");
     }
     aggregation_.push_back(n);
-    static const char* kDefuzzifiers[] = {
-        "Centroid",         "Bisector",        "MeanOfMaximum", "SmallestOfMaximum",
-        "LargestOfMaximum", "WeightedAverage", "WeightedSum",   ""};
+    static const std::pair<const char*, Defuzz> kDefuzzifiers[] = {
+        {"", Defuzz::kNone},
+        {"Centroid", Defuzz::kCentroid},
+        {"Bisector", Defuzz::kBisector},
+        {"MeanOfMaximum", Defuzz::kMeanOfMaximum},
+        {"SmallestOfMaximum", Defuzz::kSmallestOfMaximum},
+        {"LargestOfMaximum", Defuzz::kLargestOfMaximum},
+        {"WeightedAverage", Defuzz::kWeightedAverage},
+        {"WeightedSum", Defuzz::kWeightedSum}};
     bool known = false;
-    for (const char* d : kDefuzzifiers) known = known || o.defuzzifier.kind == d;
+    for (const auto& [name, kind] : kDefuzzifiers) {
+      if (o.defuzzifier.kind == name) {
+        defuzzifier_.push_back(kind);
+        known = true;
+      }
+    }
     if (!known) {
+      defuzzifier_.push_back(Defuzz::kNone);
       problem({}, "output '" + o.name + "': unknown defuzzifier '" + o.defuzzifier.kind + "'");
+    }
+    const auto& type = o.defuzzifier.type;
+    weighted_type_.push_back(type == "TakagiSugeno" ? WeightedType::kTakagiSugeno
+                             : type == "Tsukamoto"  ? WeightedType::kTsukamoto
+                                                    : WeightedType::kAutomatic);
+    if (type != "TakagiSugeno" && type != "Tsukamoto" && type != "Automatic") {
+      problem({}, "output '" + o.name + "': unknown weighted defuzzifier type '" + type + "'");
     }
     if (o.defuzzifier.resolution < 1 || o.defuzzifier.resolution > kMaxResolution) {
       problem({}, "output '" + o.name + "': defuzzifier resolution must be 1.." +
@@ -235,11 +254,12 @@ double Evaluator::defuzzify(std::size_t o) const {
   const auto& v = engine_.outputs[o];
   const auto& d = v.defuzzifier;
   const double lo = v.minimum, hi = v.maximum;
-  if (d.kind == "WeightedAverage" || d.kind == "WeightedSum") {
+  const Defuzz kind = defuzzifier_[o];
+  if (kind == Defuzz::kWeightedAverage || kind == Defuzz::kWeightedSum) {
     if (activated_[o].empty()) return kNaN;
     const auto& first = v.terms[activated_[o].front().term];
-    bool sugeno = d.type == "TakagiSugeno";
-    if (d.type == "Automatic") {
+    bool sugeno = weighted_type_[o] == WeightedType::kTakagiSugeno;
+    if (weighted_type_[o] == WeightedType::kAutomatic) {
       sugeno = first.kind == TermKind::kConstant || first.kind == TermKind::kLinear ||
                first.kind == TermKind::kFunction;
     }
@@ -250,12 +270,12 @@ double Evaluator::defuzzify(std::size_t o) const {
       sum += a.degree * z;
       weights += a.degree;
     }
-    return d.kind == "WeightedAverage" ? sum / weights : sum;
+    return kind == Defuzz::kWeightedAverage ? sum / weights : sum;
   }
   if (!std::isfinite(lo + hi)) return kNaN;
   const int resolution = d.resolution;
   const double dx = (hi - lo) / resolution;
-  if (d.kind == "Centroid") {
+  if (kind == Defuzz::kCentroid) {
     double area = 0.0, xc = 0.0;
     for (int i = 0; i < resolution; ++i) {
       const double x = lo + (i + 0.5) * dx;
@@ -265,7 +285,7 @@ double Evaluator::defuzzify(std::size_t o) const {
     }
     return xc / area;
   }
-  if (d.kind == "Bisector") {
+  if (kind == Defuzz::kBisector) {
     int counter = resolution, left = 0, right = 0;
     double left_area = 0, right_area = 0, x_left = lo, x_right = hi;
     while (counter-- > 0) {
@@ -286,12 +306,12 @@ double Evaluator::defuzzify(std::size_t o) const {
   for (int i = 0; i < resolution; ++i) {
     const double x = lo + (i + 0.5) * dx;
     const double y = output_membership(o, x);
-    if (d.kind == "SmallestOfMaximum") {
+    if (kind == Defuzz::kSmallestOfMaximum) {
       if (is_gt(y, ymax)) {
         ymax = y;
         x_smallest = x;
       }
-    } else if (d.kind == "LargestOfMaximum") {
+    } else if (kind == Defuzz::kLargestOfMaximum) {
       if (is_ge(y, ymax)) {
         ymax = y;
         x_largest = x;
@@ -306,8 +326,8 @@ double Evaluator::defuzzify(std::size_t o) const {
       same_plateau = false;
     }
   }
-  if (d.kind == "SmallestOfMaximum") return x_smallest;
-  if (d.kind == "LargestOfMaximum") return x_largest;
+  if (kind == Defuzz::kSmallestOfMaximum) return x_smallest;
+  if (kind == Defuzz::kLargestOfMaximum) return x_largest;
   return 0.5 * (x_largest + x_smallest);
 }
 
@@ -338,7 +358,7 @@ void Evaluator::process() {
     if (!v.enabled) continue;
     if (std::isfinite(output_values_[o])) previous_values_[o] = output_values_[o];
     double result = kNaN;
-    if (!activated_[o].empty() && !v.defuzzifier.kind.empty()) {
+    if (!activated_[o].empty() && defuzzifier_[o] != Defuzz::kNone) {
       result = defuzzify(o);
     } else if (v.lock_previous && !std::isnan(previous_values_[o])) {
       result = previous_values_[o];

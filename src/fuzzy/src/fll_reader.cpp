@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "pfnav/fuzzy/fll.hpp"
+#include "pfnav/fuzzy/operators.hpp"
 
 namespace pfnav::fuzzy {
 
@@ -48,6 +49,11 @@ std::vector<Token> tokenize(const std::string& s, int first_column) {
     out.push_back({s.substr(b, i - b), first_column + static_cast<int>(b)});
   }
   return out;
+}
+
+bool is_tnorm_name(const std::string& v) {
+  Norm n;
+  return norm_from_name(v, n) && is_tnorm(n);
 }
 
 std::optional<double> parse_number(const std::string& w) {
@@ -240,7 +246,8 @@ class FllReader {
       b.conjunction = norm(value);
     } else if (key == "disjunction") {
       b.disjunction = norm(value);
-    } else if (key == "implication" || (key == "activation" && is_norm_name(value))) {
+    } else if (key == "implication" || (key == "activation" && is_tnorm_name(value))) {
+      // fuzzylite 5 called the implication "activation": a T-norm there is the implication.
       b.implication = norm(value);
     } else if (key == "activation") {
       b.activation = norm(value);
@@ -250,13 +257,6 @@ class FllReader {
       return false;
     }
     return true;
-  }
-
-  // fuzzylite 5 called the implication "activation"; a norm name there means the implication.
-  static bool is_norm_name(const std::string& v) {
-    return v == "Minimum" || v == "AlgebraicProduct" || v == "BoundedDifference" ||
-           v == "DrasticProduct" || v == "EinsteinProduct" || v == "HamacherProduct" ||
-           v == "NilpotentMinimum";
   }
 
   Term term(const std::string& value, SourcePosition at, int col) {
@@ -308,17 +308,6 @@ class FllReader {
         problems_.insert(problems_.end(), e.diagnostics().begin(), e.diagnostics().end());
       }
     }
-    for (const auto& o : engine_.outputs) {
-      if (!o.aggregation.empty() && !is_snorm(o.aggregation)) {
-        problem({}, "output '" + o.name + "': unknown aggregation '" + o.aggregation + "'");
-      }
-    }
-  }
-
-  static bool is_snorm(const std::string& v) {
-    return v == "Maximum" || v == "AlgebraicSum" || v == "BoundedSum" || v == "DrasticSum" ||
-           v == "EinsteinSum" || v == "HamacherSum" || v == "NilpotentMaximum" ||
-           v == "NormalizedSum" || v == "UnboundedSum";
   }
 
   struct RuleParser {

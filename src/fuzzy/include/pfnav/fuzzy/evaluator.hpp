@@ -48,6 +48,17 @@ class Evaluator {
   struct CompiledBlock {
     Norm conjunction, disjunction, implication;
   };
+  enum class Defuzz {
+    kNone,
+    kCentroid,
+    kBisector,
+    kMeanOfMaximum,
+    kSmallestOfMaximum,
+    kLargestOfMaximum,
+    kWeightedAverage,
+    kWeightedSum
+  };
+  enum class WeightedType { kTakagiSugeno, kTsukamoto, kAutomatic };
   struct FunctionSlot;
 
   double term_membership(const Term& t, double x) const;
@@ -61,6 +72,8 @@ class Evaluator {
   Engine engine_;
   std::vector<double> input_values_, output_values_, previous_values_;
   std::vector<Norm> aggregation_;
+  std::vector<Defuzz> defuzzifier_;
+  std::vector<WeightedType> weighted_type_;
   std::vector<CompiledBlock> blocks_;
   // Per rule block, per rule: antecedent propositions (parallel to Expression nodes) and
   // consequents.
