@@ -16,14 +16,28 @@ namespace pfnav::cli {
 
 namespace {
 
+// `--semantics`: fuzzylite 6 (per rule) or the paper's MAX per output set.
+fuzzy::WeightedSemantics semantics_of(const std::string& name) {
+  return name == "paper" ? fuzzy::WeightedSemantics::kPerTerm : fuzzy::WeightedSemantics::kPerRule;
+}
+
+void add_semantics_option(CLI::App* cmd, std::string& semantics) {
+  cmd->add_option("--semantics", semantics,
+                  "weighted defuzzifiers: 'fuzzylite6' sums every fired rule (compatible), 'paper' "
+                  "takes the MAX per output set first")
+      ->check(CLI::IsMember({"fuzzylite6", "paper"}))
+      ->capture_default_str();
+}
+
 struct FisEvalOptions {
+  std::string semantics = "fuzzylite6";
   std::string model;
   std::string fld;
   std::vector<std::string> inputs;  // NAME=VALUE
 };
 
 int run_fis_eval(const FisEvalOptions& o) {
-  fuzzy::Evaluator ev(fuzzy::read_fll_file(o.model), o.model);
+  fuzzy::Evaluator ev(fuzzy::read_fll_file(o.model), o.model, semantics_of(o.semantics));
   const auto& engine = ev.engine();
   // Header: inputs then outputs, like `fuzzylite -of fld -dheader true -dinputs true`.
   std::string header;
@@ -86,6 +100,7 @@ int run_fis_eval(const FisEvalOptions& o) {
 }
 
 struct FisBenchOptions {
+  std::string semantics = "fuzzylite6";
   std::string model, fld;
   int runs = 100;
   bool json = false;
@@ -95,7 +110,7 @@ struct FisBenchOptions {
 // engine; the timed loop holds nothing else. Outputs are checked against the FLD's output
 // columns when it has them (tolerance 1e-6).
 int run_fis_bench(const FisBenchOptions& o) {
-  fuzzy::Evaluator ev(fuzzy::read_fll_file(o.model), o.model);
+  fuzzy::Evaluator ev(fuzzy::read_fll_file(o.model), o.model, semantics_of(o.semantics));
   const auto table = fuzzy::read_fld(read_text_file(o.fld), o.fld);
   std::vector<std::pair<std::size_t, std::size_t>> inputs, outputs;
   for (std::size_t c = 0; c < table.header.size(); ++c) {
@@ -158,6 +173,7 @@ void add_fis_command(CLI::App& app, int& exit_code) {
                    "rows of input values; columns named after inputs are read, others ignored")
       ->check(CLI::ExistingFile);
   eval->add_option("--input", o->inputs, "NAME=VALUE, for one evaluation (repeatable)");
+  add_semantics_option(eval, o->semantics);
   eval->callback([o, &exit_code] { exit_code = run_fis_eval(*o); });
 
   auto b = std::make_shared<FisBenchOptions>();
@@ -174,6 +190,7 @@ void add_fis_command(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::Range(1, 1000000));
   bench->add_flag("--json", b->json, "print the result as JSON");
+  add_semantics_option(bench, b->semantics);
   bench->callback([b, &exit_code] { exit_code = run_fis_bench(*b); });
 }
 

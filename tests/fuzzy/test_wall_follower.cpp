@@ -96,5 +96,23 @@ TEST_F(WallFollower, OutOfRangeReadingsAreClipped) {
   EXPECT_EQ(act(5, 25, 25), kTurnAround);  // below 20 cm: as close as it sees
 }
 
+TEST(WeightedSemantics, PerRuleAndPerTermDifferWhenTwoRulesShareATerm) {
+  // front 130 (Far), left 40 (Close 0.32, Medium 0.68), right 70 (Medium 0.68, Far 0.32):
+  // two rules conclude "walk is Short" (0.32 each) and two "walk is Long" (0.68 and 0.32).
+  const auto model = read_fll_file(std::string(PFNAV_SOURCE_DIR) + "/models/wall-follower.fll");
+  const auto walk_with = [&](WeightedSemantics semantics) {
+    Evaluator ev(model, "wall-follower.fll", semantics);
+    ev.set_input(0, 130);
+    ev.set_input(1, 40);
+    ev.set_input(2, 70);
+    ev.process();
+    return ev.output(1);
+  };
+  // fuzzylite 6: every rule counts: (0.32·5 + 0.32·5 + 0.68·30 + 0.32·30) / 1.64.
+  EXPECT_NEAR(walk_with(WeightedSemantics::kPerRule), (0.64 * 5 + 1.0 * 30) / 1.64, 1e-9);
+  // The paper's MAX per set first: (0.32·5 + 0.68·30) / 1.0.
+  EXPECT_NEAR(walk_with(WeightedSemantics::kPerTerm), 0.32 * 5 + 0.68 * 30, 1e-9);
+}
+
 }  // namespace
 }  // namespace pfnav::fuzzy

@@ -35,7 +35,8 @@ struct Evaluator::FunctionSlot {
   mu::Parser parser;
 };
 
-Evaluator::Evaluator(Engine engine, std::string file) : engine_(std::move(engine)) {
+Evaluator::Evaluator(Engine engine, std::string file, WeightedSemantics semantics)
+    : engine_(std::move(engine)), semantics_(semantics) {
   compile(file);
 }
 Evaluator::~Evaluator() = default;
@@ -264,6 +265,23 @@ double Evaluator::defuzzify(std::size_t o) const {
                first.kind == TermKind::kFunction;
     }
     double sum = 0.0, weights = 0.0;
+    if (semantics_ == WeightedSemantics::kPerTerm) {
+      const Norm agg = aggregation_[o] == Norm::kNone ? Norm::kMaximum : aggregation_[o];
+      for (std::size_t t = 0; t < v.terms.size(); ++t) {
+        double w = 0.0;
+        bool fired = false;
+        for (const auto& a : activated_[o]) {
+          if (a.term != t) continue;
+          w = fired ? apply_norm(agg, w, a.degree) : a.degree;
+          fired = true;
+        }
+        if (!fired) continue;
+        const double z = sugeno ? term_membership(v.terms[t], w) : tsukamoto(v.terms[t], w, lo, hi);
+        sum += w * z;
+        weights += w;
+      }
+      return kind == Defuzz::kWeightedAverage ? sum / weights : sum;
+    }
     for (const auto& a : activated_[o]) {
       const auto& t = v.terms[a.term];
       const double z = sugeno ? term_membership(t, a.degree) : tsukamoto(t, a.degree, lo, hi);

@@ -13,9 +13,20 @@
 
 namespace pfnav::fuzzy {
 
+// How weighted defuzzifiers combine rules.
+enum class WeightedSemantics {
+  // fuzzylite 6: y = Σ_rules w_r z_r / Σ_rules w_r, every fired rule counts (compatibility).
+  kPerRule,
+  // The paper's Mamdani reading (MIN/MAX): the degrees of each output term are first
+  // aggregated with the output's aggregation norm (MAX when it has none), then
+  // y = Σ_terms w_t z_t / Σ_terms w_t.
+  kPerTerm,
+};
+
 class Evaluator {
  public:
-  explicit Evaluator(Engine engine, std::string file = "<engine>");
+  explicit Evaluator(Engine engine, std::string file = "<engine>",
+                     WeightedSemantics semantics = WeightedSemantics::kPerRule);
   ~Evaluator();
   Evaluator(const Evaluator&) = delete;
   Evaluator& operator=(const Evaluator&) = delete;
@@ -71,6 +82,7 @@ class Evaluator {
 
   Engine engine_;
   std::vector<double> input_values_, output_values_, previous_values_;
+  WeightedSemantics semantics_;
   std::vector<Norm> aggregation_;
   std::vector<Defuzz> defuzzifier_;
   std::vector<WeightedType> weighted_type_;
