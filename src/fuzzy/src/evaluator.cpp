@@ -41,6 +41,68 @@ Evaluator::Evaluator(Engine engine, std::string file, WeightedSemantics semantic
 }
 Evaluator::~Evaluator() = default;
 
+bool Evaluator::parse_activation(const std::string& text, CompiledBlock& cb) {
+  std::istringstream words(text);
+  std::string name;
+  words >> name;
+  static const std::pair<const char*, Activation> kNames[] = {
+      {"", Activation::kGeneral},
+      {"General", Activation::kGeneral},
+      {"First", Activation::kFirst},
+      {"Last", Activation::kLast},
+      {"Highest", Activation::kHighest},
+      {"Lowest", Activation::kLowest},
+      {"Proportional", Activation::kProportional},
+      {"Threshold", Activation::kThreshold}};
+  bool known = false;
+  for (const auto& [n, a] : kNames) {
+    if (name == n) {
+      cb.activation = a;
+      known = true;
+    }
+  }
+  if (!known) return false;
+  std::vector<std::string> args;
+  for (std::string w; words >> w;) args.push_back(w);
+  const auto number = [&](std::size_t i, double& out) {
+    char* end = nullptr;
+    out = std::strtod(args[i].c_str(), &end);
+    return end != args[i].c_str() && *end == '\0';
+  };
+  double v = 0;
+  switch (cb.activation) {
+    case Activation::kFirst:
+    case Activation::kLast:
+      if (args.size() > 2) return false;
+      if (args.size() >= 1) {
+        if (!number(0, v) || v < 0) return false;
+        cb.count = static_cast<int>(v);
+      }
+      if (args.size() == 2 && !number(1, cb.threshold)) return false;
+      return true;
+    case Activation::kHighest:
+    case Activation::kLowest:
+      if (args.size() > 1) return false;
+      if (args.size() == 1) {
+        if (!number(0, v) || v < 0) return false;
+        cb.count = static_cast<int>(v);
+      }
+      return true;
+    case Activation::kThreshold: {
+      static const char* kComparisons[] = {"==", "!=", "<", "<=", ">", ">="};
+      std::size_t k = 0;
+      if (k < args.size() && std::find(std::begin(kComparisons), std::end(kComparisons), args[k]) !=
+                                 std::end(kComparisons)) {
+        cb.comparison = args[k++];
+      }
+      if (k < args.size() && !number(k++, cb.threshold)) return false;
+      return k == args.size();
+    }
+    default:
+      return args.empty();
+  }
+}
+
 void Evaluator::compile(const std::string& file) {
   std::vector<Diagnostic> problems;
   const auto problem = [&](SourcePosition at, std::string message) {
@@ -130,11 +192,14 @@ void Evaluator::compile(const std::string& file) {
         (cb.implication != Norm::kNone && !is_tnorm(cb.implication)))
       problem({},
               "rule block '" + block.name + "': unknown implication '" + block.implication + "'");
-    if (block.activation != "General" && !block.activation.empty()) {
-      problem({}, "rule block '" + block.name + "': activation '" + block.activation +
-                      "' is not supported yet (only General)");
+    if (!parse_activation(block.activation, cb)) {
+      problem({}, "rule block '" + block.name + "': bad activation '" + block.activation +
+                      "' (General, First [n [threshold]], Last [n [threshold]], Highest [n], "
+                      "Lowest [n], Proportional, Threshold [comparison] [value])");
     }
     blocks_.push_back(cb);
+    degrees_.resize(std::max(degrees_.size(), block.rules.size()));
+    order_.reserve(degrees_.size());
     auto& ants = antecedents_.emplace_back();
     auto& cons = consequents_.emplace_back();
     const auto compile_prop = [&](const Proposition& p, const Rule& rule) {
@@ -349,27 +414,96 @@ double Evaluator::defuzzify(std::size_t o) const {
   return 0.5 * (x_largest + x_smallest);
 }
 
+double Evaluator::rule_degree(std::size_t b, std::size_t r) const {
+  const auto& rule = engine_.rule_blocks[b].rules[r];
+  return rule.weight * antecedent_degree(rule, antecedents_[b][r],
+                                         static_cast<int>(rule.antecedent.size()) - 1, blocks_[b]);
+}
+
+void Evaluator::trigger(std::size_t b, std::size_t r, double degree) {
+  if (!is_gt(degree, 0.0)) return;
+  // fuzzylite 6 hedges the degree in place, so a hedge on one conclusion carries over to the
+  // conclusions after it in the same rule; kept for compatibility (docs/fis-design.md).
+  double d = degree;
+  for (const auto& c : consequents_[b][r]) {
+    if (!engine_.outputs[c.variable].enabled) continue;
+    for (auto it = c.hedges.rbegin(); it != c.hedges.rend(); ++it) d = apply_hedge(*it, d);
+    activated_[c.variable].push_back(
+        {static_cast<std::uint32_t>(c.term), d, blocks_[b].implication});
+  }
+}
+
+// General triggers each rule as soon as its degree is known (a later rule of the block sees
+// the outputs of the earlier ones); the other methods look at all degrees first.
+void Evaluator::activate_block(std::size_t b) {
+  const auto& cb = blocks_[b];
+  const std::size_t n = engine_.rule_blocks[b].rules.size();
+  if (cb.activation == Activation::kGeneral) {
+    for (std::size_t r = 0; r < n; ++r) trigger(b, r, rule_degree(b, r));
+    return;
+  }
+  if (cb.activation == Activation::kFirst || cb.activation == Activation::kLast) {
+    int done = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t r = cb.activation == Activation::kFirst ? k : n - 1 - k;
+      const double d = rule_degree(b, r);
+      if (done < cb.count && is_gt(d, 0.0) && is_ge(d, cb.threshold)) {
+        trigger(b, r, d);
+        ++done;
+      }
+    }
+    return;
+  }
+  double sum = 0.0;
+  for (std::size_t r = 0; r < n; ++r) {
+    degrees_[r] = rule_degree(b, r);
+    sum += degrees_[r];
+  }
+  switch (cb.activation) {
+    case Activation::kProportional:
+      for (std::size_t r = 0; r < n; ++r) trigger(b, r, degrees_[r] / sum);
+      return;
+    case Activation::kThreshold:
+      for (std::size_t r = 0; r < n; ++r) {
+        const double d = degrees_[r], t = cb.threshold;
+        const auto& c = cb.comparison;
+        const bool pass = c == "=="   ? is_eq(d, t)
+                          : c == "!=" ? !is_eq(d, t)
+                          : c == "<"  ? (!is_eq(d, t) && d < t)
+                          : c == "<=" ? is_le(d, t)
+                          : c == ">"  ? is_gt(d, t)
+                                      : is_ge(d, t);
+        if (pass) trigger(b, r, d);
+      }
+      return;
+    default: {
+      // Highest, Lowest: the `count` strongest (weakest) rules that fired. fuzzylite keeps them
+      // in a binary heap filled in rule order; among equal degrees its pop order decides which
+      // rule wins, so the same heap operations are used here to break ties the same way.
+      const bool highest = cb.activation == Activation::kHighest;
+      const auto before = [&](std::uint32_t x, std::uint32_t y) {
+        return highest ? degrees_[x] < degrees_[y] : degrees_[x] > degrees_[y];
+      };
+      order_.clear();
+      for (std::size_t r = 0; r < n; ++r) {
+        if (!is_gt(degrees_[r], 0.0)) continue;
+        order_.push_back(static_cast<std::uint32_t>(r));
+        std::push_heap(order_.begin(), order_.end(), before);
+      }
+      for (int k = 0; k < cb.count && !order_.empty(); ++k) {
+        std::pop_heap(order_.begin(), order_.end(), before);
+        const auto r = order_.back();
+        order_.pop_back();
+        trigger(b, r, degrees_[r]);
+      }
+    }
+  }
+}
+
 void Evaluator::process() {
   for (auto& a : activated_) a.clear();
   for (std::size_t b = 0; b < engine_.rule_blocks.size(); ++b) {
-    const auto& block = engine_.rule_blocks[b];
-    if (!block.enabled) continue;
-    for (std::size_t r = 0; r < block.rules.size(); ++r) {
-      const auto& rule = block.rules[r];
-      const double degree =
-          rule.weight * antecedent_degree(rule, antecedents_[b][r],
-                                          static_cast<int>(rule.antecedent.size()) - 1, blocks_[b]);
-      if (!is_gt(degree, 0.0)) continue;
-      // fuzzylite 6 hedges the degree in place, so a hedge on one conclusion carries over to the
-      // conclusions after it in the same rule; kept for compatibility (docs/fis-design.md).
-      double d = degree;
-      for (const auto& c : consequents_[b][r]) {
-        if (!engine_.outputs[c.variable].enabled) continue;
-        for (auto it = c.hedges.rbegin(); it != c.hedges.rend(); ++it) d = apply_hedge(*it, d);
-        activated_[c.variable].push_back(
-            {static_cast<std::uint32_t>(c.term), d, blocks_[b].implication});
-      }
-    }
+    if (engine_.rule_blocks[b].enabled) activate_block(b);
   }
   for (std::size_t o = 0; o < engine_.outputs.size(); ++o) {
     const auto& v = engine_.outputs[o];

@@ -56,8 +56,14 @@ class Evaluator {
     bool any;
     std::vector<Hedge> hedges;  // applied right to left
   };
+  // fuzzylite's activation methods: which fired rules reach the outputs.
+  enum class Activation { kGeneral, kFirst, kLast, kHighest, kLowest, kProportional, kThreshold };
   struct CompiledBlock {
     Norm conjunction, disjunction, implication;
+    Activation activation = Activation::kGeneral;
+    int count = 1;           // First, Last, Highest, Lowest: how many rules
+    double threshold = 0.0;  // First, Last: minimum degree; Threshold: the value compared with
+    std::string comparison = ">=";  // Threshold
   };
   enum class Defuzz {
     kNone,
@@ -78,7 +84,11 @@ class Evaluator {
   double antecedent_degree(const Rule& rule, const std::vector<CompiledProposition>& props,
                            int node, const CompiledBlock& block) const;
   double defuzzify(std::size_t o) const;
+  double rule_degree(std::size_t b, std::size_t r) const;
+  void trigger(std::size_t b, std::size_t r, double degree);
+  void activate_block(std::size_t b);
   void compile(const std::string& file);
+  static bool parse_activation(const std::string& text, CompiledBlock& cb);
 
   Engine engine_;
   std::vector<double> input_values_, output_values_, previous_values_;
@@ -91,6 +101,8 @@ class Evaluator {
   // consequents.
   std::vector<std::vector<std::vector<CompiledProposition>>> antecedents_, consequents_;
   std::vector<std::vector<Activated>> activated_;         // per output, capacity reserved
+  std::vector<double> degrees_;                           // per rule of the block being activated
+  std::vector<std::uint32_t> order_;                      // rule order for Highest / Lowest
   std::vector<std::unique_ptr<FunctionSlot>> functions_;  // muparser formulas
   mutable double function_x_ = 0;
 };
