@@ -11,6 +11,7 @@
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/fuzzy/evaluator.hpp"
 #include "pfnav/fuzzy/fll.hpp"
+#include "pfnav/fuzzy/plot.hpp"
 
 namespace pfnav::cli {
 
@@ -192,6 +193,22 @@ void add_fis_command(CLI::App& app, int& exit_code) {
   bench->add_flag("--json", b->json, "print the result as JSON");
   add_semantics_option(bench, b->semantics);
   bench->callback([b, &exit_code] { exit_code = run_fis_bench(*b); });
+
+  auto plot_model = std::make_shared<std::string>();
+  auto plot_file = std::make_shared<std::string>();
+  auto* plot = fis->add_subcommand(
+      "plot", "Draw the membership functions of every variable and the rule table as SVG.");
+  plot->add_option("model", *plot_model, "the FIS, an FLL file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  plot->add_option("--svg", *plot_file, "the SVG file to write")->required();
+  plot->callback([plot_model, plot_file, &exit_code] {
+    const auto svg = fuzzy::plot_svg(fuzzy::read_fll_file(*plot_model));
+    std::ofstream out(*plot_file, std::ios::binary);
+    out << svg;
+    if (!out) throw InputError(Diagnostic{*plot_file, {}, "io", "cannot write file", {}});
+    exit_code = kExitOk;
+  });
 }
 
 }  // namespace pfnav::cli

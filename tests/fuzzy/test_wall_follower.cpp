@@ -9,6 +9,7 @@
 
 #include "pfnav/fuzzy/evaluator.hpp"
 #include "pfnav/fuzzy/fll.hpp"
+#include "pfnav/fuzzy/plot.hpp"
 
 namespace pfnav::fuzzy {
 namespace {
@@ -94,6 +95,20 @@ TEST_F(WallFollower, ObstacleAheadWithBothSidesClearIsATieForTheNavigator) {
 TEST_F(WallFollower, OutOfRangeReadingsAreClipped) {
   EXPECT_EQ(act(500, 60, 55), kForward);   // beyond 130 cm: as far as the sensor sees
   EXPECT_EQ(act(5, 25, 25), kTurnAround);  // below 20 cm: as close as it sees
+}
+
+TEST_F(WallFollower, PlotDrawsEverySetAndTheRuleTable) {
+  const auto svg = plot_svg(ev_.engine());
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find("input front"), std::string::npos);
+  EXPECT_NE(svg.find("output walk"), std::string::npos);
+  std::size_t curves = 0;
+  for (auto at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1))
+    ++curves;
+  EXPECT_EQ(curves,
+            4u + 3u + 3u + 4u);  // front, left, right, action (walk's singletons are spikes)
+  EXPECT_NE(svg.find("rules — front is VeryClose (rows: left, columns: right)"), std::string::npos);
+  EXPECT_NE(svg.find(">TurnAround, Short<"), std::string::npos);
 }
 
 TEST(WeightedSemantics, PerRuleAndPerTermDifferWhenTwoRulesShareATerm) {
