@@ -17,20 +17,6 @@
 namespace pfnav::fuzzy {
 namespace {
 
-// The bundled examples (relative to the examples folder) and pfnav's own models with a
-// reference table (absolute paths), e.g. models/wall-follower.fld, written by the fuzzylite CLI.
-std::vector<std::string> models_with_fld() {
-  auto all = pfnav::testing::fuzzylite_example_models(true);
-  for (const auto& e :
-       std::filesystem::directory_iterator(std::string(PFNAV_SOURCE_DIR) + "/models")) {
-    auto fld = e.path();
-    fld.replace_extension(".fld");
-    if (e.path().extension() == ".fll" && std::filesystem::exists(fld))
-      all.push_back(e.path().string());
-  }
-  return all;
-}
-
 class FuzzyliteExample : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(FuzzyliteExample, MatchesItsReferenceTable) {
@@ -65,7 +51,8 @@ TEST_P(FuzzyliteExample, MatchesItsReferenceTable) {
   EXPECT_EQ(mismatches, 0u) << "of " << table.rows.size() << " rows";
 }
 
-INSTANTIATE_TEST_SUITE_P(Fuzzylite6, FuzzyliteExample, ::testing::ValuesIn(models_with_fld()),
+INSTANTIATE_TEST_SUITE_P(Fuzzylite6, FuzzyliteExample,
+                         ::testing::ValuesIn(pfnav::testing::fis_models(true)),
                          pfnav::testing::sanitized_param_name);
 
 }  // namespace

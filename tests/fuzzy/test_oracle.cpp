@@ -18,16 +18,6 @@
 namespace pfnav::fuzzy {
 namespace {
 
-// The bundled examples (relative to the examples folder) and pfnav's own models (absolute).
-std::vector<std::string> models_and_examples() {
-  auto all = pfnav::testing::fuzzylite_example_models(false);
-  for (const auto& e :
-       std::filesystem::directory_iterator(std::string(PFNAV_SOURCE_DIR) + "/models")) {
-    if (e.path().extension() == ".fll") all.push_back(e.path().string());
-  }
-  return all;
-}
-
 class FuzzyliteOracle : public ::testing::TestWithParam<std::string> {};
 
 // Evaluates the FLL file with pfnav and with the fuzzylite CLI on 1000 seeded random inputs
@@ -107,7 +97,8 @@ TEST(FuzzyliteActivation, EveryMethodAgreesWithTheCli) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Fuzzylite6, FuzzyliteOracle, ::testing::ValuesIn(models_and_examples()),
+INSTANTIATE_TEST_SUITE_P(Fuzzylite6, FuzzyliteOracle,
+                         ::testing::ValuesIn(pfnav::testing::fis_models(false)),
                          pfnav::testing::sanitized_param_name);
 
 }  // namespace

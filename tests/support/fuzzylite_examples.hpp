@@ -33,4 +33,19 @@ inline std::vector<std::string> fuzzylite_example_models(bool need_fld) {
   return out;
 }
 
+// The examples above (relative) and pfnav's own models/*.fll (absolute paths); with
+// `need_fld`, only those with a reference table.
+inline std::vector<std::string> fis_models(bool need_fld) {
+  auto all = fuzzylite_example_models(need_fld);
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(PFNAV_SOURCE_DIR) + "/models")) {
+    auto fld = e.path();
+    fld.replace_extension(".fld");
+    if (e.path().extension() == ".fll" && (!need_fld || std::filesystem::exists(fld))) {
+      all.push_back(e.path().string());
+    }
+  }
+  return all;
+}
+
 }  // namespace pfnav::testing

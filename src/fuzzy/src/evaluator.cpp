@@ -9,18 +9,6 @@
 namespace pfnav::fuzzy {
 
 namespace {
-bool is_eq(double a, double b) {
-  return a == b || std::fabs(a - b) < kTolerance || (std::isnan(a) && std::isnan(b));
-}
-bool is_gt(double a, double b) {
-  return !is_eq(a, b) && a > b;
-}
-bool is_ge(double a, double b) {
-  return is_eq(a, b) || a > b;
-}
-bool is_le(double a, double b) {
-  return is_eq(a, b) || a < b;
-}
 
 double fabs_fn(double v) {
   return std::fabs(v);

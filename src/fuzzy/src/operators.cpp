@@ -8,22 +8,6 @@ namespace pfnav::fuzzy {
 
 namespace {
 
-bool is_eq(double a, double b) {
-  return a == b || std::fabs(a - b) < kTolerance || (std::isnan(a) && std::isnan(b));
-}
-bool is_lt(double a, double b) {
-  return !is_eq(a, b) && a < b;
-}
-bool is_le(double a, double b) {
-  return is_eq(a, b) || a < b;
-}
-bool is_gt(double a, double b) {
-  return !is_eq(a, b) && a > b;
-}
-bool is_ge(double a, double b) {
-  return is_eq(a, b) || a > b;
-}
-
 double scale(double x, double from_min, double from_max, double to_min, double to_max) {
   return (to_max - to_min) / (from_max - from_min) * (x - from_min) + to_min;
 }

@@ -3,6 +3,7 @@
 // comparisons with a tolerance of 1e-6 (`fl::Op::isEq`), so that results agree to the last
 // digit on the boundaries of piecewise terms.
 
+#include <cmath>
 #include <string>
 
 #include "pfnav/fuzzy/engine.hpp"
@@ -10,6 +11,23 @@
 namespace pfnav::fuzzy {
 
 inline constexpr double kTolerance = 1e-6;  // fuzzylite's default macheps
+
+// fuzzylite's comparisons: equal within kTolerance (NaN equals NaN), strict ones exclude that.
+inline bool is_eq(double a, double b) {
+  return a == b || std::fabs(a - b) < kTolerance || (std::isnan(a) && std::isnan(b));
+}
+inline bool is_lt(double a, double b) {
+  return !is_eq(a, b) && a < b;
+}
+inline bool is_le(double a, double b) {
+  return is_eq(a, b) || a < b;
+}
+inline bool is_gt(double a, double b) {
+  return !is_eq(a, b) && a > b;
+}
+inline bool is_ge(double a, double b) {
+  return is_eq(a, b) || a > b;
+}
 
 // Membership of x in a term that needs no engine state (not Linear or Function).
 double membership(const Term& term, double x);
