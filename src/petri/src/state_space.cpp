@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <stdexcept>
 
 #include "pfnav/petri/invariants.hpp"
 #include "transition_program.hpp"
@@ -33,10 +34,13 @@ class Explorer {
     batch_.reset(W);
     if (!codec_.encode(net_.initial_marking().data(), current_.data())) {
       for (std::uint32_t p = 0; p < P; ++p) {
-        if (net_.initial_marking()[p] > codec_.capacity(p)) {
+        if (!codec_.grouped(p) && !codec_.implied(p) &&
+            net_.initial_marking()[p] > codec_.capacity(p)) {
           return Overflow{p, net_.initial_marking()[p]};
         }
       }
+      // Groups and implied places come from invariants that m0 satisfies by construction.
+      throw std::logic_error("the initial marking does not fit the layout its invariants gave");
     }
     store.insert(bytes_of(current_.data()));
     out_.place_bound = net_.initial_marking();
