@@ -2,6 +2,8 @@
 
 #include <muParser.h>
 
+#include "name_table.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -42,14 +44,7 @@ bool Evaluator::parse_activation(const std::string& text, CompiledBlock& cb) {
       {"Lowest", Activation::kLowest},
       {"Proportional", Activation::kProportional},
       {"Threshold", Activation::kThreshold}};
-  bool known = false;
-  for (const auto& [n, a] : kNames) {
-    if (name == n) {
-      cb.activation = a;
-      known = true;
-    }
-  }
-  if (!known) return false;
+  if (!detail::lookup_name(kNames, name, cb.activation)) return false;
   std::vector<std::string> args;
   for (std::string w; words >> w;) args.push_back(w);
   const auto number = [&](std::size_t i, double& out) {
@@ -115,15 +110,10 @@ void Evaluator::compile(const std::string& file) {
         {"LargestOfMaximum", Defuzz::kLargestOfMaximum},
         {"WeightedAverage", Defuzz::kWeightedAverage},
         {"WeightedSum", Defuzz::kWeightedSum}};
-    bool known = false;
-    for (const auto& [name, kind] : kDefuzzifiers) {
-      if (o.defuzzifier.kind == name) {
-        defuzzifier_.push_back(kind);
-        known = true;
-      }
-    }
+    Defuzz kind = Defuzz::kNone;
+    const bool known = detail::lookup_name(kDefuzzifiers, o.defuzzifier.kind, kind);
+    defuzzifier_.push_back(kind);
     if (!known) {
-      defuzzifier_.push_back(Defuzz::kNone);
       problem({}, "output '" + o.name + "': unknown defuzzifier '" + o.defuzzifier.kind + "'");
     }
     const auto& type = o.defuzzifier.type;

@@ -169,7 +169,7 @@ class FllReader {
         }
         break;
       case Section::kInput:
-        if (input_key(engine_.inputs.back(), key, value, at, col)) return;
+        if (variable_key(engine_.inputs.back(), key, value, at, col)) return;
         break;
       case Section::kOutput:
         if (output_key(engine_.outputs.back(), key, value, at, col)) return;
@@ -181,7 +181,6 @@ class FllReader {
     fail(at.line, at.column, "unknown key '" + key + "' here");
   }
 
-  template <class Variable>
   bool variable_key(Variable& v, const std::string& key, const std::string& value,
                     SourcePosition at, int col) {
     if (key == "description") {
@@ -201,11 +200,6 @@ class FllReader {
       return false;
     }
     return true;
-  }
-
-  bool input_key(InputVariable& v, const std::string& key, const std::string& value,
-                 SourcePosition at, int col) {
-    return variable_key(v, key, value, at, col);
   }
 
   bool output_key(OutputVariable& v, const std::string& key, const std::string& value,

@@ -42,7 +42,6 @@ void write_terms(std::ostringstream& o, const std::vector<Term>& terms) {
   }
 }
 
-template <class Variable>
 void write_common(std::ostringstream& o, const Variable& v) {
   if (!v.description.empty()) o << "  description: " << v.description << '\n';
   o << "  enabled: " << boolean(v.enabled) << '\n'

@@ -1,5 +1,7 @@
 #include "pfnav/fuzzy/operators.hpp"
 
+#include "name_table.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -154,13 +156,7 @@ bool norm_from_name(const std::string& name, Norm& norm) {
       {"NilpotentMaximum", Norm::kNilpotentMaximum},
       {"NormalizedSum", Norm::kNormalizedSum},
       {"UnboundedSum", Norm::kUnboundedSum}};
-  for (const auto& [n, v] : kNames) {
-    if (name == n) {
-      norm = v;
-      return true;
-    }
-  }
-  return false;
+  return detail::lookup_name(kNames, name, norm);
 }
 
 bool is_tnorm(Norm n) {

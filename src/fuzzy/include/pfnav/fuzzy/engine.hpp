@@ -43,7 +43,8 @@ struct Term {
   SourcePosition position;
 };
 
-struct InputVariable {
+// What inputs and outputs share.
+struct Variable {
   std::string name, description;
   bool enabled = true;
   double minimum = -std::numeric_limits<double>::infinity();
@@ -51,6 +52,8 @@ struct InputVariable {
   bool lock_range = false;
   std::vector<Term> terms;
 };
+
+struct InputVariable : Variable {};
 
 // "none" is the empty string for norms and the implication.
 struct Defuzzifier {
@@ -60,17 +63,11 @@ struct Defuzzifier {
       "Automatic";  // WeightedAverage/WeightedSum: TakagiSugeno, Tsukamoto, Automatic
 };
 
-struct OutputVariable {
-  std::string name, description;
-  bool enabled = true;
-  double minimum = -std::numeric_limits<double>::infinity();
-  double maximum = std::numeric_limits<double>::infinity();
-  bool lock_range = false;
+struct OutputVariable : Variable {
   std::string aggregation;
   Defuzzifier defuzzifier;
   double default_value = kNaN;
   bool lock_previous = false;
-  std::vector<Term> terms;
 };
 
 // A proposition "variable is [hedges] term"; variable indices count inputs first, then outputs.
