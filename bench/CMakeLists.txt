@@ -3,3 +3,8 @@ target_link_libraries(petri_bench PRIVATE pfnav::petri benchmark::benchmark)
 target_include_directories(petri_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(petri_bench PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pfnav_warnings(petri_bench)
+
+add_executable(fis_bench fis_bench.cpp)
+target_link_libraries(fis_bench PRIVATE pfnav::fuzzy benchmark::benchmark)
+target_compile_definitions(fis_bench PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pfnav_warnings(fis_bench)

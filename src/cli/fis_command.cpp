@@ -105,13 +105,15 @@ struct FisBenchOptions {
   std::string model, fld;
   int runs = 100;
   bool json = false;
+  bool reference = false;
 };
 
 // Like `fuzzylite benchmark`: each run sets the inputs of every FLD row and processes the
 // engine; the timed loop holds nothing else. Outputs are checked against the FLD's output
 // columns when it has them (tolerance 1e-6).
 int run_fis_bench(const FisBenchOptions& o) {
-  fuzzy::Evaluator ev(fuzzy::read_fll_file(o.model), o.model, semantics_of(o.semantics));
+  fuzzy::Evaluator ev(fuzzy::read_fll_file(o.model), o.model, semantics_of(o.semantics),
+                      o.reference ? fuzzy::Execution::kReference : fuzzy::Execution::kCompiled);
   const auto table = fuzzy::read_fld(read_text_file(o.fld), o.fld);
   std::vector<std::pair<std::size_t, std::size_t>> inputs, outputs;
   for (std::size_t c = 0; c < table.header.size(); ++c) {
@@ -150,12 +152,16 @@ int run_fis_bench(const FisBenchOptions& o) {
   if (o.json) {
     std::printf(
         "{ \"model\": \"%s\", \"evaluations\": %zu, \"runs\": %d, \"ns_per_evaluation\": %.3f, "
-        "\"median_ns_per_evaluation\": %.3f, \"errors\": %zu }\n",
-        o.model.c_str(), table.rows.size(), o.runs, mean / rows, median / rows, errors);
+        "\"median_ns_per_evaluation\": %.3f, \"errors\": %zu, \"compiled\": %s }\n",
+        o.model.c_str(), table.rows.size(), o.runs, mean / rows, median / rows, errors,
+        ev.compiled() ? "true" : "false");
   } else {
     std::printf(
-        "%s: %zu evaluations x %d runs: %.1f ns per evaluation (median run %.1f), %zu errors\n",
-        o.model.c_str(), table.rows.size(), o.runs, mean / rows, median / rows, errors);
+        "%s: %zu evaluations x %d runs: %.1f ns per evaluation (median run %.1f), %zu errors\n"
+        "%s\n",
+        o.model.c_str(), table.rows.size(), o.runs, mean / rows, median / rows, errors,
+        ev.compiled() ? "compiled evaluator"
+                      : ("reference evaluator: " + ev.fast_path_note()).c_str());
   }
   if (std::isnan(sink)) std::fflush(stdout);  // keeps the evaluations observable
   return errors == 0 ? kExitOk : kExitInternal;
@@ -191,6 +197,8 @@ void add_fis_command(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::Range(1, 1000000));
   bench->add_flag("--json", b->json, "print the result as JSON");
+  bench->add_flag("--reference", b->reference,
+                  "time the reference evaluator instead of the compiled one");
   add_semantics_option(bench, b->semantics);
   bench->callback([b, &exit_code] { exit_code = run_fis_bench(*b); });
 

@@ -2,7 +2,9 @@
 
 #include <muParser.h>
 
+#include "compiled_engine.hpp"
 #include "name_table.hpp"
+#include "sampled_defuzzifiers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,9 +27,16 @@ struct Evaluator::FunctionSlot {
   mu::Parser parser;
 };
 
-Evaluator::Evaluator(Engine engine, std::string file, WeightedSemantics semantics)
+Evaluator::Evaluator(Engine engine, std::string file, WeightedSemantics semantics,
+                     Execution execution)
     : engine_(std::move(engine)), semantics_(semantics) {
   compile(file);
+  fast_path_note_ = detail::CompiledEngine::unsupported_reason(engine_, semantics_);
+  if (execution == Execution::kReference) {
+    fast_path_note_ = "the reference evaluator was asked for";
+  } else if (fast_path_note_.empty()) {
+    fast_ = std::make_unique<detail::CompiledEngine>(engine_, semantics_);
+  }
 }
 Evaluator::~Evaluator() = default;
 
@@ -249,6 +258,7 @@ double Evaluator::term_membership(const Term& t, double x) const {
 }
 
 double Evaluator::term_activation(std::size_t o, std::size_t term) const {
+  if (fast_) return fast_->term_activation(o, term);
   double result = 0.0;
   for (const auto& a : activated_[o]) {
     if (a.term != term) continue;
@@ -336,60 +346,20 @@ double Evaluator::defuzzify(std::size_t o) const {
   if (!std::isfinite(lo + hi)) return kNaN;
   const int resolution = d.resolution;
   const double dx = (hi - lo) / resolution;
-  if (kind == Defuzz::kCentroid) {
-    double area = 0.0, xc = 0.0;
-    for (int i = 0; i < resolution; ++i) {
-      const double x = lo + (i + 0.5) * dx;
-      const double y = output_membership(o, x);
-      xc += y * x;
-      area += y;
-    }
-    return xc / area;
+  const auto y = [&](int, double x) { return output_membership(o, x); };
+  switch (kind) {
+    case Defuzz::kCentroid:
+      return detail::sampled_centroid(resolution, lo, dx, y);
+    case Defuzz::kBisector:
+      return detail::sampled_bisector(resolution, lo, hi, dx,
+                                      [&](double x) { return output_membership(o, x); });
+    case Defuzz::kSmallestOfMaximum:
+      return detail::sampled_maximum(detail::Maximum::kSmallest, resolution, lo, hi, dx, y);
+    case Defuzz::kLargestOfMaximum:
+      return detail::sampled_maximum(detail::Maximum::kLargest, resolution, lo, hi, dx, y);
+    default:
+      return detail::sampled_maximum(detail::Maximum::kMean, resolution, lo, hi, dx, y);
   }
-  if (kind == Defuzz::kBisector) {
-    int counter = resolution, left = 0, right = 0;
-    double left_area = 0, right_area = 0, x_left = lo, x_right = hi;
-    while (counter-- > 0) {
-      if (is_le(left_area, right_area)) {
-        x_left = lo + (left + 0.5) * dx;
-        left_area += output_membership(o, x_left);
-        ++left;
-      } else {
-        x_right = hi - (right + 0.5) * dx;
-        right_area += output_membership(o, x_right);
-        ++right;
-      }
-    }
-    return (left_area * x_right + right_area * x_left) / (left_area + right_area);
-  }
-  double ymax = -1.0, x_smallest = lo, x_largest = hi;
-  bool same_plateau = false;
-  for (int i = 0; i < resolution; ++i) {
-    const double x = lo + (i + 0.5) * dx;
-    const double y = output_membership(o, x);
-    if (kind == Defuzz::kSmallestOfMaximum) {
-      if (is_gt(y, ymax)) {
-        ymax = y;
-        x_smallest = x;
-      }
-    } else if (kind == Defuzz::kLargestOfMaximum) {
-      if (is_ge(y, ymax)) {
-        ymax = y;
-        x_largest = x;
-      }
-    } else if (is_gt(y, ymax)) {  // MeanOfMaximum
-      ymax = y;
-      x_smallest = x_largest = x;
-      same_plateau = true;
-    } else if (same_plateau && is_eq(y, ymax)) {
-      x_largest = x;
-    } else if (y < ymax) {
-      same_plateau = false;
-    }
-  }
-  if (kind == Defuzz::kSmallestOfMaximum) return x_smallest;
-  if (kind == Defuzz::kLargestOfMaximum) return x_largest;
-  return 0.5 * (x_largest + x_smallest);
 }
 
 double Evaluator::rule_degree(std::size_t b, std::size_t r) const {
@@ -478,25 +448,45 @@ void Evaluator::activate_block(std::size_t b) {
   }
 }
 
+void Evaluator::finish_output(std::size_t o, bool fired, double defuzzified) {
+  const auto& v = engine_.outputs[o];
+  if (!v.enabled) return;
+  if (std::isfinite(output_values_[o])) previous_values_[o] = output_values_[o];
+  double result = kNaN;
+  if (fired) {
+    result = defuzzified;
+  } else if (v.lock_previous && !std::isnan(previous_values_[o])) {
+    result = previous_values_[o];
+  } else {
+    result = v.default_value;
+  }
+  if (v.lock_range && !std::isnan(result)) result = std::clamp(result, v.minimum, v.maximum);
+  output_values_[o] = result;
+}
+
 void Evaluator::process() {
+  if (fast_) {
+    fast_->infer(input_values_.data());
+    for (std::size_t o = 0; o < engine_.outputs.size(); ++o)
+      finish_output(o, fast_->fired(o), fast_->defuzzified(o));
+    return;
+  }
   for (auto& a : activated_) a.clear();
   for (std::size_t b = 0; b < engine_.rule_blocks.size(); ++b) {
     if (engine_.rule_blocks[b].enabled) activate_block(b);
   }
   for (std::size_t o = 0; o < engine_.outputs.size(); ++o) {
-    const auto& v = engine_.outputs[o];
-    if (!v.enabled) continue;
-    if (std::isfinite(output_values_[o])) previous_values_[o] = output_values_[o];
-    double result = kNaN;
-    if (!activated_[o].empty() && defuzzifier_[o] != Defuzz::kNone) {
-      result = defuzzify(o);
-    } else if (v.lock_previous && !std::isnan(previous_values_[o])) {
-      result = previous_values_[o];
-    } else {
-      result = v.default_value;
-    }
-    if (v.lock_range && !std::isnan(result)) result = std::clamp(result, v.minimum, v.maximum);
-    output_values_[o] = result;
+    const bool fired = !activated_[o].empty() && defuzzifier_[o] != Defuzz::kNone;
+    finish_output(o, fired, fired && engine_.outputs[o].enabled ? defuzzify(o) : kNaN);
+  }
+}
+
+void Evaluator::process_batch(const double* inputs, std::size_t rows, double* outputs) {
+  const std::size_t n_in = engine_.inputs.size(), n_out = engine_.outputs.size();
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t i = 0; i < n_in; ++i) set_input(i, inputs[r * n_in + i]);
+    process();
+    for (std::size_t o = 0; o < n_out; ++o) outputs[r * n_out + o] = output_values_[o];
   }
 }
 

@@ -46,17 +46,21 @@ double ramp(const double* p, double x) {
   return (start - x) / (start - end);
 }
 
+double square(double v) {
+  return v * v;  // what std::pow(v, 2) compiles to, spelled out so that every path agrees
+}
+
 double s_shape(double start, double end, double x) {
   if (is_le(x, start)) return 0.0;
-  if (is_le(x, 0.5 * (start + end))) return 2.0 * std::pow((x - start) / (end - start), 2);
-  if (is_lt(x, end)) return 1.0 - 2.0 * std::pow((x - end) / (end - start), 2);
+  if (is_le(x, 0.5 * (start + end))) return 2.0 * square((x - start) / (end - start));
+  if (is_lt(x, end)) return 1.0 - 2.0 * square((x - end) / (end - start));
   return 1.0;
 }
 
 double z_shape(double start, double end, double x) {
   if (is_le(x, start)) return 1.0;
-  if (is_le(x, 0.5 * (start + end))) return 1.0 - 2.0 * std::pow((x - start) / (end - start), 2);
-  if (is_lt(x, end)) return 2.0 * std::pow((x - end) / (end - start), 2);
+  if (is_le(x, 0.5 * (start + end))) return 1.0 - 2.0 * square((x - start) / (end - start));
+  if (is_lt(x, end)) return 2.0 * square((x - end) / (end - start));
   return 0.0;
 }
 
@@ -66,8 +70,8 @@ double concave(const double* p, double x) {
   return is_gt(x, e) ? (i - e) / (-2.0 * e + i + x) : 1.0;
 }
 
-double discrete(const std::vector<double>& xy, double x) {
-  const std::size_t n = xy.size() / 2;
+double discrete(const double* xy, std::size_t count, double x) {
+  const std::size_t n = count / 2;
   if (n == 1) return xy[1];
   if (is_le(x, xy[0])) return xy[1];
   if (is_ge(x, xy[2 * (n - 1)])) return xy[2 * n - 1];
@@ -84,10 +88,12 @@ double sigmoid(double inflection, double slope, double x) {
 }  // namespace
 
 double membership(const Term& t, double x) {
+  return membership(t.kind, t.parameters.data(), t.parameters.size(), t.height, x);
+}
+
+double membership(TermKind kind, const double* p, std::size_t count, double h, double x) {
   if (std::isnan(x)) return std::numeric_limits<double>::quiet_NaN();
-  const double* p = t.parameters.data();
-  const double h = t.height;
-  switch (t.kind) {
+  switch (kind) {
     case TermKind::kTriangle:
       return h * triangle(p, x);
     case TermKind::kTrapezoid:
@@ -127,7 +133,7 @@ double membership(const Term& t, double x) {
     case TermKind::kSpike:
       return h * std::exp(-std::fabs(10.0 / p[1] * (x - p[0])));
     case TermKind::kDiscrete:
-      return h * discrete(t.parameters, x);
+      return h * discrete(p, count, x);
     case TermKind::kConstant:
       return p[0];
     case TermKind::kLinear:
@@ -161,46 +167,6 @@ bool norm_from_name(const std::string& name, Norm& norm) {
 
 bool is_tnorm(Norm n) {
   return n >= Norm::kMinimum && n <= Norm::kNilpotentMinimum;
-}
-
-double apply_norm(Norm n, double a, double b) {
-  switch (n) {
-    case Norm::kNone:
-      return std::numeric_limits<double>::quiet_NaN();
-    case Norm::kMinimum:
-      return std::min(a, b);
-    case Norm::kAlgebraicProduct:
-      return a * b;
-    case Norm::kBoundedDifference:
-      return std::max(0.0, a + b - 1.0);
-    case Norm::kDrasticProduct:
-      return is_eq(std::max(a, b), 1.0) ? std::min(a, b) : 0.0;
-    case Norm::kEinsteinProduct:
-      return (a * b) / (2.0 - (a + b - a * b));
-    case Norm::kHamacherProduct:
-      return (a + b != 0.0) ? (a * b) / (a + b - a * b) : 0.0;
-    case Norm::kNilpotentMinimum:
-      return is_gt(a + b, 1.0) ? std::min(a, b) : 0.0;
-    case Norm::kMaximum:
-      return std::max(a, b);
-    case Norm::kAlgebraicSum:
-      return a + b - (a * b);
-    case Norm::kBoundedSum:
-      return std::min(1.0, a + b);
-    case Norm::kDrasticSum:
-      return is_eq(std::min(a, b), 0.0) ? std::max(a, b) : 1.0;
-    case Norm::kEinsteinSum:
-      return (a + b) / (1.0 + a * b);
-    case Norm::kHamacherSum:
-      return (a * b != 1.0) ? (a + b - 2.0 * a * b) / (1.0 - a * b) : 1.0;
-    case Norm::kNilpotentMaximum:
-      return is_lt(a + b, 1.0) ? std::max(a, b) : 1.0;
-    case Norm::kNormalizedSum:
-      return (a + b) / std::max(1.0, std::max(a, b));
-    case Norm::kUnboundedSum:
-      return a + b;
-  }
-  return std::numeric_limits<double>::quiet_NaN();
 }
 
 bool hedge_from_name(const std::string& name, Hedge& hedge) {

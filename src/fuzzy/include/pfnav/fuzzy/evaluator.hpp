@@ -23,10 +23,20 @@ enum class WeightedSemantics {
   kPerTerm,
 };
 
+namespace detail {
+class CompiledEngine;
+}
+
+// kCompiled runs the model compiled into flat tables when it is within the fast path's scope
+// (fast_path_note() says why not otherwise); kReference always interprets it directly, one
+// membership at a time, as fuzzylite does. Both give the same results.
+enum class Execution { kCompiled, kReference };
+
 class Evaluator {
  public:
   explicit Evaluator(Engine engine, std::string file = "<engine>",
-                     WeightedSemantics semantics = WeightedSemantics::kPerRule);
+                     WeightedSemantics semantics = WeightedSemantics::kPerRule,
+                     Execution execution = Execution::kCompiled);
   ~Evaluator();
   Evaluator(const Evaluator&) = delete;
   Evaluator& operator=(const Evaluator&) = delete;
@@ -38,6 +48,14 @@ class Evaluator {
   void set_input(std::size_t i, double value);  // applies the variable's lock-range
   void process();
   double output(std::size_t o) const { return output_values_[o]; }
+  // Many rows at once: `inputs` holds rows of one value per input variable (in model order),
+  // `outputs` receives rows of one value per output variable. Rows are processed in order, so
+  // lock-previous sees the row before.
+  void process_batch(const double* inputs, std::size_t rows, double* outputs);
+
+  // Whether process() takes the compiled path, and if not, why.
+  bool compiled() const { return fast_ != nullptr; }
+  const std::string& fast_path_note() const { return fast_path_note_; }
   // After process(): the degree output o's term was activated with, aggregated over the rules
   // (its aggregation norm; a sum when none). A navigator reads these to see ties that a
   // defuzzified value hides.
@@ -84,6 +102,7 @@ class Evaluator {
   double antecedent_degree(const Rule& rule, const std::vector<CompiledProposition>& props,
                            int node, const CompiledBlock& block) const;
   double defuzzify(std::size_t o) const;
+  void finish_output(std::size_t o, bool fired, double defuzzified);
   double rule_degree(std::size_t b, std::size_t r) const;
   void trigger(std::size_t b, std::size_t r, double degree);
   void activate_block(std::size_t b);
@@ -105,6 +124,8 @@ class Evaluator {
   std::vector<std::uint32_t> order_;                      // rule order for Highest / Lowest
   std::vector<std::unique_ptr<FunctionSlot>> functions_;  // muparser formulas
   mutable double function_x_ = 0;
+  std::unique_ptr<detail::CompiledEngine> fast_;
+  std::string fast_path_note_;
 };
 
 // fuzzylite-style table: a header of variable names, then one row of values per line.

@@ -1,0 +1,94 @@
+#pragma once
+// Branch-free forms of the piecewise membership functions, for the compiled evaluator: every
+// piece is computed and the right one selected, so that random inputs cost no mispredicted
+// branches. Each piece is the same expression as in operators.cpp, so results are identical.
+// x must not be NaN (the caller handles that); the comparisons are fuzzylite's tolerant ones
+// rewritten for a non-NaN x, e.g. is_le(x, a) ⇔ x − a < tol or x = a.
+
+#include <cmath>
+#include <limits>
+
+#include "pfnav/fuzzy/operators.hpp"
+#include "tolerant.hpp"
+
+namespace pfnav::fuzzy::detail {
+
+// Each kernel divides once: it picks the numerator and denominator of the piece x falls on
+// first, which is the same quotient the reference computes on that piece.
+inline double triangle_kernel(double a, double b, double c, double x) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const bool rising = Tolerant::lt(x, b);
+  const double q = pick(rising, x - a, c - x) / pick(rising, b - a, c - b);
+  double v = pick(rising ? a == -kInf : c == kInf, 1.0, q);
+  v = pick(Tolerant::eq(x, b), 1.0, v);
+  return pick(Tolerant::lt(x, a) | Tolerant::gt(x, c), 0.0, v);
+}
+
+inline double trapezoid_kernel(double a, double b, double c, double d, double x) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const bool rising = Tolerant::lt(x, b);
+  const double q = pick(rising, x - a, d - x) / pick(rising, b - a, d - c);
+  const double rise = a == -kInf ? 1.0 : std::min(1.0, q);
+  const double fall = d == kInf ? 1.0 : q;
+  double v = pick(Tolerant::lt(x, d), fall, d == kInf ? 1.0 : 0.0);
+  v = pick(Tolerant::le(x, c), 1.0, v);
+  v = pick(rising, rise, v);
+  return pick(Tolerant::lt(x, a) | Tolerant::gt(x, d), 0.0, v);
+}
+
+inline double s_shape_kernel(double start, double end, double x) {
+  const bool first_half = Tolerant::le(x, 0.5 * (start + end));
+  const double r = pick(first_half, x - start, x - end) / (end - start);
+  double v = pick(Tolerant::lt(x, end), 1.0 - 2.0 * (r * r), 1.0);
+  v = pick(first_half, 2.0 * (r * r), v);
+  return pick(Tolerant::le(x, start), 0.0, v);
+}
+
+inline double z_shape_kernel(double start, double end, double x) {
+  const bool first_half = Tolerant::le(x, 0.5 * (start + end));
+  const double r = pick(first_half, x - start, x - end) / (end - start);
+  double v = pick(Tolerant::lt(x, end), 2.0 * (r * r), 0.0);
+  v = pick(first_half, 1.0 - 2.0 * (r * r), v);
+  return pick(Tolerant::le(x, start), 1.0, v);
+}
+
+// Whether a kind has a kernel here.
+inline bool has_shape_kernel(TermKind kind) {
+  switch (kind) {
+    case TermKind::kTriangle:
+    case TermKind::kTrapezoid:
+    case TermKind::kRectangle:
+    case TermKind::kSShape:
+    case TermKind::kZShape:
+    case TermKind::kPiShape:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// The membership of x in a term of a kind with a kernel, parameters p0..p3 (unused ones
+// ignored), height h; NaN for a NaN x as in the reference.
+template <TermKind Kind>
+double shape_kernel(double p0, double p1, double p2, double p3, double h, double x) {
+  double v;
+  if constexpr (Kind == TermKind::kTriangle) {
+    v = triangle_kernel(p0, p1, p2, x);
+  } else if constexpr (Kind == TermKind::kTrapezoid) {
+    v = trapezoid_kernel(p0, p1, p2, p3, x);
+  } else if constexpr (Kind == TermKind::kRectangle) {
+    v = pick(Tolerant::ge(x, p0) & Tolerant::le(x, p1), 1.0, 0.0);
+  } else if constexpr (Kind == TermKind::kSShape) {
+    v = s_shape_kernel(p0, p1, x);
+  } else if constexpr (Kind == TermKind::kZShape) {
+    v = z_shape_kernel(p0, p1, x);
+  } else {
+    static_assert(Kind == TermKind::kPiShape);
+    // (h·s)·z, the reference's order of products.
+    return pick(x != x, std::numeric_limits<double>::quiet_NaN(),
+                h * s_shape_kernel(p0, p1, x) * z_shape_kernel(p2, p3, x));
+  }
+  return pick(x != x, std::numeric_limits<double>::quiet_NaN(), h * v);
+}
+
+}  // namespace pfnav::fuzzy::detail
