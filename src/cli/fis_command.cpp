@@ -11,6 +11,7 @@
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/fuzzy/evaluator.hpp"
 #include "pfnav/fuzzy/fll.hpp"
+#include "pfnav/fuzzy/formats.hpp"
 #include "pfnav/fuzzy/plot.hpp"
 
 namespace pfnav::cli {
@@ -38,7 +39,7 @@ struct FisEvalOptions {
 };
 
 int run_fis_eval(const FisEvalOptions& o) {
-  fuzzy::Evaluator ev(fuzzy::read_fll_file(o.model), o.model, semantics_of(o.semantics));
+  fuzzy::Evaluator ev(fuzzy::read_model_file(o.model), o.model, semantics_of(o.semantics));
   const auto& engine = ev.engine();
   // Header: inputs then outputs, like `fuzzylite -of fld -dheader true -dinputs true`.
   std::string header;
@@ -112,7 +113,7 @@ struct FisBenchOptions {
 // engine; the timed loop holds nothing else. Outputs are checked against the FLD's output
 // columns when it has them (tolerance 1e-6).
 int run_fis_bench(const FisBenchOptions& o) {
-  fuzzy::Evaluator ev(fuzzy::read_fll_file(o.model), o.model, semantics_of(o.semantics),
+  fuzzy::Evaluator ev(fuzzy::read_model_file(o.model), o.model, semantics_of(o.semantics),
                       o.reference ? fuzzy::Execution::kReference : fuzzy::Execution::kCompiled);
   const auto table = fuzzy::read_fld(read_text_file(o.fld), o.fld);
   std::vector<std::pair<std::size_t, std::size_t>> inputs, outputs;
@@ -175,7 +176,9 @@ void add_fis_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<FisEvalOptions>();
   auto* eval = fis->add_subcommand(
       "eval", "Evaluate a FIS and print an FLD table (inputs then outputs, 9 decimals).");
-  eval->add_option("model", o->model, "the FIS, an FLL file")->required()->check(CLI::ExistingFile);
+  eval->add_option("model", o->model, "the FIS: an FLL, FIS (MATLAB) or FCL file")
+      ->required()
+      ->check(CLI::ExistingFile);
   eval->add_option("--fld", o->fld,
                    "rows of input values; columns named after inputs are read, others ignored")
       ->check(CLI::ExistingFile);
@@ -186,7 +189,7 @@ void add_fis_command(CLI::App& app, int& exit_code) {
   auto b = std::make_shared<FisBenchOptions>();
   auto* bench = fis->add_subcommand(
       "bench", "Time evaluations like `fuzzylite benchmark`: each run evaluates every FLD row.");
-  bench->add_option("model", b->model, "the FIS, an FLL file")
+  bench->add_option("model", b->model, "the FIS: an FLL, FIS (MATLAB) or FCL file")
       ->required()
       ->check(CLI::ExistingFile);
   bench
@@ -202,16 +205,47 @@ void add_fis_command(CLI::App& app, int& exit_code) {
   add_semantics_option(bench, b->semantics);
   bench->callback([b, &exit_code] { exit_code = run_fis_bench(*b); });
 
+  auto convert_in = std::make_shared<std::string>();
+  auto convert_out = std::make_shared<std::string>();
+  auto convert_to = std::make_shared<std::string>();
+  auto* convert = fis->add_subcommand(
+      "convert",
+      "Convert a FIS between FLL, FIS (MATLAB) and FCL, as fuzzylite 6 does (formats by "
+      "extension).");
+  convert->add_option("model", *convert_in, "the FIS to read (.fll, .fis or .fcl)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  convert->add_option("-o,--output", *convert_out, "the file to write; - for standard output")
+      ->required();
+  convert
+      ->add_option("--to", *convert_to,
+                   "the format to write (default: from the output file's extension)")
+      ->check(CLI::IsMember({"fll", "fis", "fcl"}));
+  convert->callback([convert_in, convert_out, convert_to, &exit_code] {
+    const auto engine = fuzzy::read_model_file(*convert_in);
+    const auto format = !convert_to->empty() ? fuzzy::model_format_of("." + *convert_to)
+                                             : fuzzy::model_format_of(*convert_out);
+    const auto text = fuzzy::write_model(engine, format);
+    if (*convert_out == "-") {
+      std::cout << text;
+    } else {
+      std::ofstream out(*convert_out, std::ios::binary);
+      out << text;
+      if (!out) throw InputError(Diagnostic{*convert_out, {}, "io", "cannot write file", {}});
+    }
+    exit_code = kExitOk;
+  });
+
   auto plot_model = std::make_shared<std::string>();
   auto plot_file = std::make_shared<std::string>();
   auto* plot = fis->add_subcommand(
       "plot", "Draw the membership functions of every variable and the rule table as SVG.");
-  plot->add_option("model", *plot_model, "the FIS, an FLL file")
+  plot->add_option("model", *plot_model, "the FIS: an FLL, FIS (MATLAB) or FCL file")
       ->required()
       ->check(CLI::ExistingFile);
   plot->add_option("--svg", *plot_file, "the SVG file to write")->required();
   plot->callback([plot_model, plot_file, &exit_code] {
-    const auto svg = fuzzy::plot_svg(fuzzy::read_fll_file(*plot_model));
+    const auto svg = fuzzy::plot_svg(fuzzy::read_model_file(*plot_model));
     std::ofstream out(*plot_file, std::ios::binary);
     out << svg;
     if (!out) throw InputError(Diagnostic{*plot_file, {}, "io", "cannot write file", {}});

@@ -1,6 +1,7 @@
 find_package(muparser REQUIRED)
 add_library(pfnav_fuzzy src/term_kinds.cpp src/operators.cpp src/fll_reader.cpp src/fll_writer.cpp
-                        src/evaluator.cpp src/compiled_engine.cpp src/plot.cpp)
+                        src/evaluator.cpp src/compiled_engine.cpp src/plot.cpp
+                        src/fis_format.cpp src/fcl_format.cpp src/model_format.cpp)
 target_compile_options(pfnav_fuzzy PRIVATE -fopenmp-simd)
 add_library(pfnav::fuzzy ALIAS pfnav_fuzzy)
 target_include_directories(pfnav_fuzzy PUBLIC include)

@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "fll_grammar.hpp"
 #include "pfnav/fuzzy/fll.hpp"
 #include "pfnav/fuzzy/operators.hpp"
 
@@ -67,6 +68,150 @@ std::optional<double> parse_number(const std::string& w) {
   const auto [ptr, ec] = std::from_chars(b, e, v);
   if (ec != std::errc() || ptr != e) return std::nullopt;
   return v;
+}
+
+// A rule against the variables of an engine (shared by the FLL, FIS and FCL readers).
+struct RuleParser {
+  const Engine& engine;
+  const std::string& file;
+  const char* category;
+  std::vector<Token> tokens;
+  std::size_t next = 0;
+  int line;
+  Rule rule;
+
+  [[noreturn]] void fail_at(std::size_t k, const std::string& message) {
+    const int col =
+        k < tokens.size()
+            ? tokens[k].column
+            : (tokens.empty() ? 1
+                              : tokens.back().column + static_cast<int>(tokens.back().text.size()));
+    throw InputError(Diagnostic{file, {line, col}, category, "rule: " + message, {}});
+  }
+  const std::string& peek() const {
+    static const std::string kEnd;
+    return next < tokens.size() ? tokens[next].text : kEnd;
+  }
+  void expect(const std::string& word) {
+    if (peek() != word) fail_at(next, "expected '" + word + "'" + found());
+    ++next;
+  }
+  std::string found() const {
+    return next < tokens.size() ? ", found '" + tokens[next].text + "'" : " at the end of the rule";
+  }
+
+  Proposition proposition(bool consequent) {
+    if (next >= tokens.size()) fail_at(next, "expected a variable at the end of the rule");
+    const auto& name = tokens[next].text;
+    Proposition p;
+    bool found_var = false;
+    for (std::size_t i = 0; i < engine.inputs.size() && !found_var; ++i) {
+      if (engine.inputs[i].name == name && !consequent) {
+        p.variable = i;
+        found_var = true;
+      }
+    }
+    for (std::size_t i = 0; i < engine.outputs.size() && !found_var; ++i) {
+      if (engine.outputs[i].name == name) {
+        p.variable = i;
+        p.output = true;
+        found_var = true;
+      }
+    }
+    if (!found_var) {
+      fail_at(next, std::string("unknown ") + (consequent ? "output" : "input") + " variable '" +
+                        name + "'");
+    }
+    ++next;
+    expect("is");
+    while (is_hedge(peek())) {
+      if (peek() == "any") {
+        p.any = true;
+        ++next;
+        return p;
+      }
+      p.hedges.push_back(peek());
+      ++next;
+    }
+    if (next >= tokens.size()) fail_at(next, "expected a term of '" + name + "'");
+    const auto& terms =
+        p.output ? engine.outputs[p.variable].terms : engine.inputs[p.variable].terms;
+    for (std::size_t t = 0; t < terms.size(); ++t) {
+      if (terms[t].name == tokens[next].text) {
+        p.term = t;
+        ++next;
+        return p;
+      }
+    }
+    fail_at(next, "'" + name + "' has no term '" + tokens[next].text + "'");
+  }
+
+  int depth = 0;
+  int primary() {
+    if (peek() == "(") {
+      if (++depth > kMaxNesting)
+        fail_at(next, "parentheses nested deeper than " + std::to_string(kMaxNesting));
+      ++next;
+      const int e = or_expression();
+      expect(")");
+      --depth;
+      return e;
+    }
+    rule.antecedent.push_back({Expression::Kind::kProposition, proposition(false), -1, -1});
+    return static_cast<int>(rule.antecedent.size() - 1);
+  }
+  int and_expression() {
+    int left = primary();
+    while (peek() == "and") {
+      ++next;
+      const int right = primary();
+      rule.antecedent.push_back({Expression::Kind::kAnd, {}, left, right});
+      left = static_cast<int>(rule.antecedent.size() - 1);
+    }
+    return left;
+  }
+  int or_expression() {
+    int left = and_expression();
+    while (peek() == "or") {
+      ++next;
+      const int right = and_expression();
+      rule.antecedent.push_back({Expression::Kind::kOr, {}, left, right});
+      left = static_cast<int>(rule.antecedent.size() - 1);
+    }
+    return left;
+  }
+
+  Rule parse(const std::string& text, SourcePosition at) {
+    rule.text = text;
+    rule.position = at;
+    expect("if");
+    const int root = or_expression();
+    // Make the root the last element, as evaluation expects.
+    if (root != static_cast<int>(rule.antecedent.size()) - 1) fail_at(next, "malformed antecedent");
+    expect("then");
+    rule.consequent.push_back(proposition(true));
+    while (peek() == "and") {
+      ++next;
+      rule.consequent.push_back(proposition(true));
+    }
+    if (peek() == "with") {
+      ++next;
+      if (next >= tokens.size()) fail_at(next, "expected a weight after 'with'");
+      const auto w = parse_number(tokens[next].text);
+      if (!w) fail_at(next, "expected a weight after 'with'" + found());
+      rule.weight = *w;
+      ++next;
+    }
+    if (next < tokens.size()) fail_at(next, "unexpected '" + tokens[next].text + "'");
+    return std::move(rule);
+  }
+};
+
+std::string trimmed(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return {};
+  const auto e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
 }
 
 class FllReader {
@@ -254,43 +399,7 @@ class FllReader {
   }
 
   Term term(const std::string& value, SourcePosition at, int col) {
-    const auto words = tokenize(value, col);
-    if (words.size() < 2) fail(at.line, col, "term needs a name and a type");
-    Term t;
-    t.name = words[0].text;
-    t.position = {at.line, words[0].column};
-    if (!term_kind_from_name(words[1].text, t.kind)) {
-      fail(at.line, words[1].column, "unknown term type '" + words[1].text + "'");
-    }
-    if (t.kind == TermKind::kFunction) {
-      const auto start = static_cast<std::size_t>(words[1].column - col) + words[1].text.size();
-      t.formula = trim(value.substr(std::min(start, value.size())));
-      if (t.formula.empty()) fail(at.line, words[1].column, "Function needs a formula");
-      return t;
-    }
-    for (std::size_t i = 2; i < words.size(); ++i) {
-      t.parameters.push_back(number(words[i].text, at.line, words[i].column));
-    }
-    const int n = term_parameter_count(t.kind);
-    const auto count = static_cast<int>(t.parameters.size());
-    if (t.kind == TermKind::kDiscrete) {
-      if (count % 2 == 1) {
-        t.height = t.parameters.back();
-        t.parameters.pop_back();
-      }
-      if (t.parameters.empty())
-        fail(at.line, words[1].column, "Discrete needs pairs of x y values");
-    } else if (n >= 0) {
-      if (count == n + 1) {
-        t.height = t.parameters.back();
-        t.parameters.pop_back();
-      } else if (count != n) {
-        fail(at.line, words[1].column,
-             std::string(term_kind_name(t.kind)) + " takes " + std::to_string(n) +
-                 " parameters (and an optional height), found " + std::to_string(count));
-      }
-    }
-    return t;
+    return detail::parse_term(value, file_, at, col, "fll");
   }
 
   // ---- rules: parsed once every variable is known -------------------------------------
@@ -304,145 +413,8 @@ class FllReader {
     }
   }
 
-  struct RuleParser {
-    FllReader& reader;
-    std::vector<Token> tokens;
-    std::size_t next = 0;
-    int line;
-    Rule rule;
-
-    [[noreturn]] void fail_at(std::size_t k, const std::string& message) {
-      const int col = k < tokens.size()
-                          ? tokens[k].column
-                          : (tokens.empty() ? 1
-                                            : tokens.back().column +
-                                                  static_cast<int>(tokens.back().text.size()));
-      reader.fail(line, col, "rule: " + message);
-    }
-    const std::string& peek() const {
-      static const std::string kEnd;
-      return next < tokens.size() ? tokens[next].text : kEnd;
-    }
-    void expect(const std::string& word) {
-      if (peek() != word) fail_at(next, "expected '" + word + "'" + found());
-      ++next;
-    }
-    std::string found() const {
-      return next < tokens.size() ? ", found '" + tokens[next].text + "'"
-                                  : " at the end of the rule";
-    }
-
-    Proposition proposition(bool consequent) {
-      if (next >= tokens.size()) fail_at(next, "expected a variable at the end of the rule");
-      const auto& name = tokens[next].text;
-      Proposition p;
-      bool found_var = false;
-      for (std::size_t i = 0; i < reader.engine_.inputs.size() && !found_var; ++i) {
-        if (reader.engine_.inputs[i].name == name && !consequent) {
-          p.variable = i;
-          found_var = true;
-        }
-      }
-      for (std::size_t i = 0; i < reader.engine_.outputs.size() && !found_var; ++i) {
-        if (reader.engine_.outputs[i].name == name) {
-          p.variable = i;
-          p.output = true;
-          found_var = true;
-        }
-      }
-      if (!found_var) {
-        fail_at(next, std::string("unknown ") + (consequent ? "output" : "input") + " variable '" +
-                          name + "'");
-      }
-      ++next;
-      expect("is");
-      while (is_hedge(peek())) {
-        if (peek() == "any") {
-          p.any = true;
-          ++next;
-          return p;
-        }
-        p.hedges.push_back(peek());
-        ++next;
-      }
-      if (next >= tokens.size()) fail_at(next, "expected a term of '" + name + "'");
-      const auto& terms = p.output ? reader.engine_.outputs[p.variable].terms
-                                   : reader.engine_.inputs[p.variable].terms;
-      for (std::size_t t = 0; t < terms.size(); ++t) {
-        if (terms[t].name == tokens[next].text) {
-          p.term = t;
-          ++next;
-          return p;
-        }
-      }
-      fail_at(next, "'" + name + "' has no term '" + tokens[next].text + "'");
-    }
-
-    int depth = 0;
-    int primary() {
-      if (peek() == "(") {
-        if (++depth > kMaxNesting)
-          fail_at(next, "parentheses nested deeper than " + std::to_string(kMaxNesting));
-        ++next;
-        const int e = or_expression();
-        expect(")");
-        --depth;
-        return e;
-      }
-      rule.antecedent.push_back({Expression::Kind::kProposition, proposition(false), -1, -1});
-      return static_cast<int>(rule.antecedent.size() - 1);
-    }
-    int and_expression() {
-      int left = primary();
-      while (peek() == "and") {
-        ++next;
-        const int right = primary();
-        rule.antecedent.push_back({Expression::Kind::kAnd, {}, left, right});
-        left = static_cast<int>(rule.antecedent.size() - 1);
-      }
-      return left;
-    }
-    int or_expression() {
-      int left = and_expression();
-      while (peek() == "or") {
-        ++next;
-        const int right = and_expression();
-        rule.antecedent.push_back({Expression::Kind::kOr, {}, left, right});
-        left = static_cast<int>(rule.antecedent.size() - 1);
-      }
-      return left;
-    }
-
-    Rule parse(const std::string& text, SourcePosition at) {
-      rule.text = text;
-      rule.position = at;
-      expect("if");
-      const int root = or_expression();
-      // Make the root the last element, as evaluation expects.
-      if (root != static_cast<int>(rule.antecedent.size()) - 1)
-        fail_at(next, "malformed antecedent");
-      expect("then");
-      rule.consequent.push_back(proposition(true));
-      while (peek() == "and") {
-        ++next;
-        rule.consequent.push_back(proposition(true));
-      }
-      if (peek() == "with") {
-        ++next;
-        if (next >= tokens.size()) fail_at(next, "expected a weight after 'with'");
-        const auto w = parse_number(tokens[next].text);
-        if (!w) fail_at(next, "expected a weight after 'with'" + found());
-        rule.weight = *w;
-        ++next;
-      }
-      if (next < tokens.size()) fail_at(next, "unexpected '" + tokens[next].text + "'");
-      return std::move(rule);
-    }
-  };
-
   Rule parse_rule(const std::string& text, SourcePosition at) {
-    RuleParser p{*this, tokenize(text, at.column), 0, at.line, {}};
-    return p.parse(text, at);
+    return detail::parse_rule(engine_, text, file_, at, "fll");
   }
 
   std::string_view text_;
@@ -454,6 +426,62 @@ class FllReader {
 };
 
 }  // namespace
+
+namespace detail {
+Term parse_term(const std::string& value, const std::string& file, SourcePosition at, int col,
+                const char* category) {
+  const auto fail = [&](int line, int column, const std::string& message) {
+    throw InputError(Diagnostic{file, {line, column}, category, message, {}});
+  };
+  const auto number = [&](const std::string& w, int line, int column) {
+    const auto v = parse_number(w);
+    if (!v) fail(line, column, "expected a number, found '" + w + "'");
+    return *v;
+  };
+  const auto words = tokenize(value, col);
+  if (words.size() < 2) fail(at.line, col, "term needs a name and a type");
+  Term t;
+  t.name = words[0].text;
+  t.position = {at.line, words[0].column};
+  if (!term_kind_from_name(words[1].text, t.kind)) {
+    fail(at.line, words[1].column, "unknown term type '" + words[1].text + "'");
+  }
+  if (t.kind == TermKind::kFunction) {
+    const auto start = static_cast<std::size_t>(words[1].column - col) + words[1].text.size();
+    t.formula = trimmed(value.substr(std::min(start, value.size())));
+    if (t.formula.empty()) fail(at.line, words[1].column, "Function needs a formula");
+    return t;
+  }
+  for (std::size_t i = 2; i < words.size(); ++i) {
+    t.parameters.push_back(number(words[i].text, at.line, words[i].column));
+  }
+  const int n = term_parameter_count(t.kind);
+  const auto count = static_cast<int>(t.parameters.size());
+  if (t.kind == TermKind::kDiscrete) {
+    if (count % 2 == 1) {
+      t.height = t.parameters.back();
+      t.parameters.pop_back();
+    }
+    if (t.parameters.empty()) fail(at.line, words[1].column, "Discrete needs pairs of x y values");
+  } else if (n >= 0) {
+    if (count == n + 1) {
+      t.height = t.parameters.back();
+      t.parameters.pop_back();
+    } else if (count != n) {
+      fail(at.line, words[1].column,
+           std::string(term_kind_name(t.kind)) + " takes " + std::to_string(n) +
+               " parameters (and an optional height), found " + std::to_string(count));
+    }
+  }
+  return t;
+}
+
+Rule parse_rule(const Engine& engine, const std::string& text, const std::string& file,
+                SourcePosition at, const char* category) {
+  RuleParser p{engine, file, category, tokenize(text, at.column), 0, at.line, {}};
+  return p.parse(text, at);
+}
+}  // namespace detail
 
 Engine read_fll(std::string_view text, const std::string& file) {
   return FllReader(text, file).read();

@@ -3,23 +3,15 @@
 #include <cstdio>
 #include <sstream>
 
+#include "number_format.hpp"
 #include "pfnav/fuzzy/fll.hpp"
 
 namespace pfnav::fuzzy {
 
 namespace {
 
-// fuzzylite writes three decimals; a value that three decimals would change is written in
-// full (shortest exact form), so that write → read is lossless.
 std::string number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char three[64];
-  std::snprintf(three, sizeof three, "%.3f", v);
-  if (std::strtod(three, nullptr) == v) return three;
-  char exact[64];
-  const auto r = std::to_chars(exact, exact + sizeof exact, v);
-  return std::string(exact, r.ptr);
+  return detail::format_number(v);
 }
 
 std::string boolean(bool b) {
@@ -31,14 +23,8 @@ std::string none_if_empty(const std::string& s) {
 
 void write_terms(std::ostringstream& o, const std::vector<Term>& terms) {
   for (const auto& t : terms) {
-    o << "  term: " << t.name << ' ' << term_kind_name(t.kind);
-    if (t.kind == TermKind::kFunction) {
-      o << ' ' << t.formula << '\n';
-      continue;
-    }
-    for (double p : t.parameters) o << ' ' << number(p);
-    if (t.height != 1.0) o << ' ' << number(t.height);
-    o << '\n';
+    o << "  term: " << t.name << ' ' << term_kind_name(t.kind) << ' '
+      << detail::term_parameters_text(t) << '\n';
   }
 }
 

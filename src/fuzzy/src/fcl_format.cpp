@@ -1,0 +1,335 @@
+// IEC 61131-7 Fuzzy Control Language, read and written as fuzzylite 6 does (its exports are the
+// examples' .fcl files). Terms and rules are written in FLL's own grammar inside the blocks.
+
+#include <algorithm>
+#include <sstream>
+
+#include "fll_grammar.hpp"
+#include "number_format.hpp"
+#include "pfnav/fuzzy/formats.hpp"
+
+namespace pfnav::fuzzy {
+
+namespace {
+
+using detail::format_number;
+
+struct Names {
+  const char* fll;
+  const char* fcl;
+};
+constexpr Names kNorms[] = {
+    {"Minimum", "MIN"},           {"AlgebraicProduct", "PROD"}, {"BoundedDifference", "BDIF"},
+    {"DrasticProduct", "DPROD"},  {"EinsteinProduct", "EPROD"}, {"HamacherProduct", "HPROD"},
+    {"NilpotentMinimum", "NMIN"}, {"Maximum", "MAX"},           {"AlgebraicSum", "ASUM"},
+    {"NormalizedSum", "NSUM"},    {"BoundedSum", "BSUM"},       {"DrasticSum", "DSUM"},
+    {"EinsteinSum", "ESUM"},      {"HamacherSum", "HSUM"},      {"NilpotentMaximum", "NMAX"}};
+constexpr Names kDefuzzifiers[] = {{"Centroid", "COG"},         {"Bisector", "COA"},
+                                   {"SmallestOfMaximum", "LM"}, {"LargestOfMaximum", "RM"},
+                                   {"MeanOfMaximum", "MM"},     {"WeightedAverage", "COGS"},
+                                   {"WeightedSum", "COGSS"}};
+
+template <std::size_t N>
+std::string to_fcl(const Names (&table)[N], const std::string& fll) {
+  for (const auto& n : table) {
+    if (fll == n.fll) return n.fcl;
+  }
+  return fll;
+}
+template <std::size_t N>
+std::string from_fcl(const Names (&table)[N], const std::string& fcl) {
+  if (fcl == "NONE") return "";
+  for (const auto& n : table) {
+    if (fcl == n.fcl) return n.fll;
+  }
+  return fcl;
+}
+
+std::string fcl_term(const Term& t) {
+  if (t.kind == TermKind::kConstant) return format_number(t.parameters.at(0));
+  if (t.kind == TermKind::kDiscrete) {
+    std::string out;
+    for (std::size_t i = 0; i + 1 < t.parameters.size(); i += 2) {
+      out += (i ? " (" : "(") + format_number(t.parameters[i]) + ", " +
+             format_number(t.parameters[i + 1]) + ")";
+    }
+    return out;
+  }
+  return std::string(term_kind_name(t.kind)) + " " + detail::term_parameters_text(t);
+}
+
+}  // namespace
+
+std::string write_fcl(const Engine& e) {
+  std::ostringstream o;
+  o << "//Code automatically generated with fuzzylite 6.0.\n\n";
+  o << "FUNCTION_BLOCK " << e.name << "\n\n";
+  o << "VAR_INPUT\n";
+  for (const auto& v : e.inputs) o << "  " << v.name << ": REAL;\n";
+  o << "END_VAR\n\nVAR_OUTPUT\n";
+  for (const auto& v : e.outputs) o << "  " << v.name << ": REAL;\n";
+  o << "END_VAR\n\n";
+  const auto range_and_terms = [&](const Variable& v) {
+    o << "  RANGE := (" << format_number(v.minimum) << " .. " << format_number(v.maximum) << ");\n";
+    for (const auto& t : v.terms) o << "  TERM " << t.name << " := " << fcl_term(t) << ";\n";
+  };
+  for (const auto& v : e.inputs) {
+    o << "FUZZIFY " << v.name << "\n";
+    range_and_terms(v);
+    o << "END_FUZZIFY\n\n";
+  }
+  for (const auto& v : e.outputs) {
+    o << "DEFUZZIFY " << v.name << "\n";
+    range_and_terms(v);
+    if (!v.defuzzifier.kind.empty())
+      o << "  METHOD : " << to_fcl(kDefuzzifiers, v.defuzzifier.kind) << ";\n";
+    if (!v.aggregation.empty()) o << "  ACCU : " << to_fcl(kNorms, v.aggregation) << ";\n";
+    o << "  DEFAULT := " << format_number(v.default_value) << (v.lock_previous ? " | NC" : "")
+      << ";\n";
+    o << "END_DEFUZZIFY\n\n";
+  }
+  for (const auto& b : e.rule_blocks) {
+    o << "RULEBLOCK " << b.name << "\n";
+    if (!b.conjunction.empty()) o << "  AND : " << to_fcl(kNorms, b.conjunction) << ";\n";
+    if (!b.disjunction.empty()) o << "  OR : " << to_fcl(kNorms, b.disjunction) << ";\n";
+    if (!b.implication.empty()) o << "  ACT : " << to_fcl(kNorms, b.implication) << ";\n";
+    for (std::size_t r = 0; r < b.rules.size(); ++r)
+      o << "  RULE " << r + 1 << " : " << b.rules[r].text << "\n";
+    o << "END_RULEBLOCK\n\n";
+  }
+  o << "END_FUNCTION_BLOCK\n";
+  return o.str();
+}
+
+namespace {
+
+class FclReader {
+ public:
+  FclReader(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {}
+
+  Engine read() {
+    std::istringstream lines{std::string(text_)};
+    std::string raw;
+    int line_no = 0, opened_at = 0;
+    std::string block, closing;
+    std::vector<std::pair<std::string, int>> body;
+    while (std::getline(lines, raw)) {
+      ++line_no;
+      std::string line = strip(raw);
+      if (line.empty() || line[0] == '%') continue;
+      std::istringstream words(line);
+      std::string first;
+      words >> first;
+      if (first == "FUNCTION_BLOCK") {
+        engine_.name = trim(line.substr(first.size()));
+        continue;
+      }
+      if (first == "END_FUNCTION_BLOCK") break;
+      const std::string close = closing_of(first);
+      if (block.empty()) {
+        if (close.empty()) fail(line_no, "unknown block '" + first + "'");
+        block = first;
+        closing = close;
+        opened_at = line_no;
+        body.assign(1, {line, line_no});
+      } else if (first == closing) {
+        process(block, body);
+        block.clear();
+      } else if (!close.empty()) {
+        fail(line_no, "expected " + closing + " before " + first);
+      } else {
+        body.push_back({line, line_no});
+      }
+    }
+    if (!block.empty()) fail(opened_at, block + " is not closed by " + closing);
+    for (const auto& [b, text, at] : rules_)
+      engine_.rule_blocks[b].rules.push_back(
+          detail::parse_rule(engine_, text, file_, {at, 1}, "fcl"));
+    return std::move(engine_);
+  }
+
+ private:
+  static std::string closing_of(const std::string& tag) {
+    if (tag == "VAR_INPUT" || tag == "VAR_OUTPUT") return "END_VAR";
+    if (tag == "FUZZIFY") return "END_FUZZIFY";
+    if (tag == "DEFUZZIFY") return "END_DEFUZZIFY";
+    if (tag == "RULEBLOCK") return "END_RULEBLOCK";
+    return "";
+  }
+  static std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t\r");
+    if (b == std::string::npos) return {};
+    return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+  }
+  static std::string strip(std::string s) {
+    for (const char* comment : {"//", "#"}) {
+      const auto at = s.find(comment);
+      if (at != std::string::npos) s.erase(at);
+    }
+    s.erase(std::remove(s.begin(), s.end(), ';'), s.end());
+    return trim(s);
+  }
+  [[noreturn]] void fail(int line, const std::string& message) {
+    throw InputError(Diagnostic{file_, {line, 1}, "fcl", message, {}});
+  }
+  double number(const std::string& w, int line) {
+    const std::string t = trim(w);
+    char* end = nullptr;
+    const double v = std::strtod(t.c_str(), &end);
+    if (t.empty() || *end != '\0') fail(line, "expected a number, found '" + t + "'");
+    return v;
+  }
+  // The value after "KEY :" (or "KEY :=").
+  std::string value_of(const std::string& line, int at) {
+    const auto colon = line.find(':');
+    if (colon == std::string::npos) fail(at, "expected 'key : value', found '" + line + "'");
+    const auto start = colon + (colon + 1 < line.size() && line[colon + 1] == '=' ? 2 : 1);
+    return trim(line.substr(start));
+  }
+
+  using Body = std::vector<std::pair<std::string, int>>;
+
+  void process(const std::string& block, const Body& body) {
+    const std::string name = trim(body[0].first.substr(block.size()));
+    if (block == "VAR_INPUT" || block == "VAR_OUTPUT") {
+      for (std::size_t i = 1; i < body.size(); ++i) {
+        const auto& [line, at] = body[i];
+        const auto colon = line.find(':');
+        if (colon == std::string::npos) fail(at, "expected 'name: REAL', found '" + line + "'");
+        if (block == "VAR_INPUT")
+          engine_.inputs.emplace_back().name = trim(line.substr(0, colon));
+        else
+          engine_.outputs.emplace_back().name = trim(line.substr(0, colon));
+      }
+    } else if (block == "FUZZIFY" || block == "DEFUZZIFY") {
+      variable(block == "FUZZIFY", name, body);
+    } else {
+      rule_block(name, body);
+    }
+  }
+
+  template <class V>
+  V& find(std::vector<V>& vars, const std::string& name, int at, const char* what) {
+    for (auto& v : vars) {
+      if (v.name == name) return v;
+    }
+    fail(at, std::string(what) + " '" + name + "' is not declared in VAR_" +
+                 (std::string(what) == "input" ? "INPUT" : "OUTPUT"));
+  }
+
+  void variable(bool input, const std::string& name, const Body& body) {
+    Variable& v = input
+                      ? static_cast<Variable&>(find(engine_.inputs, name, body[0].second, "input"))
+                      : find(engine_.outputs, name, body[0].second, "output");
+    OutputVariable* out = input ? nullptr : static_cast<OutputVariable*>(&v);
+    for (std::size_t i = 1; i < body.size(); ++i) {
+      const auto& [line, at] = body[i];
+      std::istringstream words(line);
+      std::string key;
+      words >> key;
+      if (key == "RANGE") {
+        std::string range = value_of(line, at);
+        range.erase(std::remove_if(range.begin(), range.end(),
+                                   [](char c) { return c == '(' || c == ')' || c == ' '; }),
+                    range.end());
+        const auto dots = range.find("..");
+        if (dots == std::string::npos) fail(at, "expected RANGE := (minimum .. maximum)");
+        v.minimum = number(range.substr(0, dots), at);
+        v.maximum = number(range.substr(dots + 2), at);
+      } else if (key == "ENABLED") {
+        v.enabled = boolean(value_of(line, at), at);
+      } else if (key == "TERM") {
+        v.terms.push_back(term(line, at));
+      } else if (out && key == "METHOD") {
+        out->defuzzifier.kind = from_fcl(kDefuzzifiers, value_of(line, at));
+      } else if (out && key == "ACCU") {
+        out->aggregation = from_fcl(kNorms, value_of(line, at));
+      } else if (out && key == "DEFAULT") {
+        const std::string value = value_of(line, at);
+        const auto bar = value.find('|');
+        out->default_value = number(value.substr(0, bar), at);
+        if (bar != std::string::npos) {
+          if (trim(value.substr(bar + 1)) != "NC") fail(at, "expected NC after '|'");
+          out->lock_previous = true;
+        }
+      } else if (out && key == "LOCK") {
+        const std::string value = value_of(line, at);
+        out->lock_previous = value.find("PREVIOUS") != std::string::npos;
+        out->lock_range = value.find("RANGE") != std::string::npos;
+        if (!out->lock_previous && !out->lock_range)
+          fail(at, "expected LOCK : PREVIOUS | RANGE, found '" + value + "'");
+      } else {
+        fail(at, "unexpected '" + key + "' in " + (input ? "FUZZIFY " : "DEFUZZIFY ") + name);
+      }
+    }
+  }
+
+  bool boolean(const std::string& v, int at) {
+    if (v == "TRUE") return true;
+    if (v == "FALSE") return false;
+    fail(at, "expected TRUE or FALSE, found '" + v + "'");
+  }
+
+  // TERM name := Kind parameters | number (a Constant) | (x, y) (x, y) ... (a Discrete)
+  Term term(const std::string& line, int at) {
+    const auto assign = line.find(":=");
+    if (assign == std::string::npos) fail(at, "expected TERM name := ..., found '" + line + "'");
+    const std::string name = trim(line.substr(4, assign - 4));
+    std::string value = trim(line.substr(assign + 2));
+    if (value.empty()) fail(at, "term '" + name + "' has no definition");
+    std::string text;
+    if (value[0] == '(') {
+      std::replace_if(
+          value.begin(), value.end(), [](char c) { return c == '(' || c == ')' || c == ','; }, ' ');
+      text = name + " Discrete " + value;
+    } else if (std::isdigit(static_cast<unsigned char>(value[0])) || value[0] == '-' ||
+               value[0] == '+' || value[0] == '.' || value.rfind("nan", 0) == 0 ||
+               value.rfind("inf", 0) == 0) {
+      text = name + " Constant " + value;
+    } else {
+      text = name + " " + value;
+    }
+    return detail::parse_term(text, file_, {at, 1}, 1, "fcl");
+  }
+
+  void rule_block(const std::string& name, const Body& body) {
+    RuleBlock& b = engine_.rule_blocks.emplace_back();
+    b.name = name;
+    b.activation = "General";
+    const std::size_t index = engine_.rule_blocks.size() - 1;
+    for (std::size_t i = 1; i < body.size(); ++i) {
+      const auto& [line, at] = body[i];
+      const std::string key = line.substr(0, line.find_first_of(" :"));
+      if (key == "AND")
+        b.conjunction = from_fcl(kNorms, value_of(line, at));
+      else if (key == "OR")
+        b.disjunction = from_fcl(kNorms, value_of(line, at));
+      else if (key == "ACT")
+        b.implication = from_fcl(kNorms, value_of(line, at));
+      else if (key == "ENABLED")
+        b.enabled = boolean(value_of(line, at), at);
+      else if (key == "RULE")
+        rules_.push_back({index, value_of(line, at), at});
+      else
+        fail(at, "unexpected '" + key + "' in RULEBLOCK " + name);
+    }
+  }
+
+  std::string_view text_;
+  std::string file_;
+  Engine engine_;
+  struct PendingRule {
+    std::size_t block;
+    std::string text;
+    int line;
+  };
+  std::vector<PendingRule> rules_;
+};
+
+}  // namespace
+
+Engine read_fcl(std::string_view text, const std::string& file) {
+  return FclReader(text, file).read();
+}
+
+}  // namespace pfnav::fuzzy

@@ -1,0 +1,22 @@
+#pragma once
+// The FLL grammar of terms ("name Triangle 0 1 2 [height]") and rules ("if a is [hedges] t and
+// ... then o is t ... [with w]"), shared by every format reader: FCL writes terms and rules
+// the same way, and FIS rules are translated to this text.
+
+#include <string>
+
+#include "pfnav/common/diagnostic.hpp"
+#include "pfnav/fuzzy/engine.hpp"
+
+namespace pfnav::fuzzy::detail {
+
+// Throws InputError at `at` (line, and the column where `text` starts) in `file`, with the
+// diagnostic category given (e.g. "fis").
+// "name Kind parameters... [height]" as in FLL; `col` is where `value` starts.
+Term parse_term(const std::string& value, const std::string& file, SourcePosition at, int col,
+                const char* category);
+
+Rule parse_rule(const Engine& engine, const std::string& text, const std::string& file,
+                SourcePosition at, const char* category);
+
+}  // namespace pfnav::fuzzy::detail
