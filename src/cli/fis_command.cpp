@@ -107,10 +107,12 @@ struct FisBenchOptions {
   int runs = 100;
   bool json = false;
   bool reference = false;
+  bool rowwise = false;
 };
 
-// Like `fuzzylite benchmark`: each run sets the inputs of every FLD row and processes the
-// engine; the timed loop holds nothing else. Outputs are checked against the FLD's output
+// Like `fuzzylite benchmark`: each run evaluates every FLD row, in order (by default through
+// the batch API, which evaluates independent rows a chunk at a time; --rowwise: one process()
+// per row); the timed loop holds nothing else. Outputs are checked against the FLD's output
 // columns when it has them (tolerance 1e-6).
 int run_fis_bench(const FisBenchOptions& o) {
   fuzzy::Evaluator ev(fuzzy::read_model_file(o.model), o.model, semantics_of(o.semantics),
@@ -123,12 +125,29 @@ int run_fis_bench(const FisBenchOptions& o) {
     else if (auto k = ev.find_output(table.header[c]))
       outputs.push_back({c, *k});
   }
+  // The input columns as rows of the engine's inputs (unlisted inputs stay NaN).
+  const std::size_t n_in = ev.engine().inputs.size(), n_out = ev.engine().outputs.size();
+  std::vector<double> in(table.rows.size() * n_in, fuzzy::kNaN), out(table.rows.size() * n_out);
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    for (auto [c, i] : inputs) in[r * n_in + i] = table.rows[r][c];
+  }
+  // One run: every row, one process() each (--rowwise), or the batch API over the table.
+  const auto run_once = [&] {
+    if (!o.rowwise) {
+      ev.process_batch(in.data(), table.rows.size(), out.data());
+      return;
+    }
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+      for (std::size_t i = 0; i < n_in; ++i) ev.set_input(i, in[r * n_in + i]);
+      ev.process();
+      for (std::size_t k = 0; k < n_out; ++k) out[r * n_out + k] = ev.output(k);
+    }
+  };
+  run_once();
   std::size_t errors = 0;
-  for (const auto& row : table.rows) {
-    for (auto [c, i] : inputs) ev.set_input(i, row[c]);
-    ev.process();
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
     for (auto [c, k] : outputs) {
-      const double want = row[c], got = ev.output(k);
+      const double want = table.rows[r][c], got = out[r * n_out + k];
       if (!((std::isnan(want) && std::isnan(got)) || std::fabs(want - got) <= 1e-6)) ++errors;
     }
   }
@@ -136,13 +155,10 @@ int run_fis_bench(const FisBenchOptions& o) {
   double sink = 0;
   for (int r = 0; r < o.runs; ++r) {
     const auto start = std::chrono::steady_clock::now();
-    for (const auto& row : table.rows) {
-      for (auto [c, i] : inputs) ev.set_input(i, row[c]);
-      ev.process();
-    }
+    run_once();
     run_ns.push_back(
         std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count());
-    sink += ev.output(0);
+    sink += out.empty() ? 0.0 : out.back();
   }
   std::sort(run_ns.begin(), run_ns.end());
   const double rows = static_cast<double>(std::max<std::size_t>(1, table.rows.size()));
@@ -153,9 +169,10 @@ int run_fis_bench(const FisBenchOptions& o) {
   if (o.json) {
     std::printf(
         "{ \"model\": \"%s\", \"evaluations\": %zu, \"runs\": %d, \"ns_per_evaluation\": %.3f, "
-        "\"median_ns_per_evaluation\": %.3f, \"errors\": %zu, \"compiled\": %s }\n",
+        "\"median_ns_per_evaluation\": %.3f, \"errors\": %zu, \"compiled\": %s, "
+        "\"mode\": \"%s\" }\n",
         o.model.c_str(), table.rows.size(), o.runs, mean / rows, median / rows, errors,
-        ev.compiled() ? "true" : "false");
+        ev.compiled() ? "true" : "false", o.rowwise ? "rowwise" : "batch");
   } else {
     std::printf(
         "%s: %zu evaluations x %d runs: %.1f ns per evaluation (median run %.1f), %zu errors\n"
@@ -202,6 +219,8 @@ void add_fis_command(CLI::App& app, int& exit_code) {
   bench->add_flag("--json", b->json, "print the result as JSON");
   bench->add_flag("--reference", b->reference,
                   "time the reference evaluator instead of the compiled one");
+  bench->add_flag("--rowwise", b->rowwise,
+                  "one set_input/process per row, as fuzzylite does, instead of the batch API");
   add_semantics_option(bench, b->semantics);
   bench->callback([b, &exit_code] { exit_code = run_fis_bench(*b); });
 

@@ -105,7 +105,8 @@ TEST_P(CompiledEvaluator, BatchEqualsOneRowAtATime) {
   const auto path = model_path(GetParam());
   const auto engine = read_fll_file(path);
   Evaluator a(engine, path), b(engine, path);
-  const std::size_t n_in = engine.inputs.size(), n_out = engine.outputs.size(), rows = 64;
+  // More rows than one batch chunk, some NaN and some out of range.
+  const std::size_t n_in = engine.inputs.size(), n_out = engine.outputs.size(), rows = 300;
   std::mt19937_64 rng(3);
   std::vector<double> in(rows * n_in), out(rows * n_out);
   for (std::size_t r = 0; r < rows; ++r) {
@@ -113,7 +114,7 @@ TEST_P(CompiledEvaluator, BatchEqualsOneRowAtATime) {
       const auto& v = engine.inputs[i];
       std::uniform_real_distribution<double> d(std::isfinite(v.minimum) ? v.minimum : -1,
                                                std::isfinite(v.maximum) ? v.maximum : 1);
-      in[r * n_in + i] = d(rng);
+      in[r * n_in + i] = r % 37 == 5 ? kNaN : r % 41 == 7 ? v.maximum + 1 : d(rng);
     }
   }
   a.process_batch(in.data(), rows, out.data());
@@ -121,6 +122,12 @@ TEST_P(CompiledEvaluator, BatchEqualsOneRowAtATime) {
     for (std::size_t i = 0; i < n_in; ++i) b.set_input(i, in[r * n_in + i]);
     b.process();
     for (std::size_t o = 0; o < n_out; ++o) EXPECT_TRUE(same(out[r * n_out + o], b.output(o))) << r;
+  }
+  // Afterwards the evaluator stands where one-row-at-a-time left it.
+  for (std::size_t o = 0; o < n_out; ++o) {
+    EXPECT_TRUE(same(a.output(o), b.output(o)));
+    for (std::size_t t = 0; t < engine.outputs[o].terms.size(); ++t)
+      EXPECT_TRUE(same(a.term_activation(o, t), b.term_activation(o, t)));
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <tuple>
 
@@ -42,32 +43,84 @@ Norm norm_named(const std::string& name) {
   return n;
 }
 
+// Four doubles at once (GCC/Clang vector extension: AVX on x86-64, two SSE halves without it).
+using V4 = double __attribute__((vector_size(32)));
+inline V4 load4(const double* p) {
+  V4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline V4 splat4(double a) {
+  return V4{a, a, a, a};
+}
+inline V4 max4(V4 a, V4 b) {
+  return a < b ? b : a;  // std::max(a, b), lane by lane
+}
+
+// The implications with a vector form; each also works on one double.
+struct MinimumImplication {
+  static double apply(double m, double a) { return min_of(m, a); }
+  static V4 apply(V4 m, V4 a) { return a < m ? a : m; }
+};
+struct ProductImplication {
+  static double apply(double m, double a) { return m * a; }
+  static V4 apply(V4 m, V4 a) { return m * a; }
+};
+
 // Σ y_i and Σ y_i·x_i over samples from..to of the maximum of K terms, each clipped (or
 // scaled) at its degree: tables are zero outside a term's support, so one pass over the union
-// of the supports is exact. (Indices are size_t and the spans start at zero so that the loop
-// vectorises without gathers.)
+// of the supports is exact. Two vector accumulators hide the adds' latency; the epilogue is a
+// short tree instead of a horizontal reduction through memory.
 template <int K, class Implication>
 void centroid_sums(const double* const* tables, const double* degrees, const double* x,
-                   std::uint32_t from, std::uint32_t to, Implication implication, double& area,
-                   double& xc) {
+                   std::uint32_t from, std::uint32_t to, double& area, double& xc) {
   const double* t[K];
   double a[K];
+  V4 av[K];
   for (int k = 0; k < K; ++k) {
     t[k] = tables[k] + from;
     a[k] = degrees[k];
+    av[k] = splat4(a[k]);
   }
   const double* xs = x + from;
   const std::size_t n = to > from ? to - from : 0;
-  double s = 0.0, sx = 0.0;
-#pragma omp simd reduction(+ : s, sx)
-  for (std::size_t i = 0; i < n; ++i) {
-    double y = implication(t[0][i], a[0]);
-    for (int k = 1; k < K; ++k) y = std::max(y, implication(t[k][i], a[k]));
-    sx += y * xs[i];
-    s += y;
+  V4 s0 = splat4(0.0), s1 = s0, sx0 = s0, sx1 = s0;
+  std::size_t i = 0;
+  const auto aggregate = [&](std::size_t j) {
+    V4 y = Implication::apply(load4(t[0] + j), av[0]);
+    for (int k = 1; k < K; ++k) y = max4(y, Implication::apply(load4(t[k] + j), av[k]));
+    return y;
+  };
+  for (; i + 8 <= n; i += 8) {
+    const V4 y0 = aggregate(i), y1 = aggregate(i + 4);
+    s0 += y0;
+    s1 += y1;
+    sx0 += y0 * load4(xs + i);
+    sx1 += y1 * load4(xs + i + 4);
   }
-  area += s;
-  xc += sx;
+  const V4 s = s0 + s1, sx = sx0 + sx1;
+  double sum = (s[0] + s[1]) + (s[2] + s[3]), sum_x = (sx[0] + sx[1]) + (sx[2] + sx[3]);
+  for (; i < n; ++i) {
+    double y = Implication::apply(t[0][i], a[0]);
+    for (int k = 1; k < K; ++k) y = std::max(y, Implication::apply(t[k][i], a[k]));
+    sum_x += y * xs[i];
+    sum += y;
+  }
+  area += sum;
+  xc += sum_x;
+}
+
+// Any implication, one sample at a time.
+template <class Implication>
+void centroid_sums_scalar(const double* const* tables, const double* degrees, std::size_t k,
+                          const double* x, std::uint32_t from, std::uint32_t to,
+                          Implication implication, double& area, double& xc) {
+  for (std::uint32_t i = from; i < to; ++i) {
+    double y = 0.0;
+    for (std::size_t j = 0; j < k; ++j) y = std::max(y, implication(tables[j][i], degrees[j]));
+    xc += y * x[i];
+    area += y;
+  }
 }
 
 template <class Implication>
@@ -77,7 +130,7 @@ void max_into(double* scratch, const double* table, std::uint32_t from, std::uin
   const double* t = table + from;
   const std::size_t n = to > from ? to - from : 0;
 #pragma omp simd
-  for (std::size_t i = 0; i < n; ++i) y[i] = std::max(y[i], implication(t[i], a));
+  for (std::size_t i = 0; i < n; ++i) y[i] = max_of(y[i], implication(t[i], a));
 }
 
 void sums_of(const double* y, const double* x, std::uint32_t from, std::uint32_t to, double& area,
@@ -99,7 +152,7 @@ void sums_of(const double* y, const double* x, std::uint32_t from, std::uint32_t
 template <class F>
 void with_implication(Norm n, F&& f) {
   if (n == Norm::kMinimum)
-    f([](double m, double a) { return std::min(m, a); });
+    f([](double m, double a) { return min_of(m, a); });
   else if (n == Norm::kAlgebraicProduct)
     f([](double m, double a) { return m * a; });
   else  // a term that did not fire (a = 0) contributes nothing, whatever the t-norm
@@ -195,9 +248,10 @@ CompiledEngine::CompiledEngine(const Engine& engine, WeightedSemantics semantics
   }
   leaf_value_.assign(leaves_.size(), 0.0);
   group_leaves();
+  prepare_batch();
   std::size_t terms = 0;
   for (const auto& out : outputs_) terms = std::max<std::size_t>(terms, out.term_count);
-  active_.reserve(terms);
+  active_.assign(terms, 0);
 }
 
 CompiledEngine::FlatTerm CompiledEngine::flatten(const Term& t) {
@@ -556,6 +610,9 @@ void CompiledEngine::evaluate_leaves(const double* inputs) {
       case TermKind::kRectangle:
         run(evaluate_group<TermKind::kRectangle>);
         break;
+      case TermKind::kRamp:
+        run(evaluate_group<TermKind::kRamp>);
+        break;
       case TermKind::kSShape:
         run(evaluate_group<TermKind::kSShape>);
         break;
@@ -755,7 +812,8 @@ double CompiledEngine::defuzzify_weighted(std::size_t o) const {
 
 double CompiledEngine::aggregate_at(const Output& out, double x) const {
   double mu = 0.0;
-  for (const auto t : active_) {
+  for (std::size_t j = 0; j < active_count_; ++j) {
+    const auto t = active_[j];
     const double a = term_degree_[out.term_base + t];
     mu = std::max(mu,
                   apply_norm(out.implication, term_value(output_terms_[out.term_base + t], x), a));
@@ -768,7 +826,8 @@ void CompiledEngine::aggregate_into_scratch(Output& out, std::uint32_t from, std
   std::fill(y + from, y + to, 0.0);
   const auto n = static_cast<std::size_t>(out.resolution);
   with_implication(out.implication, [&](auto implication) {
-    for (const auto t : active_) {
+    for (std::size_t j = 0; j < active_count_; ++j) {
+      const auto t = active_[j];
       max_into(y, out.table.data() + t * n, std::max(from, out.first[t]), std::min(to, out.end[t]),
                term_degree_[out.term_base + t], implication);
     }
@@ -802,11 +861,11 @@ double CompiledEngine::defuzzify_integral(Output& out) {
     return out.integral == Output::Integral::kCentroid ? xc / area : scan.result(kind);
   }
   const auto n = static_cast<std::size_t>(out.resolution);
-  active_.clear();
+  active_count_ = 0;
   std::uint32_t from = static_cast<std::uint32_t>(out.resolution), to = 0;
   for (std::uint32_t t = 0; t < out.term_count; ++t) {
     if (term_degree_[out.term_base + t] > 0.0 && out.first[t] < out.end[t]) {
-      active_.push_back(t);
+      active_[active_count_++] = t;
       from = std::min(from, out.first[t]);
       to = std::max(to, out.end[t]);
     }
@@ -820,33 +879,46 @@ double CompiledEngine::defuzzify_integral(Output& out) {
     double area = 0.0, xc = 0.0;
     const double* tables[kFusedTerms];
     double degrees[kFusedTerms];
-    const std::size_t k = active_.size();
+    const std::size_t k = active_count_;
     for (std::size_t j = 0; j < k && j < kFusedTerms; ++j) {
       tables[j] = out.table.data() + active_[j] * n;
       degrees[j] = term_degree_[out.term_base + active_[j]];
     }
-    with_implication(out.implication, [&](auto implication) {
-      const double* x = out.x.data();
+    const double* x = out.x.data();
+    const auto fused = [&](auto implication_tag) {
+      using I = decltype(implication_tag);
       switch (k) {
         case 0:
           break;
         case 1:
-          centroid_sums<1>(tables, degrees, x, from, to, implication, area, xc);
+          centroid_sums<1, I>(tables, degrees, x, from, to, area, xc);
           break;
         case 2:
-          centroid_sums<2>(tables, degrees, x, from, to, implication, area, xc);
+          centroid_sums<2, I>(tables, degrees, x, from, to, area, xc);
           break;
         case 3:
-          centroid_sums<3>(tables, degrees, x, from, to, implication, area, xc);
+          centroid_sums<3, I>(tables, degrees, x, from, to, area, xc);
           break;
         case 4:
-          centroid_sums<4>(tables, degrees, x, from, to, implication, area, xc);
+          centroid_sums<4, I>(tables, degrees, x, from, to, area, xc);
           break;
         default:
           aggregate_into_scratch(out, from, to);
           sums_of(out.scratch.data(), x, from, to, area, xc);
       }
-    });
+    };
+    if (out.implication == Norm::kMinimum) {
+      fused(MinimumImplication{});
+    } else if (out.implication == Norm::kAlgebraicProduct) {
+      fused(ProductImplication{});
+    } else if (k <= kFusedTerms) {
+      with_implication(out.implication, [&](auto implication) {
+        centroid_sums_scalar(tables, degrees, k, x, from, to, implication, area, xc);
+      });
+    } else {
+      aggregate_into_scratch(out, from, to);
+      sums_of(out.scratch.data(), x, from, to, area, xc);
+    }
     return xc / area;
   }
   aggregate_into_scratch(out, 0, static_cast<std::uint32_t>(n));
@@ -855,6 +927,379 @@ double CompiledEngine::defuzzify_integral(Output& out) {
                                                                  : Maximum::kMean;
   return sampled_maximum(kind, out.resolution, out.lo, out.hi, out.dx,
                          [&](int i, double) { return out.scratch[static_cast<std::size_t>(i)]; });
+}
+
+void CompiledEngine::prepare_batch() {
+  batchable_ = true;
+  for (const auto& b : blocks_) batchable_ = batchable_ && b.chain > 0 && b.dense;
+  for (const auto& out : outputs_) {
+    batchable_ =
+        batchable_ && (out.aggregation == Norm::kMaximum || out.aggregation == Norm::kNone);
+  }
+  if (!batchable_) return;
+  std::size_t rules = 0, terms = 0;
+  for (const auto& b : blocks_) rules = std::max(rules, b.weight.size());
+  rules = std::min<std::size_t>(rules, 1);  // batch_block keeps one rule's degrees at a time
+  for (const auto& out : outputs_) terms += out.term_count;
+  batch_x_.assign(engine_.inputs.size() * kBatch, 0.0);
+  batch_leaf_.assign(leaves_.size() * kBatch, 0.0);
+  batch_degree_.assign(rules * kBatch, 0.0);
+  batch_term_.assign(terms * kBatch, 0.0);
+  batch_sum_.assign(outputs_.size() * kBatch, 0.0);
+  batch_weights_.assign(outputs_.size() * kBatch, 0.0);
+  batch_fired_.assign(outputs_.size() * kBatch, 0);
+  batch_value_.assign(kBatch, 0.0);
+  batch_scan_.assign(5 * kBatch, 0.0);
+}
+
+namespace {
+template <TermKind Kind>
+void batch_group(const double* p, double h, const double* x, double* out, std::size_t rows) {
+  const double p0 = p[0], p1 = p[1], p2 = p[2], p3 = p[3];
+#pragma omp simd
+  for (std::size_t r = 0; r < rows; ++r) out[r] = shape_kernel<Kind>(p0, p1, p2, p3, h, x[r]);
+}
+}  // namespace
+
+// Every leaf for every row: one vector loop across rows per leaf.
+void CompiledEngine::batch_leaves(std::size_t rows) {
+  for (const auto& g : shape_groups_) {
+    for (std::size_t i = 0; i < g.leaf.size(); ++i) {
+      const double p[4] = {g.p0[i], g.p1[i], g.p2[i], g.p3[i]};
+      const double* x = batch_x_.data() + g.input[i] * kBatch;
+      double* out = batch_leaf_.data() + g.leaf[i] * kBatch;
+      switch (g.kind) {
+        case TermKind::kTriangle:
+          batch_group<TermKind::kTriangle>(p, g.height[i], x, out, rows);
+          break;
+        case TermKind::kTrapezoid:
+          batch_group<TermKind::kTrapezoid>(p, g.height[i], x, out, rows);
+          break;
+        case TermKind::kRectangle:
+          batch_group<TermKind::kRectangle>(p, g.height[i], x, out, rows);
+          break;
+        case TermKind::kRamp:
+          batch_group<TermKind::kRamp>(p, g.height[i], x, out, rows);
+          break;
+        case TermKind::kSShape:
+          batch_group<TermKind::kSShape>(p, g.height[i], x, out, rows);
+          break;
+        case TermKind::kZShape:
+          batch_group<TermKind::kZShape>(p, g.height[i], x, out, rows);
+          break;
+        default:
+          batch_group<TermKind::kPiShape>(p, g.height[i], x, out, rows);
+      }
+    }
+  }
+  for (const auto i : other_leaves_) {
+    const Leaf& leaf = leaves_[i];
+    double* out = batch_leaf_.data() + i * kBatch;
+    for (std::size_t r = 0; r < rows; ++r) {
+      out[r] = leaf.kind == Leaf::Kind::kDisabled ? 0.0
+               : leaf.kind == Leaf::Kind::kAny
+                   ? 1.0
+                   : term_value(leaf.term, batch_x_[leaf.input * kBatch + r]);
+    }
+  }
+  for (const auto i : hedged_leaves_) {
+    const Leaf& leaf = leaves_[i];
+    if (leaf.kind == Leaf::Kind::kDisabled) continue;
+    double* out = batch_leaf_.data() + i * kBatch;
+    for (std::size_t r = 0; r < rows; ++r) {
+      for (auto h = leaf.hedge_end; h-- > leaf.hedge_begin;)
+        out[r] = apply_hedge(hedges_[h], out[r]);
+    }
+  }
+}
+
+// A dense chain block for every row, a rule at a time: its degrees across the chunk's rows
+// (one vector loop), then each of its conclusions applied while they are still in L1.
+void CompiledEngine::batch_block(const Block& b, std::size_t rows) {
+  const std::size_t n_rules = b.weight.size(), length = b.chain;
+  const Norm norm = b.chain_norm;
+  double* d = batch_degree_.data();
+  for (std::size_t r = 0; r < n_rules; ++r) {
+    const std::uint32_t* leaves = b.chain_leaves.data() + r * length;
+    const double w = b.weight[r];
+    const double* l0 = batch_leaf_.data() + leaves[0] * kBatch;
+    if (length == 1) {
+#pragma omp simd
+      for (std::size_t k = 0; k < rows; ++k) d[k] = w * l0[k];
+    } else if (length == 3 && norm == Norm::kMinimum) {  // the paper's rules, in one pass
+      const double* l1 = batch_leaf_.data() + leaves[1] * kBatch;
+      const double* l2 = batch_leaf_.data() + leaves[2] * kBatch;
+#pragma omp simd
+      for (std::size_t k = 0; k < rows; ++k) d[k] = w * min_of(min_of(l0[k], l1[k]), l2[k]);
+    } else {
+      const double* l1 = batch_leaf_.data() + leaves[1] * kBatch;
+      for (std::size_t k = 0; k < rows; ++k) d[k] = apply_norm(norm, l0[k], l1[k]);
+      for (std::size_t j = 2; j < length; ++j) {
+        const double* v = batch_leaf_.data() + leaves[j] * kBatch;
+        for (std::size_t k = 0; k < rows; ++k) d[k] = apply_norm(norm, d[k], v[k]);
+      }
+#pragma omp simd
+      for (std::size_t k = 0; k < rows; ++k) d[k] = w * d[k];
+    }
+    for (auto c = b.consequent_begin[r]; c < b.consequent_begin[r + 1]; ++c) {
+      const Consequent& con = b.consequents[c];
+      const Output& out = outputs_[con.output];
+      if (!out.enabled) continue;
+      if (out.mode == Mode::kWeighted && !out.per_term) {
+        // Summed per rule, in rule order; its terms' aggregates are not needed per row.
+        double* sum = batch_sum_.data() + con.output * kBatch;
+        double* weights = batch_weights_.data() + con.output * kBatch;
+        const FlatTerm& term = output_terms_[out.term_base + con.term];
+        if (out.sugeno && term.kind == TermKind::kConstant) {
+          const double z = params_[term.offset];
+#pragma omp simd
+          for (std::size_t k = 0; k < rows; ++k) {
+            const bool fires = d[k] >= kTolerance;
+            sum[k] += pick(fires, d[k] * z, 0.0);
+            weights[k] += pick(fires, d[k], 0.0);
+          }
+          continue;
+        }
+        for (std::size_t k = 0; k < rows; ++k) {
+          if (term.kind == TermKind::kLinear) {
+            double v = 0.0;
+            const double* p = params_.data() + term.offset;
+            const std::size_t n_in = engine_.inputs.size();
+            for (std::size_t j = 0; j < n_in && j < term.count; ++j)
+              v += p[j] * batch_x_[j * kBatch + k];
+            if (term.count > n_in) v += p[term.count - 1];
+            linear_value_[out.term_base + con.term] = v;
+          }
+          const bool fires = d[k] >= kTolerance;
+          const double z = weighted_value(out, con.term, d[k]);
+          sum[k] += pick(fires, d[k] * z, 0.0);
+          weights[k] += pick(fires, d[k], 0.0);
+        }
+        continue;
+      }
+      double* acc = batch_term_.data() + (out.term_base + con.term) * kBatch;
+      if (out.aggregation == Norm::kMaximum) {
+#pragma omp simd
+        for (std::size_t k = 0; k < rows; ++k)
+          acc[k] = max_of(acc[k], pick(d[k] >= kTolerance, d[k], 0.0));
+      } else {
+#pragma omp simd
+        for (std::size_t k = 0; k < rows; ++k) acc[k] += pick(d[k] >= kTolerance, d[k], 0.0);
+      }
+    }
+  }
+}
+
+void CompiledEngine::infer_batch(const double* inputs, std::size_t rows, double* defuzzified,
+                                 unsigned char* fired) {
+  const std::size_t n_in = engine_.inputs.size(), n_out = outputs_.size();
+  for (std::size_t begin = 0; begin < rows; begin += kBatch) {
+    const std::size_t m = std::min(kBatch, rows - begin);
+    for (std::size_t i = 0; i < n_in; ++i) {
+      for (std::size_t k = 0; k < m; ++k) batch_x_[i * kBatch + k] = inputs[(begin + k) * n_in + i];
+    }
+    batch_leaves(m);
+    std::fill(batch_term_.begin(), batch_term_.end(), 0.0);
+    std::fill(batch_sum_.begin(), batch_sum_.end(), 0.0);
+    std::fill(batch_weights_.begin(), batch_weights_.end(), 0.0);
+    std::fill(batch_fired_.begin(), batch_fired_.end(), 0);
+    for (const auto& b : blocks_) batch_block(b, m);
+    // An output fired where one of its terms was activated, or (summing per rule) where its
+    // rules' weights add up to more than zero: a firing degree is >= tolerance.
+    for (std::size_t o = 0; o < n_out; ++o) {
+      const Output& out = outputs_[o];
+      unsigned char* f = batch_fired_.data() + o * kBatch;
+      if (out.mode == Mode::kWeighted && !out.per_term) {
+        const double* w = batch_weights_.data() + o * kBatch;
+        for (std::size_t k = 0; k < m; ++k) f[k] = static_cast<unsigned char>(w[k] > 0.0);
+        continue;
+      }
+      for (std::uint32_t t = 0; t < out.term_count; ++t) {
+        const double* acc = batch_term_.data() + (out.term_base + t) * kBatch;
+        for (std::size_t k = 0; k < m; ++k)
+          f[k] = static_cast<unsigned char>(f[k] | (acc[k] > 0.0));
+      }
+    }
+    for (std::size_t o = 0; o < n_out; ++o) {
+      batch_defuzzify(o, m, batch_value_.data());
+      const unsigned char* f = batch_fired_.data() + o * kBatch;
+      const bool has_defuzzifier = outputs_[o].mode != Mode::kNone;
+      for (std::size_t k = 0; k < m; ++k) {
+        defuzzified[(begin + k) * n_out + o] = batch_value_[k];
+        fired[(begin + k) * n_out + o] = static_cast<unsigned char>(f[k] != 0 && has_defuzzifier);
+      }
+    }
+  }
+  // term_activation() describes the last row, as after process() on it.
+  if (rows > 0) infer(inputs + (rows - 1) * n_in);
+}
+
+void CompiledEngine::batch_defuzzify(std::size_t o, std::size_t rows, double* value) {
+  Output& out = outputs_[o];
+  const double* sum = batch_sum_.data() + o * kBatch;
+  const double* weights = batch_weights_.data() + o * kBatch;
+  if (out.mode == Mode::kWeighted && !out.per_term) {
+    if (out.weighted_average) {
+#pragma omp simd
+      for (std::size_t k = 0; k < rows; ++k) value[k] = sum[k] / weights[k];
+    } else {
+      for (std::size_t k = 0; k < rows; ++k) value[k] = sum[k];
+    }
+    return;
+  }
+  if (out.mode == Mode::kIntegral && out.plateaus && out.integral != Output::Integral::kBisector) {
+    batch_plateaus(out, rows, value);
+    return;
+  }
+  if (out.mode == Mode::kIntegral && out.integral == Output::Integral::kCentroid &&
+      out.term_count <= 2 && out.term_count > 0 &&
+      (out.implication == Norm::kMinimum || out.implication == Norm::kAlgebraicProduct)) {
+    if (out.implication == Norm::kMinimum)
+      batch_centroid<MinimumImplication>(out, rows, value);
+    else
+      batch_centroid<ProductImplication>(out, rows, value);
+    return;
+  }
+  // Row by row: the integral ones scan their sample tables.
+  const unsigned char* fired = batch_fired_.data() + o * kBatch;
+  OutputState& s = output_state_[o];
+  for (std::size_t k = 0; k < rows; ++k) {
+    value[k] = kNaN;
+    if (!fired[k]) continue;
+    s.sum = sum[k];
+    s.weights = weights[k];
+    for (std::uint32_t t = 0; t < out.term_count; ++t)
+      term_degree_[out.term_base + t] = batch_term_[(out.term_base + t) * kBatch + k];
+    value[k] = out.mode == Mode::kWeighted   ? defuzzify_weighted(o)
+               : out.mode == Mode::kIntegral ? defuzzify_integral(out)
+                                             : kNaN;
+  }
+}
+
+// Centroid of an output with one or two terms for every row at once: eight rows in vector
+// lanes walk the whole sample table together (a term that did not fire has degree 0, so it
+// adds nothing), with the sums in registers.
+template <class Implication>
+void CompiledEngine::batch_centroid(const Output& out, std::size_t rows, double* value) {
+  const std::size_t n = static_cast<std::size_t>(out.resolution);
+  const double* t0 = out.table.data();
+  const double* t1 = out.term_count > 1 ? out.table.data() + n : t0;
+  const double* d0 = batch_term_.data() + out.term_base * kBatch;
+  const double* d1 = out.term_count > 1 ? d0 + kBatch : d0;
+  const double* x = out.x.data();
+  const bool two = out.term_count > 1;
+  for (std::size_t base = 0; base < rows; base += 8) {  // past `rows`: stale lanes, unread
+    const V4 a0 = load4(d0 + base), b0 = load4(d0 + base + 4);
+    const V4 a1 = load4(d1 + base), b1 = load4(d1 + base + 4);
+    V4 area_a = splat4(0.0), area_b = area_a, xc_a = area_a, xc_b = area_a;
+    for (std::size_t i = 0; i < n; ++i) {
+      const V4 m0 = splat4(t0[i]), m1 = splat4(t1[i]), xi = splat4(x[i]);
+      V4 ya = Implication::apply(m0, a0), yb = Implication::apply(m0, b0);
+      if (two) {
+        ya = max4(ya, Implication::apply(m1, a1));
+        yb = max4(yb, Implication::apply(m1, b1));
+      }
+      area_a += ya;
+      area_b += yb;
+      xc_a += ya * xi;
+      xc_b += yb * xi;
+    }
+    for (std::size_t k = 0; k < 4 && base + k < rows; ++k) value[base + k] = xc_a[k] / area_a[k];
+    for (std::size_t k = 0; k < 4 && base + 4 + k < rows; ++k)
+      value[base + 4 + k] = xc_b[k] / area_b[k];
+  }
+}
+
+// A piecewise-constant output for every row at once: each run's aggregated value across rows,
+// then MaximumScan's (or the centroid's) step with the rows in vector lanes.
+void CompiledEngine::batch_plateaus(const Output& out, std::size_t rows, double* value) {
+  const std::size_t runs = out.run_begin.size() - 1;
+  double* v = batch_scan_.data();
+  double* ymax = v + kBatch;
+  double* x_small = ymax + kBatch;
+  double* x_large = x_small + kBatch;
+  double* same = x_large + kBatch;  // 0 or 1
+  const bool centroid = out.integral == Output::Integral::kCentroid;
+  const auto kind = out.integral == Output::Integral::kSmallest  ? Maximum::kSmallest
+                    : out.integral == Output::Integral::kLargest ? Maximum::kLargest
+                                                                 : Maximum::kMean;
+  for (std::size_t k = 0; k < rows; ++k) {
+    ymax[k] = centroid ? 0.0 : -1.0;       // centroid: area
+    x_small[k] = centroid ? 0.0 : out.lo;  // centroid: Σ x·y
+    x_large[k] = out.hi;
+    same[k] = 0.0;
+  }
+  with_implication(out.implication, [&](auto implication) {
+    for (std::size_t r = 0; r < runs; ++r) {
+      // The run's aggregate per row: none of the terms (0), one of them, or their maximum.
+      const auto first = out.run_terms_begin[r], last = out.run_terms_begin[r + 1];
+      if (first == last) {
+        if (r > 0 && out.run_terms_begin[r - 1] == out.run_terms_begin[r]) {
+          // still zero from the run before
+        } else {
+          std::fill(v, v + rows, 0.0);
+        }
+      } else {
+        const double c = out.run_term_value[first];
+        const double* degree = batch_term_.data() + (out.term_base + out.run_terms[first]) * kBatch;
+#pragma omp simd
+        for (std::size_t k = 0; k < rows; ++k) v[k] = implication(c, degree[k]);
+      }
+      for (auto i = first + 1; i < last; ++i) {
+        const double c = out.run_term_value[i];
+        const double* degree = batch_term_.data() + (out.term_base + out.run_terms[i]) * kBatch;
+#pragma omp simd
+        for (std::size_t k = 0; k < rows; ++k) v[k] = max_of(v[k], implication(c, degree[k]));
+      }
+      const auto b = out.run_begin[r], e = out.run_begin[r + 1];
+      const double xf = out.x[b], xl = out.x[e - 1], count = e - b, sum_x = out.run_sum_x[r];
+      if (centroid) {
+#pragma omp simd
+        for (std::size_t k = 0; k < rows; ++k) {
+          ymax[k] += v[k] * count;
+          x_small[k] += v[k] * sum_x;
+        }
+        continue;
+      }
+      // MaximumScan::run, lane by lane, one loop per kind so that each vectorises.
+      if (kind == Maximum::kSmallest) {
+#pragma omp simd
+        for (std::size_t k = 0; k < rows; ++k) {
+          const double y = v[k], top = ymax[k];
+          const bool gt = y - top >= kTolerance;
+          x_small[k] = gt ? xf : x_small[k];
+          ymax[k] = gt ? y : top;
+        }
+      } else if (kind == Maximum::kLargest) {
+#pragma omp simd
+        for (std::size_t k = 0; k < rows; ++k) {
+          const double y = v[k], top = ymax[k];
+          const bool ge = (y - top > -kTolerance) | (y == top);
+          x_large[k] = ge ? xl : x_large[k];
+          ymax[k] = ge ? y : top;
+        }
+      } else {
+#pragma omp simd
+        for (std::size_t k = 0; k < rows; ++k) {
+          const double y = v[k], top = ymax[k], on = same[k];
+          const double gt = y - top >= kTolerance ? 1.0 : 0.0;
+          const double eq = (y == top) | (std::fabs(y - top) < kTolerance) ? 1.0 : 0.0;
+          const double extend = (1.0 - gt) * on * eq;  // 0 or 1
+          const double below = (1.0 - gt) * (1.0 - extend) * (y < top ? 1.0 : 0.0);
+          x_small[k] = gt > 0.5 ? xf : x_small[k];
+          x_large[k] = gt + extend > 0.5 ? xl : x_large[k];
+          ymax[k] = gt > 0.5 ? y : top;
+          same[k] = gt + on * (1.0 - below) > 0.5 ? 1.0 : 0.0;
+        }
+      }
+    }
+  });
+  for (std::size_t k = 0; k < rows; ++k) {
+    value[k] = centroid                     ? x_small[k] / ymax[k]
+               : kind == Maximum::kSmallest ? x_small[k]
+               : kind == Maximum::kLargest  ? x_large[k]
+                                            : 0.5 * (x_large[k] + x_small[k]);
+  }
 }
 
 void CompiledEngine::infer(const double* inputs) {

@@ -30,6 +30,16 @@ class CompiledEngine {
   void infer(const double* inputs);
   bool fired(std::size_t o) const { return output_state_[o].fired; }
   double defuzzified(std::size_t o) const { return output_state_[o].value; }
+  // Many independent rows at once, each stage vectorised across rows (chunks of kBatch):
+  // inputs are rows of lock-ranged input values, `defuzzified` and `fired` rows of one per
+  // output. Only for models batchable() says yes to (every block a dense chain), and rows must
+  // not depend on each other (no lock-previous: the caller checks). term_activation() then
+  // describes the last row.
+  static constexpr std::size_t kBatch = 128;
+  bool batchable() const { return batchable_; }
+  void infer_batch(const double* inputs, std::size_t rows, double* defuzzified,
+                   unsigned char* fired);
+
   double term_activation(std::size_t o, std::size_t t) const {
     return term_degree_[outputs_[o].term_base + t];
   }
@@ -166,7 +176,21 @@ class CompiledEngine {
   std::vector<OutputState> output_state_;
   mutable std::vector<double> stack_;                       // rule programs
   std::vector<std::uint32_t> active_, nonzero_, odometer_;  // scratch, sized at build
+  std::size_t active_count_ = 0;                            // active_[0..count): fired terms
   std::vector<double> prefix_, degrees_;
+  // Batch scratch, row-minor: [input][row], [leaf][row], [rule][row], [output term][row], ...
+  bool batchable_ = false;
+  std::vector<double> batch_x_, batch_leaf_, batch_degree_, batch_term_, batch_sum_, batch_weights_;
+  std::vector<unsigned char> batch_fired_;
+  void prepare_batch();
+  void batch_leaves(std::size_t rows);
+  void batch_block(const Block& b, std::size_t rows);
+  // An output's defuzzified values for the chunk's rows into `value` (row-minor).
+  void batch_defuzzify(std::size_t o, std::size_t rows, double* value);
+  void batch_plateaus(const Output& out, std::size_t rows, double* value);
+  template <class Implication>
+  void batch_centroid(const Output& out, std::size_t rows, double* value);
+  std::vector<double> batch_value_, batch_scan_;
 };
 
 }  // namespace pfnav::fuzzy::detail

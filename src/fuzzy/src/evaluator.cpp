@@ -483,6 +483,52 @@ void Evaluator::process() {
 
 void Evaluator::process_batch(const double* inputs, std::size_t rows, double* outputs) {
   const std::size_t n_in = engine_.inputs.size(), n_out = engine_.outputs.size();
+  const bool independent = std::none_of(engine_.outputs.begin(), engine_.outputs.end(),
+                                        [](const OutputVariable& o) { return o.lock_previous; });
+  if (fast_ && fast_->batchable() && independent && rows > 0) {
+    // Rows are independent: the compiled path takes them a chunk at a time. Inputs are
+    // lock-ranged and outputs finished (default, lock-range) here as set_input() and
+    // finish_output() would, without a call per value.
+    batch_inputs_.assign(inputs, inputs + rows * n_in);
+    for (std::size_t i = 0; i < n_in; ++i) {
+      const auto& v = engine_.inputs[i];
+      if (!v.lock_range) continue;
+      for (std::size_t r = 0; r < rows; ++r) {
+        double& x = batch_inputs_[r * n_in + i];
+        if (!std::isnan(x)) x = std::clamp(x, v.minimum, v.maximum);
+      }
+    }
+    batch_fired_.resize(rows * n_out);
+    fast_->infer_batch(batch_inputs_.data(), rows, outputs, batch_fired_.data());
+    for (std::size_t o = 0; o < n_out; ++o) {
+      const auto& v = engine_.outputs[o];
+      for (std::size_t r = 0; r < rows; ++r) {
+        double& y = outputs[r * n_out + o];
+        if (!v.enabled) {
+          y = output_values_[o];
+          continue;
+        }
+        if (!batch_fired_[r * n_out + o]) y = v.default_value;
+        if (v.lock_range && !std::isnan(y)) y = std::clamp(y, v.minimum, v.maximum);
+      }
+    }
+    // Leave the evaluator as process() on the rows would have.
+    for (std::size_t i = 0; i < n_in; ++i) input_values_[i] = batch_inputs_[(rows - 1) * n_in + i];
+    for (std::size_t o = 0; o < n_out; ++o) {
+      if (!engine_.outputs[o].enabled) continue;
+      // previous: the last finite output before the last row (or before this batch).
+      bool found = false;
+      for (std::size_t r = rows - 1; r-- > 0 && !found;) {
+        if (std::isfinite(outputs[r * n_out + o])) {
+          previous_values_[o] = outputs[r * n_out + o];
+          found = true;
+        }
+      }
+      if (!found && std::isfinite(output_values_[o])) previous_values_[o] = output_values_[o];
+      output_values_[o] = outputs[(rows - 1) * n_out + o];
+    }
+    return;
+  }
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t i = 0; i < n_in; ++i) set_input(i, inputs[r * n_in + i]);
     process();

@@ -52,12 +52,23 @@ inline double z_shape_kernel(double start, double end, double x) {
   return pick(Tolerant::le(x, start), 1.0, v);
 }
 
+inline double ramp_kernel(double start, double end, double x) {
+  if (is_eq(start, end)) return 0.0;  // the parameters' tests are the same for every x
+  if (is_lt(start, end)) {
+    const double v = pick(Tolerant::ge(x, end), 1.0, (x - start) / (end - start));
+    return pick(Tolerant::le(x, start), 0.0, v);
+  }
+  const double v = pick(Tolerant::le(x, end), 1.0, (start - x) / (start - end));
+  return pick(Tolerant::ge(x, start), 0.0, v);
+}
+
 // Whether a kind has a kernel here.
 inline bool has_shape_kernel(TermKind kind) {
   switch (kind) {
     case TermKind::kTriangle:
     case TermKind::kTrapezoid:
     case TermKind::kRectangle:
+    case TermKind::kRamp:
     case TermKind::kSShape:
     case TermKind::kZShape:
     case TermKind::kPiShape:
@@ -78,6 +89,8 @@ double shape_kernel(double p0, double p1, double p2, double p3, double h, double
     v = trapezoid_kernel(p0, p1, p2, p3, x);
   } else if constexpr (Kind == TermKind::kRectangle) {
     v = pick(Tolerant::ge(x, p0) & Tolerant::le(x, p1), 1.0, 0.0);
+  } else if constexpr (Kind == TermKind::kRamp) {
+    v = ramp_kernel(p0, p1, x);
   } else if constexpr (Kind == TermKind::kSShape) {
     v = s_shape_kernel(p0, p1, x);
   } else if constexpr (Kind == TermKind::kZShape) {

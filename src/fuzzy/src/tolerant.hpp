@@ -22,4 +22,13 @@ inline double pick(bool condition, double yes, double no) {
   return condition ? yes : no;
 }
 
+// std::max by value: std::max returns a reference, which makes compilers gather from memory
+// in vector loops.
+inline double max_of(double a, double b) {
+  return a < b ? b : a;
+}
+inline double min_of(double a, double b) {
+  return b < a ? b : a;
+}
+
 }  // namespace pfnav::fuzzy::detail

@@ -50,7 +50,8 @@ class Evaluator {
   double output(std::size_t o) const { return output_values_[o]; }
   // Many rows at once: `inputs` holds rows of one value per input variable (in model order),
   // `outputs` receives rows of one value per output variable. Rows are processed in order, so
-  // lock-previous sees the row before.
+  // lock-previous sees the row before; without lock-previous the compiled path evaluates a
+  // chunk of rows per stage (same results). Grows internal buffers to `rows` once.
   void process_batch(const double* inputs, std::size_t rows, double* outputs);
 
   // Whether process() takes the compiled path, and if not, why.
@@ -125,6 +126,8 @@ class Evaluator {
   std::vector<std::unique_ptr<FunctionSlot>> functions_;  // muparser formulas
   mutable double function_x_ = 0;
   std::unique_ptr<detail::CompiledEngine> fast_;
+  std::vector<double> batch_inputs_;        // process_batch: lock-ranged inputs
+  std::vector<unsigned char> batch_fired_;  // process_batch: which outputs fired, per row
   std::string fast_path_note_;
 };
 
