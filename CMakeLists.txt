@@ -41,6 +41,7 @@ find_package(fmt REQUIRED)
 add_subdirectory(src/common)
 add_subdirectory(src/petri)
 add_subdirectory(src/fuzzy)
+add_subdirectory(src/navigation)
 add_subdirectory(src/cli)
 
 if(PFNAV_TESTS)

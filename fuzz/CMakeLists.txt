@@ -12,3 +12,8 @@ target_link_libraries(fuzz_fll PRIVATE pfnav::fuzzy)
 target_compile_options(fuzz_fll PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(fuzz_fll PRIVATE -fsanitize=fuzzer,address,undefined)
 target_compile_options(pfnav_fuzzy PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+
+add_executable(fuzz_formats fuzz_formats.cpp)
+target_link_libraries(fuzz_formats PRIVATE pfnav::fuzzy)
+target_compile_options(fuzz_formats PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(fuzz_formats PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -1,2 +1,3 @@
 add_subdirectory(petri)
 add_subdirectory(fuzzy)
+add_subdirectory(navigation)

@@ -4,7 +4,7 @@ add_library(pfnav_fuzzy src/term_kinds.cpp src/operators.cpp src/fll_reader.cpp 
                         src/fis_format.cpp src/fcl_format.cpp src/model_format.cpp)
 # -fopenmp-simd: the `omp simd` loops may reassociate their sums; -Wno-psabi: the internal
 # four-double vector helpers are inlined, so the ABI note about passing them does not apply.
-target_compile_options(pfnav_fuzzy PRIVATE -fopenmp-simd $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
+target_compile_options(pfnav_fuzzy PRIVATE -fopenmp-simd -Wno-psabi)
 add_library(pfnav::fuzzy ALIAS pfnav_fuzzy)
 target_include_directories(pfnav_fuzzy PUBLIC include)
 target_link_libraries(pfnav_fuzzy PUBLIC pfnav::common PRIVATE muparser::muparser)

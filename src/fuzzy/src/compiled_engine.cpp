@@ -1283,7 +1283,7 @@ void CompiledEngine::batch_plateaus(const Output& out, std::size_t rows, double*
         for (std::size_t k = 0; k < rows; ++k) {
           const double y = v[k], top = ymax[k], on = same[k];
           const double gt = y - top >= kTolerance ? 1.0 : 0.0;
-          const double eq = (y == top) | (std::fabs(y - top) < kTolerance) ? 1.0 : 0.0;
+          const double eq = ((y == top) | (std::fabs(y - top) < kTolerance)) ? 1.0 : 0.0;
           const double extend = (1.0 - gt) * on * eq;  // 0 or 1
           const double below = (1.0 - gt) * (1.0 - extend) * (y < top ? 1.0 : 0.0);
           x_small[k] = gt > 0.5 ? xf : x_small[k];

@@ -21,7 +21,8 @@ inline double triangle_kernel(double a, double b, double c, double x) {
   const double q = pick(rising, x - a, c - x) / pick(rising, b - a, c - b);
   double v = pick(rising ? a == -kInf : c == kInf, 1.0, q);
   v = pick(Tolerant::eq(x, b), 1.0, v);
-  return pick(Tolerant::lt(x, a) | Tolerant::gt(x, c), 0.0, v);
+  const bool before = Tolerant::lt(x, a), after = Tolerant::gt(x, c);
+  return pick(before | after, 0.0, v);
 }
 
 inline double trapezoid_kernel(double a, double b, double c, double d, double x) {
@@ -33,7 +34,8 @@ inline double trapezoid_kernel(double a, double b, double c, double d, double x)
   double v = pick(Tolerant::lt(x, d), fall, d == kInf ? 1.0 : 0.0);
   v = pick(Tolerant::le(x, c), 1.0, v);
   v = pick(rising, rise, v);
-  return pick(Tolerant::lt(x, a) | Tolerant::gt(x, d), 0.0, v);
+  const bool before = Tolerant::lt(x, a), after = Tolerant::gt(x, d);
+  return pick(before | after, 0.0, v);
 }
 
 inline double s_shape_kernel(double start, double end, double x) {
@@ -88,7 +90,8 @@ double shape_kernel(double p0, double p1, double p2, double p3, double h, double
   } else if constexpr (Kind == TermKind::kTrapezoid) {
     v = trapezoid_kernel(p0, p1, p2, p3, x);
   } else if constexpr (Kind == TermKind::kRectangle) {
-    v = pick(Tolerant::ge(x, p0) & Tolerant::le(x, p1), 1.0, 0.0);
+    const bool from_start = Tolerant::ge(x, p0), to_end = Tolerant::le(x, p1);
+    v = pick(from_start & to_end, 1.0, 0.0);
   } else if constexpr (Kind == TermKind::kRamp) {
     v = ramp_kernel(p0, p1, x);
   } else if constexpr (Kind == TermKind::kSShape) {
