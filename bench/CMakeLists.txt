@@ -8,3 +8,8 @@ add_executable(fis_bench fis_bench.cpp)
 target_link_libraries(fis_bench PRIVATE pfnav::fuzzy benchmark::benchmark)
 target_compile_definitions(fis_bench PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pfnav_warnings(fis_bench)
+
+add_executable(world_bench world_bench.cpp)
+target_link_libraries(world_bench PRIVATE pfnav::robot benchmark::benchmark)
+target_compile_definitions(world_bench PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pfnav_warnings(world_bench)

@@ -1,3 +1,6 @@
 add_subdirectory(petri)
 add_subdirectory(fuzzy)
 add_subdirectory(navigation)
+add_subdirectory(world)
+add_subdirectory(robot)
+add_subdirectory(perception)

@@ -1,3 +1,5 @@
-add_executable(pfnav main.cpp analyze_command.cpp fire_command.cpp fis_command.cpp)
-target_link_libraries(pfnav PRIVATE pfnav::petri pfnav::fuzzy CLI11::CLI11)
+add_executable(pfnav main.cpp analyze_command.cpp fire_command.cpp fis_command.cpp
+                     world_command.cpp calibrate_command.cpp)
+target_link_libraries(pfnav PRIVATE pfnav::petri pfnav::fuzzy pfnav::world pfnav::robot
+                                    pfnav::perception CLI11::CLI11)
 pfnav_warnings(pfnav)

@@ -13,5 +13,7 @@ inline constexpr int kExitIncomplete = 3;
 void add_analyze_command(CLI::App& app, int& exit_code);
 void add_fire_command(CLI::App& app, int& exit_code);
 void add_fis_command(CLI::App& app, int& exit_code);
+void add_world_command(CLI::App& app, int& exit_code);
+void add_calibrate_command(CLI::App& app, int& exit_code);
 
 }  // namespace pfnav::cli

@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   pfnav::cli::add_analyze_command(app, exit_code);
   pfnav::cli::add_fire_command(app, exit_code);
   pfnav::cli::add_fis_command(app, exit_code);
+  pfnav::cli::add_world_command(app, exit_code);
+  pfnav::cli::add_calibrate_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,7 @@
+find_package(yaml-cpp REQUIRED)
+add_library(pfnav_robot src/body_params.cpp src/sensors.cpp src/body.cpp)
+add_library(pfnav::robot ALIAS pfnav_robot)
+target_include_directories(pfnav_robot PUBLIC include)
+target_link_libraries(pfnav_robot PUBLIC pfnav::world PRIVATE yaml-cpp)
+target_compile_definitions(pfnav_robot PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pfnav_warnings(pfnav_robot)

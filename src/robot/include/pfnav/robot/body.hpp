@@ -1,0 +1,79 @@
+#pragma once
+// The simulated humanoid: discrete motions in (the Bioloid's motion pages), sensor frames out,
+// in simulated time, deterministic by seed. The world and the true pose live here only; a
+// supervisor sees nothing but the frames.
+
+#include <cstdint>
+
+#include "pfnav/robot/body_params.hpp"
+#include "pfnav/robot/sensors.hpp"
+#include "pfnav/world/world.hpp"
+
+namespace pfnav::robot {
+
+enum class Motion {
+  kWalkShort,
+  kWalkMedium,
+  kWalkLong,
+  kTurnLeft,   // by angle_deg
+  kTurnRight,  // by angle_deg
+  kTurnAround,
+  kPanCamera,  // to angle_deg (absolute, left positive)
+  kKnockDown,
+  kGetUp,
+};
+const char* motion_name(Motion m);
+
+struct Command {
+  Motion motion = Motion::kWalkShort;
+  double angle_deg = 0;
+};
+
+struct Outcome {
+  double duration_s = 0;
+  double moved_m = 0;
+  int steps = 0;
+  bool fell = false, bumped = false, slipped = false;
+  bool knocked_down = false;  // the target fell
+  bool refused = false;       // nothing happened: lying on the floor (get up first)
+};
+
+struct SensorFrame {
+  double time_s = 0;
+  std::array<std::uint16_t, 3> ir_adc{};  // front, left, right
+  double pan_deg = 0;
+  CameraFrame camera;
+};
+
+class Body {
+ public:
+  Body(BodyParams params, const world::World& world, std::uint64_t seed);
+
+  Outcome execute(const Command& c);
+  SensorFrame sense();
+
+  const world::Pose& pose() const { return pose_; }
+  double pan_rad() const { return pan_; }
+  bool fallen() const { return fallen_; }
+  bool target_standing() const { return target_standing_; }
+  double time_s() const { return time_; }
+  const BodyParams& params() const { return p_; }
+  const Camera& camera() const { return camera_; }
+
+ private:
+  Outcome walk(double distance, bool long_walk);
+  Outcome turn(double angle_rad, double duration_s);
+  double gauss(double sigma);
+  bool chance(double p);
+
+  BodyParams p_;
+  const world::World& world_;
+  Rng rng_;
+  IrArray ir_;
+  Camera camera_;
+  world::Pose pose_;
+  double pan_ = 0, time_ = 0, heading_bias_ = 0;
+  bool fallen_ = false, target_standing_ = true, just_turned_ = false;
+};
+
+}  // namespace pfnav::robot

@@ -1,0 +1,5 @@
+add_executable(perception_tests test_perception.cpp)
+target_link_libraries(perception_tests PRIVATE pfnav::perception pfnav::robot GTest::gtest_main)
+target_compile_definitions(perception_tests PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pfnav_warnings(perception_tests)
+gtest_discover_tests(perception_tests DISCOVERY_TIMEOUT 60)

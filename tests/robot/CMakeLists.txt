@@ -1,0 +1,5 @@
+add_executable(robot_tests test_robot.cpp)
+target_link_libraries(robot_tests PRIVATE pfnav::robot GTest::gtest_main)
+target_compile_definitions(robot_tests PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pfnav_warnings(robot_tests)
+gtest_discover_tests(robot_tests DISCOVERY_TIMEOUT 60)
