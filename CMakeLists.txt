@@ -45,6 +45,7 @@ add_subdirectory(src/navigation)
 add_subdirectory(src/world)
 add_subdirectory(src/robot)
 add_subdirectory(src/perception)
+add_subdirectory(src/supervisor)
 add_subdirectory(src/cli)
 
 if(PFNAV_TESTS)

@@ -29,7 +29,8 @@ noise:
   fall_on_bump: 0.2               # [A] bumping into something
   get_up_heading_sigma_deg: 20    # [A] heading after getting up ±20°
 ir:
-  mount_offset_m: 0.08            # [A] sensors on the torso, 8 cm from the centre
+  mount_offset_m: -0.06           # [A] 6 cm behind the centre, 16 cm behind the body's edge, so an
+                                  #     object touching the body reads 16 cm: never in the fold-back
   front_deg: 0
   left_deg: 90
   right_deg: -90

@@ -15,5 +15,7 @@ void add_fire_command(CLI::App& app, int& exit_code);
 void add_fis_command(CLI::App& app, int& exit_code);
 void add_world_command(CLI::App& app, int& exit_code);
 void add_calibrate_command(CLI::App& app, int& exit_code);
+void add_run_command(CLI::App& app, int& exit_code);
+void add_batch_command(CLI::App& app, int& exit_code);
 
 }  // namespace pfnav::cli

@@ -171,6 +171,7 @@ SensorFrame Body::sense() {
   SensorFrame f;
   f.time_s = time_;
   f.pan_deg = pan_ / kDeg;
+  f.fallen = fallen_;
   if (fallen_) return f;  // lying down: nothing sensible to report
   f.ir_adc = ir_.read(world_, pose_, target_standing_, time_, &rng_);
   f.camera = camera_.capture(world_, pose_, pan_, target_standing_, &rng_);

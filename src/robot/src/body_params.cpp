@@ -30,7 +30,7 @@ std::map<std::string, Field> fields_of(BodyParams& b) {
   const auto pos = [](double* p) { return Field{p, nullptr, true}; };
   const auto any = [](double* p) { return Field{p, nullptr, false}; };
   const auto whole = [](int* p) { return Field{nullptr, p, true}; };
-  const auto angle = [](double* p) { return Field{p, nullptr, false, true}; };
+  const auto angle = [](double* p) { return Field{p, nullptr, false, true}; };  // or an offset
   return {
       {"footprint_radius_m", pos(&b.footprint_radius_m)},
       {"motion.walk_short_m", pos(&m.walk_short_m)},
@@ -57,7 +57,7 @@ std::map<std::string, Field> fields_of(BodyParams& b) {
       {"noise.fall_after_turn_factor", any(&n.fall_after_turn_factor)},
       {"noise.fall_on_bump", any(&n.fall_on_bump)},
       {"noise.get_up_heading_sigma_deg", any(&n.get_up_heading_sigma_deg)},
-      {"ir.mount_offset_m", any(&i.mount_offset_m)},
+      {"ir.mount_offset_m", angle(&i.mount_offset_m)},
       {"ir.front_deg", angle(&i.front_deg)},
       {"ir.left_deg", angle(&i.left_deg)},
       {"ir.right_deg", angle(&i.right_deg)},
@@ -129,7 +129,11 @@ BodyParams read_body(const std::string& yaml_text, const std::string& file) {
           }
         }
       };
-  walk(root, "");
+  try {
+    walk(root, "");
+  } catch (const YAML::Exception& e) {  // e.g. a key that is not a plain value
+    fail(e.mark, e.msg);
+  }
   if (b.ir.rays < 1) fail(root.Mark(), "'ir.rays' must be at least 1");
   if (b.ir.adc_bits > 16) fail(root.Mark(), "'ir.adc_bits' is at most 16");
   if (b.camera.columns < 1 || b.camera.width < 2 || b.camera.height < 2)

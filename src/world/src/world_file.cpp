@@ -17,8 +17,10 @@ namespace pfnav::world {
 
 namespace {
 
-constexpr double kReach = 0.06;  // how close the body must get to the target to knock it down
-constexpr double kCell = 0.02;   // reachability grid
+constexpr double kReach = 0.06;    // how close the body must get to the target to knock it down
+constexpr double kCell = 0.02;     // reachability grid, finest
+constexpr double kMaxCells = 500;  // per side of that grid (coarser cells in large arenas)
+constexpr double kMaxArena = 1000;
 
 class WorldReader {
  public:
@@ -43,6 +45,8 @@ class WorldReader {
       allow(arena, {"width", "height"}, "arena");
       width = positive(field(arena, "width", "arena"), "arena.width");
       height = positive(field(arena, "height", "arena"), "arena.height");
+      if (width > kMaxArena || height > kMaxArena)
+        fail(arena, "the arena is at most " + fmt(kMaxArena) + " m on a side");
       if (root["obstacles"]) {
         const auto list = root["obstacles"];
         if (!list.IsSequence()) fail(list, "'obstacles' is a list");
@@ -211,13 +215,14 @@ class WorldReader {
 
   // Breadth-first search over a grid of body positions that touch nothing.
   bool reachable(const World& w) const {
-    const int nx = static_cast<int>(std::ceil(w.width() / kCell));
-    const int ny = static_cast<int>(std::ceil(w.height() / kCell));
-    const auto center = [&](int i, int j) { return Vec2{(i + 0.5) * kCell, (j + 0.5) * kCell}; };
+    const double cell = std::max(kCell, std::max(w.width(), w.height()) / kMaxCells);
+    const int nx = std::max(1, static_cast<int>(std::ceil(w.width() / cell)));
+    const int ny = std::max(1, static_cast<int>(std::ceil(w.height() / cell)));
+    const auto center = [&](int i, int j) { return Vec2{(i + 0.5) * cell, (j + 0.5) * cell}; };
     std::vector<char> seen(static_cast<std::size_t>(nx) * ny, 0);
     const auto index = [&](int i, int j) { return static_cast<std::size_t>(j) * nx + i; };
-    int si = std::clamp(static_cast<int>(w.start().x / kCell), 0, nx - 1);
-    int sj = std::clamp(static_cast<int>(w.start().y / kCell), 0, ny - 1);
+    int si = std::clamp(static_cast<int>(w.start().x / cell), 0, nx - 1);
+    int sj = std::clamp(static_cast<int>(w.start().y / cell), 0, ny - 1);
     std::deque<std::pair<int, int>> queue{{si, sj}};
     seen[index(si, sj)] = 1;
     const double goal = clearance_ + w.target().radius + kReach;
@@ -242,7 +247,11 @@ class WorldReader {
 }  // namespace
 
 World read_world(const std::string& yaml_text, const std::string& file, double clearance) {
-  return WorldReader(file, clearance).read(yaml_text);
+  try {
+    return WorldReader(file, clearance).read(yaml_text);
+  } catch (const YAML::Exception& e) {  // e.g. a key that is not a plain value
+    throw InputError(Diagnostic{file, {e.mark.line + 1, e.mark.column + 1}, "world", e.msg, {}});
+  }
 }
 
 World read_world_file(const std::string& path, double clearance) {

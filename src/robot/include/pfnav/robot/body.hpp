@@ -42,6 +42,7 @@ struct SensorFrame {
   double time_s = 0;
   std::array<std::uint16_t, 3> ir_adc{};  // front, left, right
   double pan_deg = 0;
+  bool fallen = false;  // the robot's gyro says it lies on the floor
   CameraFrame camera;
 };
 

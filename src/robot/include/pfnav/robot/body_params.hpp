@@ -32,7 +32,7 @@ struct MotionNoise {
 };
 
 struct IrParams {
-  double mount_offset_m = 0.08;  // from the body's centre, along the sensor's axis
+  double mount_offset_m = -0.06;  // from the body's centre along the sensor's axis (behind: < 0)
   double front_deg = 0, left_deg = 90, right_deg = -90;
   int rays = 3;
   double spread_deg = 2;  // between neighbouring rays

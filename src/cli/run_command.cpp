@@ -1,0 +1,53 @@
+// pfnav run: one simulated mission.
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "pfnav/common/diagnostic.hpp"
+#include "pfnav/supervisor/simulation.hpp"
+
+namespace pfnav::cli {
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<supervisor::RunOptions>();
+  auto json = std::make_shared<bool>(false);
+  auto svg = std::make_shared<std::string>();
+  auto* cmd = app.add_subcommand(
+      "run", "Run one simulated mission: the Petri net supervisor drives the simulated robot.");
+  cmd->add_option("--mission", o->mission, "a mission file, or paper / robust")
+      ->capture_default_str();
+  cmd->add_option("--world", o->world, "a world file, or a shipped world's name")
+      ->capture_default_str();
+  cmd->add_option("--body", o->body, "a body file, or bioloid / bioloid-ideal")
+      ->capture_default_str();
+  cmd->add_option("--faults", o->faults, "a fault profile file, or none / paper / harsh")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "random seed: the same seed gives the same run")
+      ->capture_default_str();
+  cmd->add_option("--log", o->log_path, "write one JSON line per control cycle to FILE");
+  cmd->add_option("--svg", *svg, "draw the trajectory, coloured by Petri net place");
+  cmd->add_flag("--json", *json, "print the result as JSON");
+  cmd->callback([o, json, svg, &exit_code] {
+    const auto r = supervisor::run_mission(*o);
+    if (*json) {
+      std::cout << supervisor::run_json(r) << "\n";
+    } else {
+      std::printf(
+          "%s in %s, seed %llu: %s after %d motions, %.1f s, %.2f m walked, %d collisions, "
+          "%d falls, %zu transitions fired\n",
+          r.mission.c_str(), r.world.c_str(), static_cast<unsigned long long>(r.seed),
+          r.outcome.c_str(), r.motions, r.sim_time_s, r.path_m, r.collisions, r.falls,
+          r.fired.size());
+    }
+    if (!svg->empty()) {
+      std::ofstream out(*svg, std::ios::binary);
+      out << supervisor::run_svg(r, world::read_world_file(world::resolve_world(o->world)));
+      if (!out) throw InputError(Diagnostic{*svg, {}, "io", "cannot write file", {}});
+    }
+    exit_code = r.success ? kExitOk : kExitIncomplete;
+  });
+}
+
+}  // namespace pfnav::cli

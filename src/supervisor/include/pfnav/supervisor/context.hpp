@@ -1,0 +1,72 @@
+#pragma once
+// What an activity works with: the robot, the variables the guards read, the latest percept,
+// the explorer's navigator and what activities hand on to each other (the last sighting of the
+// target, a pending FIS decision, dead-reckoned pose for loop detection).
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "pfnav/navigation/wall_follower.hpp"
+#include "pfnav/perception/ir_calibration.hpp"
+#include "pfnav/robot/body_params.hpp"
+#include "pfnav/supervisor/robot_port.hpp"
+#include "pfnav/supervisor/variables.hpp"
+
+namespace pfnav::supervisor {
+
+// Places revisited on a coarse grid of the dead-reckoned pose: an exploration that keeps coming
+// back to the same cell is going round in a loop.
+class LoopDetector {
+ public:
+  static constexpr int kSide = 24;       // cells per side (covers 6 m at 0.25 m)
+  static constexpr double kCell = 0.25;  // m
+  // Counts a visit; true when this cell has now been visited `limit` times (then forgotten).
+  bool visit(double x, double y, int limit);
+  void clear() { counts_.fill(0); }
+
+ private:
+  std::array<std::uint8_t, kSide * kSide> counts_{};
+};
+
+struct Stats {
+  int motions = 0, bumps = 0, falls = 0;
+};
+
+struct Context {
+  Context(RobotPort& r, Variables& v, navigation::WallFollower& n,
+          const perception::IrCalibration& i, const robot::CameraParams& c, double f)
+      : robot(r), vars(v), navigator(n), ir(i), camera(c), focal_px(f) {}
+
+  RobotPort& robot;
+  Variables& vars;
+  navigation::WallFollower& navigator;
+  const perception::IrCalibration& ir;
+  robot::CameraParams camera;
+  double focal_px = 0;
+  double edge_cm = 16;  // from an IR sensor to the body's edge along its beam
+
+  // The last sighting of the target (bearing relative to the body, deg; distance, cm).
+  double target_bearing_deg = 0, target_distance_cm = 0;
+  bool target_seen = false;
+  double pan_deg = 0;
+  // Exploration state.
+  navigation::Decision pending;
+  int moves_since_search = 0;
+  int ignore_target_moves = 0;  // after a blocked approach, explore before looking again
+  LoopDetector loops;
+  int loops_broken = 0;
+  // Dead reckoning from the commanded motions (the supervisor does not know the true pose).
+  double x = 0, y = 0, heading = 0;
+  Stats stats;
+  std::optional<std::string> finished;  // the outcome, once the mission has ended
+  bool success = false;
+
+  // Executes a motion, counts it, integrates it, and senses afterwards.
+  robot::Outcome command(const robot::Command& c);
+  // A fresh frame without moving.
+  void look();
+  void perceive(const robot::SensorFrame& f);
+};
+
+}  // namespace pfnav::supervisor

@@ -1,0 +1,42 @@
+#pragma once
+// A mission file (YAML, models/mission-*.yaml): the Petri net it runs, the FIS its explorer
+// uses, each place's activity (with parameters) and each transition's guard and priority. A
+// user writes a mission for another robot by editing these files, not code.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "pfnav/common/diagnostic.hpp"
+
+namespace pfnav::supervisor {
+
+struct ActivityBinding {
+  std::string place;     // PNML id
+  std::string activity;  // wait, search, turn_to_goal, ... (docs/supervisor.md)
+  std::map<std::string, std::vector<double>> parameters;  // name → one or more numbers
+  SourcePosition position;
+};
+
+struct TransitionBinding {
+  std::string transition;  // PNML id
+  std::string guard;       // an expression over the mission variables
+  int priority = 0;        // lower fires first when several guards hold
+  SourcePosition position;
+};
+
+struct MissionFile {
+  std::string name, description, file;
+  std::string net_path, fis_path;  // resolved against the mission file's folder
+  std::vector<ActivityBinding> activities;
+  std::vector<TransitionBinding> transitions;
+  double time_limit_s = 900;
+  int cycle_limit = 20000;
+};
+
+MissionFile read_mission_file(const std::string& path);
+MissionFile read_mission(const std::string& yaml_text, const std::string& file);
+// "paper", "robust" (models/mission-NAME.yaml) or a path.
+std::string resolve_mission(const std::string& name_or_path);
+
+}  // namespace pfnav::supervisor

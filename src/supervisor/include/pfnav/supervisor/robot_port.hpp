@@ -1,0 +1,29 @@
+#pragma once
+// What the supervisor drives: a robot that executes motion commands and reports sensor frames.
+// The simulated body is one (SimulatedRobot); a robot over a serial or UDP link is another
+// (issue 6). The supervisor sees nothing else of the world.
+
+#include "pfnav/robot/body.hpp"
+
+namespace pfnav::supervisor {
+
+class RobotPort {
+ public:
+  virtual ~RobotPort() = default;
+  virtual robot::Outcome execute(const robot::Command& c) = 0;
+  virtual robot::SensorFrame sense() = 0;
+  virtual double time_s() const = 0;
+};
+
+class SimulatedRobot final : public RobotPort {
+ public:
+  explicit SimulatedRobot(robot::Body& body) : body_(body) {}
+  robot::Outcome execute(const robot::Command& c) override { return body_.execute(c); }
+  robot::SensorFrame sense() override { return body_.sense(); }
+  double time_s() const override { return body_.time_s(); }
+
+ private:
+  robot::Body& body_;
+};
+
+}  // namespace pfnav::supervisor

@@ -1,0 +1,61 @@
+#pragma once
+// The supervisor: runs a mission's Petri net. Each control cycle the activities of the marked
+// places step (commanding the robot), then the guards of the enabled transitions are evaluated
+// and the holding one of highest priority fires (m' = m + W·s). Conformance is checked every
+// cycle: a fired transition must be enabled, and the marking must keep every P-invariant's
+// weighted token count; a violation stops the run with an error. No hand-written state
+// machine: the net is the PNML.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pfnav/petri/net.hpp"
+#include "pfnav/supervisor/activities.hpp"
+#include "pfnav/supervisor/guards.hpp"
+#include "pfnav/supervisor/mission.hpp"
+
+namespace pfnav::supervisor {
+
+struct CycleRecord {
+  int cycle;
+  double time_s;
+  int fired;  // transition index, or -1
+};
+
+class Supervisor {
+ public:
+  // Loads the mission's net and binds its places and transitions; every problem (a place or
+  // transition without a binding, an unknown id, activity or guard name) is an InputError.
+  Supervisor(const MissionFile& mission, Context& ctx);
+  ~Supervisor();
+
+  // One control cycle; false once the mission has ended (ctx.finished says how).
+  bool cycle();
+
+  const petri::Net& net() const { return *net_; }
+  const petri::Marking& marking() const { return marking_; }
+  const std::vector<std::uint32_t>& fired() const { return fired_; }
+  int cycles() const { return cycles_; }
+  // The first marked place with an activity (the net's "current activity").
+  std::size_t current_place() const;
+
+ private:
+  void enter(std::size_t place);
+
+  const MissionFile& mission_;
+  Context& ctx_;
+  std::unique_ptr<petri::Net> net_;
+  petri::Marking marking_;
+  std::vector<std::unique_ptr<Activity>> activity_;  // per place
+  std::vector<bool> is_condition_;                   // places bound to "none"
+  std::vector<std::optional<Guard>> guard_;          // per transition
+  std::vector<int> priority_;
+  std::vector<std::uint32_t> order_;  // transitions by priority, then index
+  std::vector<std::vector<std::int64_t>> p_invariants_;
+  std::vector<std::int64_t> invariant_totals_;
+  std::vector<std::uint32_t> fired_;
+  int cycles_ = 0;
+};
+
+}  // namespace pfnav::supervisor

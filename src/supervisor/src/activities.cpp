@@ -1,0 +1,325 @@
+#include "pfnav/supervisor/activities.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <set>
+
+namespace pfnav::supervisor {
+
+namespace {
+
+using robot::Command;
+using robot::Motion;
+
+// Parameters of a binding with defaults; an unknown one is an error.
+class Params {
+ public:
+  Params(const ActivityBinding& b, const std::string& file, std::set<std::string> known)
+      : b_(b), file_(file) {
+    for (const auto& [k, v] : b.parameters) {
+      if (!known.count(k)) {
+        std::string list;
+        for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
+        throw InputError(Diagnostic{file,
+                                    b.position,
+                                    "mission",
+                                    "place " + b.place + ": activity '" + b.activity +
+                                        "' has no parameter '" + k + "'" +
+                                        (list.empty() ? "" : " (it has " + list + ")"),
+                                    {}});
+      }
+    }
+  }
+  double get(const std::string& k, double fallback) const {
+    const auto it = b_.parameters.find(k);
+    if (it == b_.parameters.end()) return fallback;
+    if (it->second.size() != 1)
+      throw InputError(Diagnostic{
+          file_, b_.position, "mission", "place " + b_.place + ": '" + k + "' is one number", {}});
+    return it->second[0];
+  }
+  std::vector<double> list(const std::string& k, std::vector<double> fallback) const {
+    const auto it = b_.parameters.find(k);
+    return it == b_.parameters.end() ? fallback : it->second;
+  }
+
+ private:
+  const ActivityBinding& b_;
+  const std::string& file_;
+};
+
+// The longest walk (of at most `wanted` cm) that keeps `margin_cm` between the body and what
+// the front IR sees; nothing when even the short one would not.
+std::optional<Motion> safe_walk(const Context& c, double wanted_cm, double margin_cm) {
+  const double room = c.vars[Var::kFront] - c.edge_cm - margin_cm;
+  const double side = std::min(c.vars[Var::kLeft], c.vars[Var::kRight]) - c.edge_cm;
+  if (side < 10) wanted_cm = std::min(wanted_cm, 15.0);  // squeezing past something: go slowly
+  if (wanted_cm >= 22.5 && room >= 30) return Motion::kWalkLong;
+  if (wanted_cm >= 10 && room >= 15) return Motion::kWalkMedium;
+  if (room >= 5) return Motion::kWalkShort;
+  return std::nullopt;
+}
+
+// After a bump the beams may not see what was hit (a corner between them): turn towards the
+// freer side.
+void bump_reflex(Context& c, double turn_deg) {
+  const bool left_freer = c.vars[Var::kLeft] >= c.vars[Var::kRight];
+  c.command({left_freer ? Motion::kTurnLeft : Motion::kTurnRight, turn_deg});
+}
+
+// P1: an instruction arrives at once (the simulator's operator is always ready).
+struct Wait final : Activity {
+  void step(Context& c) override { c.vars[Var::kInstructed] = 1; }
+};
+
+// P2: a pan sweep; stops at the first angle that shows the target. After a blocked approach
+// the sweep is skipped for a few exploration moves.
+struct Search final : Activity {
+  std::vector<double> angles;
+  std::size_t next = 0;
+  explicit Search(std::vector<double> a) : angles(std::move(a)) {}
+  void enter(Context&) override { next = 0; }
+  void step(Context& c) override {
+    if (c.ignore_target_moves > 0) {
+      c.command({Motion::kPanCamera, 0});
+      c.vars[Var::kTargetVisible] = 0;
+      c.vars[Var::kSweepDone] = 1;
+      return;
+    }
+    c.command({Motion::kPanCamera, angles[next++]});
+    if (c.vars[Var::kTargetVisible] == 0 && next >= angles.size()) {
+      c.command({Motion::kPanCamera, 0});
+      c.vars[Var::kSweepDone] = 1;
+    }
+  }
+};
+
+// P3: turn the body towards where the target was seen, and the camera back to the front.
+struct TurnToGoal final : Activity {
+  double min_deg;
+  explicit TurnToGoal(double m) : min_deg(m) {}
+  void step(Context& c) override {
+    const double b = c.target_bearing_deg;
+    if (std::fabs(c.pan_deg) > 0.5) c.command({Motion::kPanCamera, 0});
+    if (std::fabs(b) >= min_deg)
+      c.command({b > 0 ? Motion::kTurnLeft : Motion::kTurnRight, std::fabs(b)});
+    c.look();
+    c.vars[Var::kTurnDone] = 1;
+  }
+};
+
+// P4: is the target centred in the image?
+struct Focus final : Activity {
+  double tolerance_deg;
+  explicit Focus(double t) : tolerance_deg(t) {}
+  void step(Context& c) override {
+    c.look();
+    c.vars[Var::kCentered] =
+        c.vars[Var::kTargetVisible] != 0 && std::fabs(c.target_bearing_deg) <= tolerance_deg;
+  }
+};
+
+// P5: the distance by eq. 1 (perception already computed it from the pixel count).
+struct ComputeDistance final : Activity {
+  void step(Context& c) override {
+    c.vars[Var::kTargetDistance] = c.target_distance_cm;
+    c.vars[Var::kTaskSelected] = c.target_seen ? 1 : 0;
+  }
+};
+
+// P6: one walk towards the target, long, medium or short by the distance left; "reached" when
+// within knocking distance; "blocked" when the front IR sees something nearer than the target.
+struct WalkToGoal final : Activity {
+  double reach_cm, margin_cm;
+  int explore_moves;
+  WalkToGoal(double r, double m, int e) : reach_cm(r), margin_cm(m), explore_moves(e) {}
+  void step(Context& c) override {
+    const double d = c.target_distance_cm;
+    if (d <= reach_cm) {
+      c.vars[Var::kReached] = 1;
+      return;
+    }
+    const double left = d - reach_cm;
+    const double front = c.vars[Var::kFront];
+    if (front < 45 && front + margin_cm < d) {  // an obstacle before the target
+      c.vars[Var::kBlocked] = 1;
+      c.ignore_target_moves = explore_moves;
+      c.vars[Var::kStepDone] = 1;
+      return;
+    }
+    // Near the target the front IR sees the target itself: keep only a small margin then.
+    const auto m = safe_walk(c, left, front + 12 >= d ? 0.0 : margin_cm);
+    if (!m || c.command({*m, 0}).bumped) {  // blocked, or hit something the beams missed
+      c.vars[Var::kBlocked] = 1;
+      c.ignore_target_moves = explore_moves;
+    }
+    c.vars[Var::kStepDone] = 1;
+  }
+};
+
+// P7: knock the target down; if it still stands, step closer and try again.
+struct KnockDown final : Activity {
+  int attempts, left = 0;
+  explicit KnockDown(int a) : attempts(a) {}
+  void enter(Context&) override { left = attempts; }
+  void step(Context& c) override {
+    if (c.command({Motion::kKnockDown, 0}).knocked_down) {
+      c.vars[Var::kKnockedDown] = 1;
+      return;
+    }
+    if (--left <= 0) {
+      c.finished = "knock_failed";
+      return;
+    }
+    c.command({Motion::kWalkShort, 0});
+  }
+};
+
+// P8: the task is done.
+struct Done final : Activity {
+  void step(Context& c) override {
+    c.finished = "target_knocked_down";
+    c.success = true;
+  }
+};
+
+// P9: ask the FIS what to do (or, every few moves, ask for a new search); a loop (the same
+// dead-reckoned cell visited again and again) is broken by turning around on the other wall.
+struct Explore final : Activity {
+  int search_every, loop_visits;
+  Explore(int s, int l) : search_every(s), loop_visits(l) {}
+  void step(Context& c) override {
+    if (c.moves_since_search >= search_every && c.ignore_target_moves <= 0) {
+      c.moves_since_search = 0;
+      c.vars[Var::kSearchRequested] = 1;
+      return;
+    }
+    c.pending = c.navigator.decide({c.vars[Var::kFront], c.vars[Var::kLeft], c.vars[Var::kRight]});
+    if (c.loops.visit(c.x, c.y, loop_visits)) {
+      c.pending.action = navigation::Action::kTurnAround;
+      c.navigator.forget_last_turn();
+      ++c.loops_broken;
+    }
+    c.vars[Var::kFisAction] = 1;
+  }
+};
+
+// P10: carry out the FIS's action: turn (or turn around), then walk its length unless
+// something is right ahead.
+struct ChangeDirection final : Activity {
+  double turn_deg, stop_cm;
+  ChangeDirection(double t, double s) : turn_deg(t), stop_cm(s) {}  // s: margin ahead
+  void step(Context& c) override {
+    switch (c.pending.action) {
+      case navigation::Action::kTurnLeft:
+        c.command({Motion::kTurnLeft, turn_deg});
+        break;
+      case navigation::Action::kTurnRight:
+        c.command({Motion::kTurnRight, turn_deg});
+        break;
+      case navigation::Action::kTurnAround:
+        c.command({Motion::kTurnAround, 180});
+        break;
+      case navigation::Action::kForward:
+        break;
+    }
+    if (const auto m = safe_walk(c, c.pending.walk_cm, stop_cm)) {
+      if (c.command({*m, 0}).bumped) bump_reflex(c, 60);
+    }
+    ++c.moves_since_search;
+    if (c.ignore_target_moves > 0) --c.ignore_target_moves;
+    c.vars[Var::kDirectionDone] = 1;
+  }
+};
+
+// Robust net: after a fall, get up.
+struct GetUp final : Activity {
+  void step(Context& c) override {
+    c.command({Motion::kGetUp, 0});
+    c.vars[Var::kGotUp] = c.vars[Var::kFallen] == 0 ? 1 : 0;
+  }
+};
+
+// Robust net: the link is down — hold still and look again.
+struct Hold final : Activity {
+  void step(Context& c) override { c.look(); }
+};
+
+// Robust net: battery low — stop for good.
+struct SafeStop final : Activity {
+  void step(Context& c) override { c.finished = "safe_stop"; }
+};
+
+// A place that is a condition, not an activity (e.g. "link up" in the robust net).
+struct None final : Activity {
+  void step(Context&) override {}
+};
+
+}  // namespace
+
+const char* activity_names() {
+  return "wait, search, turn_to_goal, focus, compute_distance, walk_to_goal, knock_down, done, "
+         "explore, change_direction, get_up, hold, safe_stop, none";
+}
+
+std::unique_ptr<Activity> make_activity(const ActivityBinding& b, const std::string& file) {
+  const auto& a = b.activity;
+  const auto with = [&](std::set<std::string> known) { return Params(b, file, std::move(known)); };
+  if (a == "wait") {
+    with({});
+    return std::make_unique<Wait>();
+  }
+  if (a == "search")
+    return std::make_unique<Search>(with({"sweep_deg"}).list("sweep_deg", {0, 40, -40, 80, -80}));
+  if (a == "turn_to_goal") return std::make_unique<TurnToGoal>(with({"min_deg"}).get("min_deg", 2));
+  if (a == "focus") return std::make_unique<Focus>(with({"tolerance_deg"}).get("tolerance_deg", 6));
+  if (a == "compute_distance") {
+    with({});
+    return std::make_unique<ComputeDistance>();
+  }
+  if (a == "walk_to_goal") {
+    const auto p = with({"reach_cm", "margin_cm", "explore_moves"});
+    return std::make_unique<WalkToGoal>(p.get("reach_cm", 19), p.get("margin_cm", 10),
+                                        static_cast<int>(p.get("explore_moves", 4)));
+  }
+  if (a == "knock_down")
+    return std::make_unique<KnockDown>(static_cast<int>(with({"attempts"}).get("attempts", 3)));
+  if (a == "done") {
+    with({});
+    return std::make_unique<Done>();
+  }
+  if (a == "explore") {
+    const auto p = with({"search_every", "loop_visits"});
+    return std::make_unique<Explore>(static_cast<int>(p.get("search_every", 4)),
+                                     static_cast<int>(p.get("loop_visits", 4)));
+  }
+  if (a == "change_direction") {
+    const auto p = with({"turn_deg", "stop_cm"});
+    return std::make_unique<ChangeDirection>(p.get("turn_deg", 30), p.get("stop_cm", 15));
+  }
+  if (a == "get_up") {
+    with({});
+    return std::make_unique<GetUp>();
+  }
+  if (a == "hold") {
+    with({});
+    return std::make_unique<Hold>();
+  }
+  if (a == "safe_stop") {
+    with({});
+    return std::make_unique<SafeStop>();
+  }
+  if (a == "none") {
+    with({});
+    return std::make_unique<None>();
+  }
+  throw InputError(Diagnostic{
+      file,
+      b.position,
+      "mission",
+      "place " + b.place + ": unknown activity '" + a + "' (known: " + activity_names() + ")",
+      {}});
+}
+
+}  // namespace pfnav::supervisor

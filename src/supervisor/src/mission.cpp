@@ -1,0 +1,170 @@
+#include "pfnav/supervisor/mission.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace pfnav::supervisor {
+
+namespace {
+
+SourcePosition mark(const YAML::Node& n) {
+  const auto m = n.Mark();
+  return {m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0};
+}
+
+class MissionReader {
+ public:
+  explicit MissionReader(std::string file) : file_(std::move(file)) {}
+
+  MissionFile read(const std::string& text) {
+    YAML::Node root;
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+      throw InputError(
+          Diagnostic{file_, {e.mark.line + 1, e.mark.column + 1}, "mission", e.msg, {}});
+    }
+    if (!root.IsMap())
+      fail(root, "a mission file is a mapping (name, net, fis, places, transitions)");
+    MissionFile m;
+    m.file = file_;
+    for (const auto& kv : root) {
+      const auto key = kv.first.as<std::string>();
+      const auto& v = kv.second;
+      if (key == "name")
+        m.name = v.as<std::string>();
+      else if (key == "description")
+        m.description = v.as<std::string>();
+      else if (key == "net")
+        m.net_path = resolve(v.as<std::string>());
+      else if (key == "fis")
+        m.fis_path = resolve(v.as<std::string>());
+      else if (key == "time_limit_s")
+        m.time_limit_s = number(v, key);
+      else if (key == "cycle_limit")
+        m.cycle_limit = static_cast<int>(number(v, key));
+      else if (key == "places")
+        places(v, m);
+      else if (key == "transitions")
+        transitions(v, m);
+      else
+        fail(kv.first, "unknown key '" + key +
+                           "' (expected name, description, net, fis, places, transitions, "
+                           "time_limit_s, cycle_limit)");
+    }
+    for (const char* key : {"net", "places", "transitions"}) {
+      if (!root[key]) fail(root, std::string("missing '") + key + "'");
+    }
+    if (m.name.empty()) m.name = std::filesystem::path(file_).stem().string();
+    return m;
+  }
+
+ private:
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& message) const {
+    throw InputError(Diagnostic{file_, mark(at), "mission", message, {}});
+  }
+  std::string resolve(const std::string& p) const {
+    return std::filesystem::path(p).is_absolute()
+               ? p
+               : (std::filesystem::path(file_).parent_path() / p).string();
+  }
+  double number(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsScalar()) fail(n, "'" + what + "' is a number");
+    const auto text = n.as<std::string>();
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v))
+      fail(n, "'" + what + "' must be a number, not '" + text + "'");
+    return v;
+  }
+
+  // P2: search   or   P2: { activity: search, sweep_deg: [0, 40, -40] }
+  void places(const YAML::Node& n, MissionFile& m) const {
+    if (!n.IsMap()) fail(n, "'places' maps place ids to activities");
+    for (const auto& kv : n) {
+      ActivityBinding b;
+      b.place = kv.first.as<std::string>();
+      b.position = mark(kv.first);
+      if (kv.second.IsScalar()) {
+        b.activity = kv.second.as<std::string>();
+      } else if (kv.second.IsMap()) {
+        for (const auto& p : kv.second) {
+          const auto key = p.first.as<std::string>();
+          if (key == "activity") {
+            b.activity = p.second.as<std::string>();
+          } else if (p.second.IsSequence()) {
+            for (const auto& x : p.second) b.parameters[key].push_back(number(x, key));
+          } else {
+            b.parameters[key].push_back(number(p.second, key));
+          }
+        }
+        if (b.activity.empty()) fail(kv.second, "place " + b.place + ": missing 'activity'");
+      } else {
+        fail(kv.second, "place " + b.place + ": an activity name or { activity: ..., ... }");
+      }
+      m.activities.push_back(std::move(b));
+    }
+  }
+
+  // T2: "target_visible"   or   T2: { guard: "target_visible", priority: 1 }
+  void transitions(const YAML::Node& n, MissionFile& m) const {
+    if (!n.IsMap()) fail(n, "'transitions' maps transition ids to guards");
+    for (const auto& kv : n) {
+      TransitionBinding b;
+      b.transition = kv.first.as<std::string>();
+      b.position = mark(kv.second);
+      if (kv.second.IsScalar()) {
+        b.guard = kv.second.as<std::string>();
+      } else if (kv.second.IsMap()) {
+        for (const auto& p : kv.second) {
+          const auto key = p.first.as<std::string>();
+          if (key == "guard")
+            b.guard = p.second.as<std::string>();
+          else if (key == "priority")
+            b.priority = static_cast<int>(number(p.second, "priority"));
+          else
+            fail(p.first, "transition " + b.transition + ": unknown key '" + key +
+                              "' (expected guard, priority)");
+        }
+      } else {
+        fail(kv.second,
+             "transition " + b.transition + ": a guard or { guard: ..., priority: ... }");
+      }
+      if (b.guard.empty()) fail(kv.second, "transition " + b.transition + ": missing 'guard'");
+      m.transitions.push_back(std::move(b));
+    }
+  }
+
+  std::string file_;
+};
+
+}  // namespace
+
+MissionFile read_mission(const std::string& yaml_text, const std::string& file) {
+  try {
+    return MissionReader(file).read(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(Diagnostic{file, {e.mark.line + 1, e.mark.column + 1}, "mission", e.msg, {}});
+  }
+}
+
+MissionFile read_mission_file(const std::string& path) {
+  return read_mission(read_text_file(path), path);
+}
+
+std::string resolve_mission(const std::string& name_or_path) {
+  if (std::filesystem::exists(name_or_path)) return name_or_path;
+  const auto candidate =
+      std::filesystem::path(PFNAV_SOURCE_DIR) / "models" / ("mission-" + name_or_path + ".yaml");
+  if (std::filesystem::exists(candidate)) return candidate.string();
+  throw InputError(Diagnostic{name_or_path,
+                              {},
+                              "mission",
+                              "no such mission file, and no shipped mission of that name "
+                              "(paper, robust)",
+                              {}});
+}
+
+}  // namespace pfnav::supervisor

@@ -1,0 +1,225 @@
+#include "pfnav/supervisor/simulation.hpp"
+
+#include <yaml-cpp/yaml.h>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "pfnav/fuzzy/fll.hpp"
+#include "pfnav/perception/ir_calibration.hpp"
+#include "pfnav/robot/body.hpp"
+#include "pfnav/supervisor/supervisor.hpp"
+
+namespace pfnav::supervisor {
+
+namespace {
+
+// The simulated robot, recording what really happened (the supervisor never sees this).
+class RecordingRobot final : public RobotPort {
+ public:
+  RecordingRobot(robot::Body& body, RunResult& result) : body_(body), result_(result) {}
+  robot::Outcome execute(const robot::Command& c) override {
+    const auto before = body_.pose();
+    const auto o = body_.execute(c);
+    result_.path_m += std::hypot(body_.pose().x - before.x, body_.pose().y - before.y);
+    const world::Vec2 at{body_.pose().x, body_.pose().y};
+    if (o.bumped) result_.marks.push_back({at, "x", "#d62728", "collision"});
+    if (o.fell) result_.marks.push_back({at, "o", "#9467bd", "fall"});
+    commands_.push_back(c);
+    return o;
+  }
+  robot::SensorFrame sense() override {
+    last_ = body_.sense();
+    return last_;
+  }
+  double time_s() const override { return body_.time_s(); }
+  const robot::SensorFrame& last_frame() const { return last_; }
+  std::vector<robot::Command>& commands() { return commands_; }
+
+ private:
+  robot::Body& body_;
+  RunResult& result_;
+  robot::SensorFrame last_;
+  std::vector<robot::Command> commands_;
+};
+
+std::string models_path(const char* file) {
+  return std::string(PFNAV_SOURCE_DIR) + "/models/" + file;
+}
+
+}  // namespace
+
+FaultProfile read_fault_profile(const std::string& name_or_path) {
+  std::string path = name_or_path;
+  if (!std::filesystem::exists(path))
+    path = models_path(("faults-" + name_or_path + ".yaml").c_str());
+  if (!std::filesystem::exists(path))
+    throw InputError(Diagnostic{name_or_path,
+                                {},
+                                "faults",
+                                "no such fault profile, and no shipped one of that name (none, "
+                                "paper, harsh)",
+                                {}});
+  FaultProfile f;
+  const auto fail = [&](const YAML::Node& n, const std::string& m) {
+    throw InputError(Diagnostic{path, {n.Mark().line + 1, n.Mark().column + 1}, "faults", m, {}});
+  };
+  try {
+    const YAML::Node root = YAML::Load(read_text_file(path));
+    if (!root.IsMap()) fail(root, "a fault profile is a mapping (name, falls)");
+    for (const auto& kv : root) {
+      const auto key = kv.first.as<std::string>();
+      if (key == "name") {
+        f.name = kv.second.as<std::string>();
+      } else if (key == "falls") {
+        for (const auto& p : kv.second) {
+          const auto k = p.first.as<std::string>();
+          const double v = p.second.as<double>();
+          if (v < 0 || v > 1) fail(p.second, "'falls." + k + "' is a probability (0 to 1)");
+          if (k == "per_step")
+            f.fall_per_step = v;
+          else if (k == "on_bump")
+            f.fall_on_bump = v;
+          else
+            fail(p.first, "unknown key 'falls." + k + "' (expected per_step, on_bump)");
+        }
+      } else {
+        fail(kv.first, "unknown key '" + key + "' (expected name, falls)");
+      }
+    }
+  } catch (const YAML::Exception& e) {
+    throw InputError(Diagnostic{path, {e.mark.line + 1, e.mark.column + 1}, "faults", e.msg, {}});
+  }
+  return f;
+}
+
+RunResult run_mission(const RunOptions& o) {
+  const auto mission = read_mission_file(resolve_mission(o.mission));
+  const auto w = world::read_world_file(world::resolve_world(o.world));
+  auto params = robot::read_body_file(robot::resolve_body(o.body));
+  const auto faults = read_fault_profile(o.faults);
+  params.noise.fall_per_step = faults.fall_per_step;
+  params.noise.fall_on_bump = faults.fall_on_bump;
+  const auto ir = perception::read_ir_calibration(models_path("ir-calibration.csv"));
+  const std::string fis =
+      mission.fis_path.empty() ? models_path("wall-follower.fll") : mission.fis_path;
+  navigation::WallFollower navigator(fuzzy::read_fll_file(fis), fis);
+  RunResult result;
+  result.mission = mission.name;
+  result.world = w.name();
+  result.seed = o.seed;
+  robot::Body body(params, w, o.seed);
+  RecordingRobot robot(body, result);
+  Variables vars;
+  Context ctx(robot, vars, navigator, ir, params.camera, body.camera().focal_px());
+  ctx.edge_cm = 100 * (params.footprint_radius_m - params.ir.mount_offset_m);
+  Supervisor sup(mission, ctx);
+  std::ofstream log;
+  if (!o.log_path.empty()) {
+    log.open(o.log_path, std::ios::binary);
+    if (!log) throw InputError(Diagnostic{o.log_path, {}, "io", "cannot write the log", {}});
+  }
+  const auto place_id = [&] { return sup.net().place(sup.current_place()).id; };
+  result.trajectory.push_back({{body.pose().x, body.pose().y}, place_id()});
+  for (bool running = true; running;) {
+    const std::size_t fired_before = sup.fired().size();
+    const std::string place = place_id();
+    robot.commands().clear();
+    running = sup.cycle();
+    result.trajectory.push_back({{body.pose().x, body.pose().y}, place});
+    if (log.is_open()) {
+      nlohmann::json line;
+      line["cycle"] = sup.cycles();
+      line["time_s"] = body.time_s();
+      line["place"] = place;
+      line["true_pose"] = {body.pose().x, body.pose().y, body.pose().heading};
+      line["believed_pose"] = {ctx.x, ctx.y, ctx.heading};
+      const auto& f = robot.last_frame();
+      line["frame"] = {{"ir_adc", f.ir_adc}, {"pan_deg", f.pan_deg}, {"fallen", f.fallen}};
+      for (int i = 0; i < f.camera.count; ++i) {
+        const auto& r = f.camera.regions[static_cast<std::size_t>(i)];
+        line["frame"]["regions"].push_back(
+            {{"color", r.color}, {"pixels", r.pixels}, {"cx", r.cx}, {"cy", r.cy}});
+      }
+      for (std::size_t v = 0; v < kVarNames.size(); ++v)
+        line["variables"][kVarNames[v]] = vars.value[v];
+      std::string marked;
+      for (std::size_t p = 0; p < sup.marking().size(); ++p) {
+        if (sup.marking()[p] > 0) line["marking"][sup.net().place(p).id] = sup.marking()[p];
+      }
+      line["fired"] = sup.fired().size() > fired_before
+                          ? nlohmann::json(sup.net().transition(sup.fired().back()).id)
+                          : nlohmann::json();
+      line["fis"] = {{"inputs", {vars[Var::kFront], vars[Var::kLeft], vars[Var::kRight]}},
+                     {"activation", ctx.pending.activation},
+                     {"action", navigation::action_name(ctx.pending.action)},
+                     {"walk_cm", ctx.pending.walk_cm}};
+      for (const auto& c : robot.commands())
+        line["commands"].push_back(
+            {{"motion", robot::motion_name(c.motion)}, {"angle_deg", c.angle_deg}});
+      log << line.dump() << '\n' << std::flush;
+    }
+  }
+  result.success = ctx.success;
+  result.outcome = ctx.finished.value_or("timeout");
+  result.motions = ctx.stats.motions;
+  result.collisions = ctx.stats.bumps;
+  result.falls = ctx.stats.falls;
+  result.cycles = sup.cycles();
+  result.loops_broken = ctx.loops_broken;
+  result.sim_time_s = body.time_s();
+  for (const auto t : sup.fired()) result.fired.push_back(sup.net().transition(t).id);
+  return result;
+}
+
+std::string run_json(const RunResult& r) {
+  nlohmann::ordered_json j;
+  j["mission"] = r.mission;
+  j["world"] = r.world;
+  j["seed"] = r.seed;
+  j["success"] = r.success;
+  j["outcome"] = r.outcome;
+  j["motions"] = r.motions;
+  j["sim_time_s"] = std::round(r.sim_time_s * 10) / 10;
+  j["collisions"] = r.collisions;
+  j["falls"] = r.falls;
+  j["path_m"] = std::round(r.path_m * 100) / 100;
+  j["cycles"] = r.cycles;
+  j["loops_broken"] = r.loops_broken;
+  j["fired"] = r.fired;
+  return j.dump();
+}
+
+std::string run_svg(const RunResult& r, const world::World& w) {
+  // One colour per activity kind; consecutive points of one place form one polyline.
+  static const std::map<std::string, std::pair<std::string, std::string>> kColours = {
+      {"P2", {"#1f77b4", "P2 searching"}},
+      {"P3", {"#17becf", "P3 turning"}},
+      {"P4", {"#bcbd22", "P4 focusing"}},
+      {"P6", {"#2ca02c", "P6 walking to goal"}},
+      {"P7", {"#d62728", "P7 knocking down"}},
+      {"P9", {"#ff7f0e", "P9 exploring"}},
+      {"P10", {"#e377c2", "P10 changing direction"}}};
+  std::vector<world::SvgPath> paths;
+  for (std::size_t i = 1; i < r.trajectory.size(); ++i) {
+    const auto& a = r.trajectory[i - 1];
+    const auto& b = r.trajectory[i];
+    if (a.at.x == b.at.x && a.at.y == b.at.y) continue;
+    const auto it = kColours.find(b.place);
+    const auto color = it != kColours.end() ? it->second.first : "#7f7f7f";
+    const auto label = it != kColours.end() ? it->second.second : b.place;
+    if (!paths.empty() && paths.back().color == color && paths.back().points.back().x == a.at.x &&
+        paths.back().points.back().y == a.at.y) {
+      paths.back().points.push_back(b.at);
+    } else {
+      paths.push_back({{a.at, b.at}, color, label});
+    }
+  }
+  return world::world_svg(
+      w, paths, r.marks,
+      r.mission + " mission in " + r.world + ", seed " + std::to_string(r.seed) + ": " + r.outcome);
+}
+
+}  // namespace pfnav::supervisor

@@ -1,0 +1,128 @@
+#include "pfnav/supervisor/supervisor.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "pfnav/petri/firing.hpp"
+#include "pfnav/petri/invariants.hpp"
+#include "pfnav/petri/pnml.hpp"
+
+namespace pfnav::supervisor {
+
+Supervisor::Supervisor(const MissionFile& mission, Context& ctx) : mission_(mission), ctx_(ctx) {
+  net_ = std::make_unique<petri::Net>(petri::read_pnml_file(mission.net_path));
+  const auto& net = *net_;
+  std::vector<Diagnostic> problems;
+  const auto problem = [&](SourcePosition at, std::string m) {
+    problems.push_back(Diagnostic{mission.file, at, "mission", std::move(m), {}});
+  };
+  activity_.resize(net.place_count());
+  is_condition_.assign(net.place_count(), false);
+  guard_.resize(net.transition_count());
+  priority_.assign(net.transition_count(), 0);
+  for (const auto& b : mission.activities) {
+    const auto p = net.find_place(b.place);
+    if (!p) {
+      problem(b.position, "the net has no place '" + b.place + "'");
+      continue;
+    }
+    try {
+      activity_[*p] = make_activity(b, mission.file);
+      is_condition_[*p] = b.activity == "none";
+    } catch (const InputError& e) {
+      problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
+    }
+  }
+  for (const auto& b : mission.transitions) {
+    const auto t = net.find_transition(b.transition);
+    if (!t) {
+      problem(b.position, "the net has no transition '" + b.transition + "'");
+      continue;
+    }
+    try {
+      guard_[*t].emplace(b.guard, ctx.vars, mission.file, b.position);
+      priority_[*t] = b.priority;
+    } catch (const InputError& e) {
+      problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
+    }
+  }
+  for (std::size_t p = 0; p < net.place_count(); ++p) {
+    if (!activity_[p])
+      problem({}, "place " + net.place(p).id + " (" + net.place(p).name + ") has no activity");
+  }
+  for (std::size_t t = 0; t < net.transition_count(); ++t) {
+    if (!guard_[t])
+      problem({}, "transition " + net.transition(t).id + " (" + net.transition(t).name +
+                      ") has no guard");
+  }
+  if (!problems.empty()) throw InputError(std::move(problems));
+  order_.resize(net.transition_count());
+  std::iota(order_.begin(), order_.end(), 0u);
+  std::stable_sort(order_.begin(), order_.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return priority_[a] < priority_[b]; });
+  p_invariants_ = petri::p_invariants(net).vectors;
+  marking_ = net.initial_marking();
+  for (const auto& x : p_invariants_) {
+    std::int64_t total = 0;
+    for (std::size_t p = 0; p < x.size(); ++p)
+      total += x[p] * static_cast<std::int64_t>(marking_[p]);
+    invariant_totals_.push_back(total);
+  }
+  fired_.reserve(static_cast<std::size_t>(std::min(mission.cycle_limit, 100000)));
+  ctx.vars.clear_outcomes();
+  ctx.look();
+  for (std::size_t p = 0; p < net.place_count(); ++p) {
+    if (marking_[p] > 0) activity_[p]->enter(ctx);
+  }
+}
+
+Supervisor::~Supervisor() = default;
+
+std::size_t Supervisor::current_place() const {
+  for (std::size_t p = 0; p < marking_.size(); ++p) {
+    if (marking_[p] > 0 && !is_condition_[p]) return p;
+  }
+  return 0;
+}
+
+void Supervisor::enter(std::size_t place) {
+  activity_[place]->enter(ctx_);
+}
+
+bool Supervisor::cycle() {
+  if (ctx_.finished) return false;
+  const auto& net = *net_;
+  ++cycles_;
+  for (std::size_t p = 0; p < net.place_count(); ++p) {
+    if (marking_[p] > 0) activity_[p]->step(ctx_);
+    if (ctx_.finished) return false;
+  }
+  for (const auto t : order_) {
+    if (!petri::is_enabled(net, marking_, t) || !guard_[t]->holds()) continue;
+    // Conformance: the transition is enabled (checked above), and firing keeps the
+    // P-invariants.
+    for (const auto& e : net.effect(t)) {
+      marking_[e.place] =
+          static_cast<petri::Tokens>(static_cast<std::int64_t>(marking_[e.place]) + e.delta);
+    }
+    for (std::size_t i = 0; i < p_invariants_.size(); ++i) {
+      std::int64_t total = 0;
+      for (std::size_t p = 0; p < marking_.size(); ++p)
+        total += p_invariants_[i][p] * static_cast<std::int64_t>(marking_[p]);
+      if (total != invariant_totals_[i])
+        throw std::logic_error("conformance: firing " + net.transition(t).id +
+                               " broke a P-invariant");
+    }
+    fired_.push_back(t);
+    ctx_.vars.clear_outcomes();
+    for (const auto& e : net.effect(t)) {
+      if (e.delta > 0) enter(e.place);
+    }
+    break;
+  }
+  if (ctx_.robot.time_s() > mission_.time_limit_s || cycles_ >= mission_.cycle_limit)
+    ctx_.finished = "timeout";
+  return !ctx_.finished;
+}
+
+}  // namespace pfnav::supervisor
