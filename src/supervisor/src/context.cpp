@@ -28,7 +28,7 @@ void Context::perceive(const robot::SensorFrame& f) {
   vars[Var::kLeft] = ir.range(f.ir_adc[1]).cm;
   vars[Var::kRight] = ir.range(f.ir_adc[2]).cm;
   vars[Var::kFallen] = f.fallen ? 1.0 : 0.0;
-  vars[Var::kLinkOk] = 1.0;
+  vars[Var::kLinkOk] = robot.link_ok() ? 1.0 : 0.0;
   pan_deg = f.pan_deg;
   const robot::Region* best = nullptr;
   for (int i = 0; i < f.camera.count; ++i) {

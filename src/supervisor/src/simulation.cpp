@@ -28,6 +28,7 @@ class RecordingRobot final : public RobotPort {
     if (o.bumped) result_.marks.push_back({at, "x", "#d62728", "collision"});
     if (o.fell) result_.marks.push_back({at, "o", "#9467bd", "fall"});
     commands_.push_back(c);
+    outcomes_.push_back(o);
     return o;
   }
   robot::SensorFrame sense() override {
@@ -37,12 +38,14 @@ class RecordingRobot final : public RobotPort {
   double time_s() const override { return body_.time_s(); }
   const robot::SensorFrame& last_frame() const { return last_; }
   std::vector<robot::Command>& commands() { return commands_; }
+  std::vector<robot::Outcome>& outcomes() { return outcomes_; }
 
  private:
   robot::Body& body_;
   RunResult& result_;
   robot::SensorFrame last_;
   std::vector<robot::Command> commands_;
+  std::vector<robot::Outcome> outcomes_;
 };
 
 std::string models_path(const char* file) {
@@ -127,6 +130,7 @@ RunResult run_mission(const RunOptions& o) {
     const std::size_t fired_before = sup.fired().size();
     const std::string place = place_id();
     robot.commands().clear();
+    robot.outcomes().clear();
     running = sup.cycle();
     result.trajectory.push_back({{body.pose().x, body.pose().y}, place});
     if (log.is_open()) {
@@ -156,9 +160,15 @@ RunResult run_mission(const RunOptions& o) {
                      {"activation", ctx.pending.activation},
                      {"action", navigation::action_name(ctx.pending.action)},
                      {"walk_cm", ctx.pending.walk_cm}};
-      for (const auto& c : robot.commands())
-        line["commands"].push_back(
-            {{"motion", robot::motion_name(c.motion)}, {"angle_deg", c.angle_deg}});
+      for (std::size_t k = 0; k < robot.commands().size(); ++k) {
+        const auto& c = robot.commands()[k];
+        const auto& r = robot.outcomes()[k];
+        line["commands"].push_back({{"motion", robot::motion_name(c.motion)},
+                                    {"angle_deg", c.angle_deg},
+                                    {"bumped", r.bumped},
+                                    {"fell", r.fell},
+                                    {"moved_m", r.moved_m}});
+      }
       log << line.dump() << '\n' << std::flush;
     }
   }

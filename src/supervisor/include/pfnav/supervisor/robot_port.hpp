@@ -13,6 +13,8 @@ class RobotPort {
   virtual robot::Outcome execute(const robot::Command& c) = 0;
   virtual robot::SensorFrame sense() = 0;
   virtual double time_s() const = 0;
+  // Whether frames and acknowledgements arrive (always, in process).
+  virtual bool link_ok() const { return true; }
 };
 
 class SimulatedRobot final : public RobotPort {

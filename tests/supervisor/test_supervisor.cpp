@@ -1,0 +1,343 @@
+// The supervisor: guards, activities (against a scripted robot), mission files, the control
+// loop on the paper's and the robust net (a fall and a lost link through the fault places and
+// back), and whole simulated missions.
+
+#include <gtest/gtest.h>
+
+#include <deque>
+
+#include "pfnav/fuzzy/fll.hpp"
+#include "pfnav/perception/ir_calibration.hpp"
+#include "pfnav/petri/firing.hpp"
+#include "pfnav/petri/pnml.hpp"
+#include "pfnav/robot/sensors.hpp"
+#include "pfnav/supervisor/simulation.hpp"
+#include "pfnav/supervisor/supervisor.hpp"
+
+namespace pfnav::supervisor {
+namespace {
+
+const std::string kModels = std::string(PFNAV_SOURCE_DIR) + "/models/";
+
+// A robot whose frames the test writes: IR ranges in cm, the target's pixels and column (or
+// none), fallen and link flags; it records the commands it gets.
+class ScriptedRobot final : public RobotPort {
+ public:
+  double front = 120, left = 120, right = 120;
+  double pixels = 0, cx = 80;
+  bool fallen = false, link = true;
+  bool fall_on_next_walk = false;
+  bool knock_works = true;
+  std::vector<robot::Command> commands;
+
+  robot::Outcome execute(const robot::Command& c) override {
+    commands.push_back(c);
+    robot::Outcome o;
+    o.duration_s = 1;
+    time_ += 1;
+    if (fallen && c.motion != robot::Motion::kGetUp) {
+      o.refused = true;
+      return o;
+    }
+    if (c.motion == robot::Motion::kGetUp) fallen = false;
+    if (c.motion == robot::Motion::kPanCamera) pan_ = c.angle_deg;
+    const bool walk = c.motion == robot::Motion::kWalkShort ||
+                      c.motion == robot::Motion::kWalkMedium ||
+                      c.motion == robot::Motion::kWalkLong;
+    if (walk && fall_on_next_walk) {
+      fall_on_next_walk = false;
+      fallen = o.fell = true;
+    }
+    if (walk) o.moved_m = 0.1;
+    if (walk && !fallen && pixels > 0) pixels = 4000;  // now close: eq. 1 gives 17.7 cm
+    if (c.motion == robot::Motion::kKnockDown && knock_works) o.knocked_down = true;
+    return o;
+  }
+  robot::SensorFrame sense() override {
+    robot::SensorFrame f;
+    f.time_s = time_;
+    f.pan_deg = pan_;
+    f.fallen = fallen;
+    robot::IrArray ir(robot::IrParams{});
+    const auto counts = [&](double cm) { return ir.counts(robot::sharp_voltage(cm / 100)); };
+    f.ir_adc = {counts(front), counts(left), counts(right)};
+    if (pixels > 0 && !fallen) {
+      f.camera.count = 1;
+      f.camera.regions[0].color = 1;
+      f.camera.regions[0].pixels = static_cast<std::uint16_t>(pixels);
+      f.camera.regions[0].cx = cx;
+    }
+    return f;
+  }
+  double time_s() const override { return time_; }
+  bool link_ok() const override { return link; }
+
+ private:
+  double time_ = 0, pan_ = 0;
+};
+
+struct Harness {
+  ScriptedRobot robot;
+  Variables vars;
+  perception::IrCalibration ir = perception::read_ir_calibration(kModels + "ir-calibration.csv");
+  navigation::WallFollower nav{fuzzy::read_fll_file(kModels + "wall-follower.fll")};
+  robot::CameraParams camera;
+  Context ctx{robot, vars, nav, ir, camera, 0.5 * 160 / std::tan(37.0 * M_PI / 180)};
+};
+
+std::unique_ptr<Activity> activity(const std::string& name,
+                                   std::map<std::string, std::vector<double>> params = {}) {
+  return make_activity({"P", name, std::move(params), {}}, "m.yaml");
+}
+
+TEST(Guards, EvaluateOverTheVariables) {
+  Variables v;
+  Guard g("target_visible && centered == 0", v, "m.yaml", {3, 7});
+  EXPECT_FALSE(g.holds());
+  v[Var::kTargetVisible] = 1;
+  EXPECT_TRUE(g.holds());
+  v[Var::kCentered] = 1;
+  EXPECT_FALSE(g.holds());
+  Guard h("abs(target_bearing) < 6 || front < 30", v, "m.yaml", {});
+  v[Var::kFront] = 100;
+  v[Var::kTargetBearing] = -10;
+  EXPECT_FALSE(h.holds());
+  v[Var::kTargetBearing] = -5;
+  EXPECT_TRUE(h.holds());
+}
+
+TEST(Guards, AnUnknownNameIsAnErrorNamingIt) {
+  Variables v;
+  try {
+    Guard g("target_visibel", v, "m.yaml", {12, 7});
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("m.yaml:12:7: error: [mission] guard 'target_visibel': unknown name "
+                     "'target_visibel' (known: time, front"),
+              std::string::npos)
+        << m;
+  }
+  EXPECT_THROW(Guard("front <", v, "m.yaml", {}), InputError);
+}
+
+TEST(Activities, SearchSweepsTheCameraUntilTheTargetShows) {
+  Harness h;
+  auto search = activity("search", {{"sweep_deg", {0, 40, -40}}});
+  search->enter(h.ctx);
+  search->step(h.ctx);
+  EXPECT_EQ(h.vars[Var::kSweepDone], 0);
+  h.robot.pixels = 654;  // seen at the next angle
+  search->step(h.ctx);
+  EXPECT_EQ(h.vars[Var::kTargetVisible], 1);
+  EXPECT_NEAR(h.ctx.target_distance_cm, 50, 0.2);
+  EXPECT_NEAR(h.ctx.target_bearing_deg, 40, 1e-9);
+  ASSERT_EQ(h.robot.commands.size(), 2u);
+  EXPECT_EQ(h.robot.commands[1].angle_deg, 40);
+  h.robot.pixels = 0;
+  search->enter(h.ctx);
+  for (int k = 0; k < 3; ++k) search->step(h.ctx);
+  EXPECT_EQ(h.vars[Var::kSweepDone], 1);
+  EXPECT_EQ(h.robot.commands.back().angle_deg, 0);  // back to the front
+}
+
+TEST(Activities, TurnFocusAndDistance) {
+  Harness h;
+  h.robot.pixels = 155;
+  h.robot.cx = 80 - h.ctx.focal_px * std::tan(20 * M_PI / 180);  // 20° to the left
+  h.ctx.look();
+  activity("turn_to_goal")->step(h.ctx);
+  ASSERT_FALSE(h.robot.commands.empty());
+  EXPECT_EQ(h.robot.commands[0].motion, robot::Motion::kTurnLeft);
+  EXPECT_NEAR(h.robot.commands[0].angle_deg, 20, 0.01);
+  EXPECT_EQ(h.vars[Var::kTurnDone], 1);
+  auto focus = activity("focus", {{"tolerance_deg", {6}}});
+  focus->step(h.ctx);
+  EXPECT_EQ(h.vars[Var::kCentered], 0);  // the scripted robot did not really turn
+  h.robot.cx = 80;
+  focus->step(h.ctx);
+  EXPECT_EQ(h.vars[Var::kCentered], 1);
+  activity("compute_distance")->step(h.ctx);
+  EXPECT_EQ(h.vars[Var::kTaskSelected], 1);
+  EXPECT_NEAR(h.vars[Var::kTargetDistance], 100, 0.3);
+}
+
+TEST(Activities, WalkToGoalStepsReachesOrReportsABlockedPath) {
+  Harness h;
+  auto walk = activity("walk_to_goal", {{"reach_cm", {19}}});
+  h.ctx.look();
+  h.ctx.target_distance_cm = 100;
+  walk->step(h.ctx);
+  ASSERT_FALSE(h.robot.commands.empty());
+  EXPECT_EQ(h.robot.commands.back().motion, robot::Motion::kWalkLong);
+  EXPECT_EQ(h.vars[Var::kStepDone], 1);
+  h.vars.clear_outcomes();
+  h.robot.front = 35;  // an obstacle before the target
+  h.ctx.look();
+  walk->step(h.ctx);
+  EXPECT_EQ(h.vars[Var::kBlocked], 1);
+  EXPECT_GT(h.ctx.ignore_target_moves, 0);
+  h.vars.clear_outcomes();
+  h.ctx.target_distance_cm = 18;
+  walk->step(h.ctx);
+  EXPECT_EQ(h.vars[Var::kReached], 1);
+}
+
+TEST(Activities, ExploreAsksTheFisAndEverySoOftenForASearch) {
+  Harness h;
+  auto explore = activity("explore", {{"search_every", {2}}});
+  auto change = activity("change_direction", {{"turn_deg", {30}}});
+  h.robot.front = 30;  // obstacle ahead, both sides clear: the FIS turns (left, by default)
+  h.ctx.look();
+  explore->step(h.ctx);
+  EXPECT_EQ(h.vars[Var::kFisAction], 1);
+  EXPECT_EQ(h.ctx.pending.action, navigation::Action::kTurnLeft);
+  change->step(h.ctx);
+  ASSERT_FALSE(h.robot.commands.empty());
+  EXPECT_EQ(h.robot.commands[0].motion, robot::Motion::kTurnLeft);
+  EXPECT_EQ(h.vars[Var::kDirectionDone], 1);
+  h.vars.clear_outcomes();
+  explore->step(h.ctx);
+  change->step(h.ctx);
+  h.vars.clear_outcomes();
+  explore->step(h.ctx);  // two moves done: search again
+  EXPECT_EQ(h.vars[Var::kSearchRequested], 1);
+}
+
+TEST(Activities, KnockDownRetriesThenGivesUp) {
+  Harness h;
+  auto knock = activity("knock_down", {{"attempts", {2}}});
+  h.robot.knock_works = false;
+  knock->enter(h.ctx);
+  knock->step(h.ctx);  // the scripted target never falls
+  ASSERT_EQ(h.robot.commands.size(), 2u);
+  EXPECT_EQ(h.robot.commands[1].motion, robot::Motion::kWalkShort);
+  knock->step(h.ctx);
+  EXPECT_EQ(h.ctx.finished, "knock_failed");
+}
+
+TEST(Activities, UnknownActivitiesAndParametersAreErrors) {
+  EXPECT_THROW(activity("dance"), InputError);
+  try {
+    activity("search", {{"sweep", {0}}});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no parameter 'sweep' (it has sweep_deg)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(MissionFile, EveryPlaceAndTransitionMustBeBound) {
+  auto m = read_mission_file(kModels + "mission-paper.yaml");
+  m.transitions.pop_back();  // T14
+  m.activities.push_back({"P99", "wait", {}, {40, 3}});
+  Harness h;
+  try {
+    Supervisor s(m, h.ctx);
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("the net has no place 'P99'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("transition T14 (New search requested) has no guard"), std::string::npos)
+        << msg;
+  }
+  EXPECT_THROW(read_mission("net: x.pnml\nplaces: {}\ntransitions: {}\nwhat: 1\n", "m.yaml"),
+               InputError);
+}
+
+// The paper's net, driven by the scripted robot through a whole mission: the target ahead at
+// 50 cm, walking up to it, knocking it down.
+TEST(Supervisor, RunsThePapersNetToTheEnd) {
+  Harness h;
+  const auto m = read_mission_file(kModels + "mission-paper.yaml");
+  Supervisor s(m, h.ctx);
+  h.robot.pixels = 654;  // 50 cm straight ahead
+  for (int cycles = 0; s.cycle() && cycles < 100; ++cycles) {
+  }
+  EXPECT_EQ(h.ctx.finished, "target_knocked_down");
+  std::vector<std::string> fired;
+  for (auto t : s.fired()) fired.push_back(s.net().transition(t).id);
+  // Search, turn, focus, distance, walk (long), search again, ..., reached, knocked down.
+  // (The walk brings the scripted target to 17.7 cm, within reach.)
+  const std::vector<std::string> expected = {"T1", "T2", "T3", "T6", "T7", "T8",
+                                             "T2", "T3", "T6", "T7", "T9", "T10"};
+  EXPECT_EQ(fired, expected);
+}
+
+TEST(Supervisor, AFallGoesThroughTheRobustNetsFaultPlaceAndBack) {
+  Harness h;
+  const auto m = read_mission_file(kModels + "mission-robust.yaml");
+  Supervisor s(m, h.ctx);
+  h.robot.pixels = 654;
+  h.robot.fall_on_next_walk = true;
+  std::vector<std::string> fired;
+  for (int k = 0; k < 60 && s.cycle(); ++k) {
+  }
+  for (auto t : s.fired()) fired.push_back(s.net().transition(t).id);
+  const auto at = std::find(fired.begin(), fired.end(), "T19");  // fell while walking to goal
+  ASSERT_NE(at, fired.end()) << ::testing::PrintToString(fired);
+  EXPECT_EQ(*(at + 1), "T23");  // got up
+  EXPECT_EQ(*(at + 2), "T2");   // and searched again
+  EXPECT_EQ(h.ctx.finished, "target_knocked_down");
+}
+
+TEST(Supervisor, ALostLinkHoldsStillAndResumesTheSameActivity) {
+  Harness h;
+  const auto m = read_mission_file(kModels + "mission-robust.yaml");
+  Supervisor s(m, h.ctx);
+  s.cycle();  // T1: searching
+  h.robot.link = false;
+  const auto before = h.robot.commands.size();
+  s.cycle();  // the search still steps once, then the link-loss guard wins
+  const std::string lost = s.net().transition(s.fired().back()).id;
+  EXPECT_EQ(s.net().transition(s.fired().back()).name, "Link lost while searching");
+  const auto held = h.robot.commands.size();
+  s.cycle();
+  s.cycle();
+  EXPECT_EQ(h.robot.commands.size(), held);  // holding: no motion at all
+  EXPECT_GT(held, before);
+  h.robot.link = true;
+  s.cycle();
+  EXPECT_EQ(s.net().transition(s.fired().back()).name, "Link back while searching");
+  EXPECT_EQ(s.net().place(s.current_place()).id, "P2");
+}
+
+TEST(Simulation, ANoiseFreeMissionInTheEmptyArenaFiresTheExpectedSequence) {
+  RunOptions o;
+  o.mission = "paper";
+  o.world = "empty";
+  o.body = "bioloid-ideal";
+  const auto r = run_mission(o);
+  EXPECT_TRUE(r.success);
+  EXPECT_EQ(r.outcome, "target_knocked_down");
+  EXPECT_EQ(r.collisions, 0);
+  std::string fired;
+  for (const auto& t : r.fired) fired += (fired.empty() ? "" : " ") + t;
+  std::string expected = "T1";
+  for (int k = 0; k < 8; ++k) expected += " T2 T3 T6 T7" + std::string(k < 7 ? " T8" : "");
+  expected += " T9 T10";
+  EXPECT_EQ(fired, expected);
+  // Conformance, independently: the sequence fires in the net from its initial marking.
+  const auto net = petri::read_pnml_file(kModels + "supervisor-paper.pnml");
+  EXPECT_FALSE(petri::fire_sequence(net, r.fired).error.has_value());
+}
+
+TEST(Simulation, NoiseFreeConfig1CompletesAndTheSameSeedRepeats) {
+  RunOptions o;
+  o.world = "config1";
+  o.body = "bioloid-ideal";
+  const auto a = run_mission(o);
+  EXPECT_TRUE(a.success) << a.outcome;
+  RunOptions n;
+  n.world = "config1";
+  n.seed = 5;
+  const auto b = run_mission(n), c = run_mission(n);
+  EXPECT_EQ(b.fired, c.fired);
+  EXPECT_EQ(b.sim_time_s, c.sim_time_s);
+  EXPECT_EQ(b.path_m, c.path_m);
+  EXPECT_NE(run_json(b).find("\"world\":\"config1\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace pfnav::supervisor
