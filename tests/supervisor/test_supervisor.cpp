@@ -4,13 +4,17 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <deque>
+#include <fstream>
 
 #include "pfnav/fuzzy/fll.hpp"
 #include "pfnav/perception/ir_calibration.hpp"
 #include "pfnav/petri/firing.hpp"
 #include "pfnav/petri/pnml.hpp"
 #include "pfnav/robot/sensors.hpp"
+#include "pfnav/supervisor/replay.hpp"
 #include "pfnav/supervisor/simulation.hpp"
 #include "pfnav/supervisor/supervisor.hpp"
 
@@ -337,6 +341,45 @@ TEST(Simulation, NoiseFreeConfig1CompletesAndTheSameSeedRepeats) {
   EXPECT_EQ(b.sim_time_s, c.sim_time_s);
   EXPECT_EQ(b.path_m, c.path_m);
   EXPECT_NE(run_json(b).find("\"world\":\"config1\""), std::string::npos);
+}
+
+TEST(Replay, ALoggedRunReplaysWithTheSameDecisionsAndATamperedOneNamesTheCycle) {
+  const std::string log = ::testing::TempDir() + "/run_" + std::to_string(::getpid()) + ".jsonl";
+  RunOptions o;
+  o.world = "config2";
+  o.seed = 4;
+  o.faults = "paper";
+  o.log_path = log;
+  const auto r = run_mission(o);
+  const auto replayed = replay_log(log);
+  EXPECT_TRUE(replayed.matches) << replayed.mismatch;
+  EXPECT_EQ(replayed.cycles, r.cycles);
+  EXPECT_EQ(replayed.outcome, r.outcome);
+  // Change what the front IR read in cycle 30: the supervisor then decides otherwise there or
+  // soon after, and the replay says where.
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(log);
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+  }
+  ASSERT_GT(lines.size(), 40u);
+  const std::string tampered = log + ".tampered";
+  {
+    std::ofstream out(tampered);
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      std::string l = lines[k];
+      if (k >= 30) {
+        const auto at = l.find("\"ir_adc\":[");
+        if (at != std::string::npos) l.replace(at, 10, "\"ir_adc\":[900,");  // something very close
+      }
+      out << l << "\n";
+    }
+  }
+  const auto bad = replay_log(tampered);
+  EXPECT_FALSE(bad.matches);
+  EXPECT_EQ(bad.mismatch.rfind("cycle ", 0), 0u) << bad.mismatch;
+  std::ofstream(log + ".junk") << "{\"pfnav_log\": 1, \"mission\": \"nope\"}\nnot json\n";
+  EXPECT_THROW(replay_log(log + ".junk"), InputError);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "log_format.hpp"
 #include "pfnav/fuzzy/fll.hpp"
 #include "pfnav/perception/ir_calibration.hpp"
 #include "pfnav/robot/body.hpp"
@@ -33,12 +34,14 @@ class RecordingRobot final : public RobotPort {
   }
   robot::SensorFrame sense() override {
     last_ = body_.sense();
+    senses_.push_back(last_);
     return last_;
   }
   double time_s() const override { return body_.time_s(); }
   const robot::SensorFrame& last_frame() const { return last_; }
   std::vector<robot::Command>& commands() { return commands_; }
   std::vector<robot::Outcome>& outcomes() { return outcomes_; }
+  std::vector<robot::SensorFrame>& senses() { return senses_; }
 
  private:
   robot::Body& body_;
@@ -46,6 +49,7 @@ class RecordingRobot final : public RobotPort {
   robot::SensorFrame last_;
   std::vector<robot::Command> commands_;
   std::vector<robot::Outcome> outcomes_;
+  std::vector<robot::SensorFrame> senses_;
 };
 
 std::string models_path(const char* file) {
@@ -123,6 +127,16 @@ RunResult run_mission(const RunOptions& o) {
   if (!o.log_path.empty()) {
     log.open(o.log_path, std::ios::binary);
     if (!log) throw InputError(Diagnostic{o.log_path, {}, "io", "cannot write the log", {}});
+    // The header: what replay needs to rebuild the supervisor, and the frame it first sensed.
+    nlohmann::json head = {{"pfnav_log", 1},
+                           {"cycle", 0},
+                           {"mission", resolve_mission(o.mission)},
+                           {"world", o.world},
+                           {"body", robot::resolve_body(o.body)},
+                           {"faults", o.faults},
+                           {"seed", o.seed}};
+    for (const auto& f : robot.senses()) head["senses"].push_back(detail::frame_json(f));
+    log << head.dump() << '\n' << std::flush;
   }
   const auto place_id = [&] { return sup.net().place(sup.current_place()).id; };
   result.trajectory.push_back({{body.pose().x, body.pose().y}, place_id()});
@@ -131,6 +145,7 @@ RunResult run_mission(const RunOptions& o) {
     const std::string place = place_id();
     robot.commands().clear();
     robot.outcomes().clear();
+    robot.senses().clear();
     running = sup.cycle();
     result.trajectory.push_back({{body.pose().x, body.pose().y}, place});
     if (log.is_open()) {
@@ -140,16 +155,10 @@ RunResult run_mission(const RunOptions& o) {
       line["place"] = place;
       line["true_pose"] = {body.pose().x, body.pose().y, body.pose().heading};
       line["believed_pose"] = {ctx.x, ctx.y, ctx.heading};
-      const auto& f = robot.last_frame();
-      line["frame"] = {{"ir_adc", f.ir_adc}, {"pan_deg", f.pan_deg}, {"fallen", f.fallen}};
-      for (int i = 0; i < f.camera.count; ++i) {
-        const auto& r = f.camera.regions[static_cast<std::size_t>(i)];
-        line["frame"]["regions"].push_back(
-            {{"color", r.color}, {"pixels", r.pixels}, {"cx", r.cx}, {"cy", r.cy}});
-      }
+      line["senses"] = nlohmann::json::array();
+      for (const auto& f : robot.senses()) line["senses"].push_back(detail::frame_json(f));
       for (std::size_t v = 0; v < kVarNames.size(); ++v)
         line["variables"][kVarNames[v]] = vars.value[v];
-      std::string marked;
       for (std::size_t p = 0; p < sup.marking().size(); ++p) {
         if (sup.marking()[p] > 0) line["marking"][sup.net().place(p).id] = sup.marking()[p];
       }
@@ -160,15 +169,9 @@ RunResult run_mission(const RunOptions& o) {
                      {"activation", ctx.pending.activation},
                      {"action", navigation::action_name(ctx.pending.action)},
                      {"walk_cm", ctx.pending.walk_cm}};
-      for (std::size_t k = 0; k < robot.commands().size(); ++k) {
-        const auto& c = robot.commands()[k];
-        const auto& r = robot.outcomes()[k];
-        line["commands"].push_back({{"motion", robot::motion_name(c.motion)},
-                                    {"angle_deg", c.angle_deg},
-                                    {"bumped", r.bumped},
-                                    {"fell", r.fell},
-                                    {"moved_m", r.moved_m}});
-      }
+      line["commands"] = nlohmann::json::array();
+      for (std::size_t k = 0; k < robot.commands().size(); ++k)
+        line["commands"].push_back(detail::command_json(robot.commands()[k], robot.outcomes()[k]));
       log << line.dump() << '\n' << std::flush;
     }
   }

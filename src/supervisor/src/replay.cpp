@@ -1,0 +1,142 @@
+#include "pfnav/supervisor/replay.hpp"
+
+#include <cmath>
+#include <deque>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "log_format.hpp"
+#include "pfnav/fuzzy/fll.hpp"
+#include "pfnav/perception/ir_calibration.hpp"
+#include "pfnav/supervisor/supervisor.hpp"
+
+namespace pfnav::supervisor {
+
+namespace {
+
+// A robot that answers from the log and notes the first command that differs from it.
+class LoggedRobot final : public RobotPort {
+ public:
+  std::deque<robot::SensorFrame> frames;
+  std::deque<std::pair<robot::Command, robot::Outcome>> commands;
+  std::string problem;
+
+  robot::Outcome execute(const robot::Command& c) override {
+    if (commands.empty()) {
+      note("the supervisor commanded " + describe(c) + ", the log has no more commands");
+      return {};
+    }
+    const auto [logged, outcome] = commands.front();
+    commands.pop_front();
+    if (logged.motion != c.motion || std::fabs(logged.angle_deg - c.angle_deg) > 1e-9)
+      note("the supervisor commanded " + describe(c) + ", the log says " + describe(logged));
+    time_ += outcome.duration_s;
+    return outcome;
+  }
+  robot::SensorFrame sense() override {
+    if (frames.empty()) {
+      note("the supervisor sensed more often than the log did");
+      return {};
+    }
+    auto f = frames.front();
+    frames.pop_front();
+    time_ = f.time_s;
+    return f;
+  }
+  double time_s() const override { return time_; }
+
+ private:
+  static std::string describe(const robot::Command& c) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%s %.3f", robot::motion_name(c.motion), c.angle_deg);
+    return b;
+  }
+  void note(const std::string& m) {
+    if (problem.empty()) problem = m;
+  }
+  double time_ = 0;
+};
+
+std::string models_path(const char* file) {
+  return std::string(PFNAV_SOURCE_DIR) + "/models/" + file;
+}
+
+}  // namespace
+
+ReplayResult replay_log(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(Diagnostic{path, {}, "replay", "cannot read the log", {}});
+  std::vector<nlohmann::json> lines;
+  int line_no = 0;
+  for (std::string text; std::getline(in, text);) {
+    ++line_no;
+    if (text.empty()) continue;
+    try {
+      lines.push_back(nlohmann::json::parse(text));
+    } catch (const nlohmann::json::parse_error& e) {
+      throw InputError(Diagnostic{path,
+                                  {line_no, static_cast<int>(e.byte)},
+                                  "replay",
+                                  "not a JSON line (a run log is one JSON object per line)",
+                                  {}});
+    }
+  }
+  const auto fail = [&](int line, const std::string& m) {
+    throw InputError(Diagnostic{path, {line, 1}, "replay", m, {}});
+  };
+  if (lines.empty() || !lines[0].contains("pfnav_log"))
+    fail(1, "no run-log header on the first line");
+  ReplayResult result;
+  try {
+    const auto& head = lines[0];
+    const auto mission = read_mission_file(head.at("mission").get<std::string>());
+    const auto params = robot::read_body_file(head.at("body").get<std::string>());
+    const auto ir = perception::read_ir_calibration(models_path("ir-calibration.csv"));
+    const std::string fis =
+        mission.fis_path.empty() ? models_path("wall-follower.fll") : mission.fis_path;
+    navigation::WallFollower navigator(fuzzy::read_fll_file(fis), fis);
+    LoggedRobot robot;
+    Variables vars;
+    const robot::Camera camera(params.camera);
+    Context ctx(robot, vars, navigator, ir, params.camera, camera.focal_px());
+    ctx.edge_cm = 100 * (params.footprint_radius_m - params.ir.mount_offset_m);
+    for (const auto& f : head.at("senses")) robot.frames.push_back(detail::frame_from_json(f));
+    Supervisor sup(mission, ctx);
+    result.mission = mission.name;
+    for (std::size_t k = 1; k < lines.size(); ++k) {
+      const auto& line = lines[k];
+      robot.frames.clear();
+      robot.commands.clear();
+      for (const auto& f : line.at("senses")) robot.frames.push_back(detail::frame_from_json(f));
+      for (const auto& c : line.at("commands"))
+        robot.commands.push_back({detail::command_from_json(c), detail::outcome_from_json(c)});
+      const std::size_t fired_before = sup.fired().size();
+      sup.cycle();
+      ++result.cycles;
+      const std::string fired = sup.fired().size() > fired_before
+                                    ? sup.net().transition(sup.fired().back()).id
+                                    : std::string();
+      const auto& logged = line.at("fired");
+      const std::string logged_fired = logged.is_null() ? "" : logged.get<std::string>();
+      std::string problem = robot.problem;
+      if (problem.empty() && fired != logged_fired)
+        problem = "fired " + (fired.empty() ? "nothing" : fired) + ", the log says " +
+                  (logged_fired.empty() ? "nothing" : logged_fired);
+      if (problem.empty() && !robot.commands.empty())
+        problem = "the log has " + std::to_string(robot.commands.size()) + " more commands";
+      if (!problem.empty()) {
+        result.matches = false;
+        result.mismatch = "cycle " + std::to_string(line.at("cycle").get<int>()) + ": " + problem;
+        return result;
+      }
+    }
+    result.outcome = ctx.finished.value_or("unfinished");
+  } catch (const nlohmann::json::exception& e) {
+    fail(0, std::string("malformed log: ") + e.what());
+  } catch (const std::out_of_range& e) {
+    fail(0, std::string("malformed log: ") + e.what());
+  }
+  return result;
+}
+
+}  // namespace pfnav::supervisor
