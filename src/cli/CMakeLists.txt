@@ -3,4 +3,6 @@ add_executable(pfnav main.cpp analyze_command.cpp fire_command.cpp fis_command.c
                      batch_command.cpp replay_command.cpp)
 target_link_libraries(pfnav PRIVATE pfnav::petri pfnav::fuzzy pfnav::world pfnav::robot
                                     pfnav::perception pfnav::supervisor CLI11::CLI11)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(pfnav PRIVATE nlohmann_json::nlohmann_json)
 pfnav_warnings(pfnav)

@@ -1,13 +1,19 @@
-// pfnav batch: many simulated missions (seeds seed, seed+1, ...) in parallel; the summary does
-// not depend on --jobs.
+// pfnav batch: many simulated missions (seeds seed, seed+1, ...) in parallel. The summary does
+// not depend on --jobs; --out appends one JSON line per finished run, so that --resume can skip
+// what is done after an interruption; --shard K/N runs every N-th seed only, for spreading a
+// batch over machines; `pfnav batch merge FILE...` summarises the --out files of the shards.
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "commands.hpp"
@@ -22,8 +28,43 @@ struct BatchOptions {
   supervisor::RunOptions run;
   int runs = 100;
   int jobs = 2;
-  bool json = false;
+  bool json = false, resume = false;
+  std::string out, shard;
 };
+
+// What a summary needs of one run (as run_json writes it).
+struct Row {
+  std::uint64_t seed = 0;
+  std::string mission, world, outcome;
+  bool success = false;
+  int motions = 0, collisions = 0, falls = 0;
+  double time_s = 0;
+};
+
+Row row_of(const nlohmann::json& j) {
+  return {j.at("seed").get<std::uint64_t>(), j.at("mission").get<std::string>(),
+          j.at("world").get<std::string>(),  j.at("outcome").get<std::string>(),
+          j.at("success").get<bool>(),       j.at("motions").get<int>(),
+          j.at("collisions").get<int>(),     j.at("falls").get<int>(),
+          j.at("sim_time_s").get<double>()};
+}
+
+// The rows of --out files; a line cut short by an interruption is skipped.
+std::map<std::uint64_t, Row> read_rows(const std::vector<std::string>& files) {
+  std::map<std::uint64_t, Row> rows;
+  for (const auto& f : files) {
+    std::ifstream in(f);
+    if (!in) throw InputError(Diagnostic{f, {}, "batch", "cannot read the results file", {}});
+    for (std::string line; std::getline(in, line);) {
+      try {
+        const auto r = row_of(nlohmann::json::parse(line));
+        rows[r.seed] = r;
+      } catch (const nlohmann::json::exception&) {
+      }
+    }
+  }
+  return rows;
+}
 
 // Wilson score interval for a proportion, 95 %.
 std::pair<double, double> wilson95(int successes, int n) {
@@ -33,6 +74,64 @@ std::pair<double, double> wilson95(int successes, int n) {
   const double centre = (p + z * z / (2.0 * n)) / denom;
   const double half = z * std::sqrt(p * (1 - p) / n + z * z / (4.0 * n * n)) / denom;
   return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+void print_summary(const std::map<std::uint64_t, Row>& rows, bool json) {
+  if (rows.empty())
+    throw InputError(Diagnostic{"<batch>", {}, "batch", "no runs to summarise", {}});
+  int successes = 0, collisions = 0, falls = 0, collision_free = 0;
+  std::map<std::string, int> outcomes;
+  std::vector<int> motions;
+  std::vector<double> times;
+  for (const auto& [seed, r] : rows) {
+    successes += r.success;
+    collision_free += r.success && r.collisions == 0;
+    collisions += r.collisions;
+    falls += r.falls;
+    ++outcomes[r.outcome];
+    motions.push_back(r.motions);
+    times.push_back(r.time_s);
+  }
+  std::sort(motions.begin(), motions.end());
+  std::sort(times.begin(), times.end());
+  const int n = static_cast<int>(rows.size());
+  const auto [lo, hi] = wilson95(successes, n);
+  const double rate = static_cast<double>(successes) / n;
+  const auto& first = rows.begin()->second;
+  if (json) {
+    nlohmann::ordered_json j;
+    j["mission"] = first.mission;
+    j["world"] = first.world;
+    j["runs"] = n;
+    j["successes"] = successes;
+    j["success_rate"] = std::round(rate * 1e4) / 1e4;
+    j["wilson95"] = {std::round(lo * 1e4) / 1e4, std::round(hi * 1e4) / 1e4};
+    j["collision_free_successes"] = collision_free;
+    j["collisions"] = collisions;
+    j["falls"] = falls;
+    j["median_motions"] = motions[motions.size() / 2];
+    j["median_time_s"] = times[times.size() / 2];
+    j["outcomes"] = outcomes;
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  std::printf(
+      "%s in %s: %d of %d succeeded (%.1f %%, Wilson 95 %% [%.1f, %.1f]), %d without a "
+      "collision; %d collisions, %d falls; median %d motions, %.1f s\n",
+      first.mission.c_str(), first.world.c_str(), successes, n, 100 * rate, 100 * lo, 100 * hi,
+      collision_free, collisions, falls, motions[motions.size() / 2], times[times.size() / 2]);
+  for (const auto& [k, v] : outcomes) std::printf("  %-22s %d\n", k.c_str(), v);
+}
+
+// "K/N" with 1 <= K <= N.
+std::pair<int, int> parse_shard(const std::string& s) {
+  int k = 0, n = 0;
+  char slash = 0, extra = 0;
+  if (std::sscanf(s.c_str(), "%d%c%d%c", &k, &slash, &n, &extra) != 3 || slash != '/' || n < 1 ||
+      k < 1 || k > n)
+    throw InputError(
+        Diagnostic{"--shard", {}, "batch", "expected K/N with 1 <= K <= N, not '" + s + "'", {}});
+  return {k, n};
 }
 
 }  // namespace
@@ -54,72 +153,75 @@ void add_batch_command(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::Range(1, 10000000));
   cmd->add_option("--jobs", o->jobs, "threads")->capture_default_str()->check(CLI::Range(1, 256));
+  cmd->add_option("--out", o->out, "append one JSON line per finished run to FILE");
+  cmd->add_flag("--resume", o->resume, "skip the seeds FILE (--out) already has, and count them");
+  cmd->add_option("--shard", o->shard, "K/N: run only seeds seed+k with k % N == K-1");
   cmd->add_flag("--json", o->json, "print the summary as JSON");
-  cmd->callback([o, &exit_code] {
-    std::vector<supervisor::RunResult> results(static_cast<std::size_t>(o->runs));
-    std::atomic<int> next{0};
+  auto merge_files = std::make_shared<std::vector<std::string>>();
+  auto merge_json = std::make_shared<bool>(false);
+  auto* merge =
+      cmd->add_subcommand("merge", "Summarise the --out files of several batches or shards.");
+  merge->add_option("files", *merge_files, "--out files")->required()->check(CLI::ExistingFile);
+  merge->add_flag("--json", *merge_json, "print the summary as JSON");
+  merge->callback([merge_files, merge_json, &exit_code] {
+    print_summary(read_rows(*merge_files), *merge_json);
+    exit_code = kExitOk;
+  });
+  cmd->callback([o, cmd, &exit_code] {
+    if (cmd->got_subcommand("merge")) return;
+    if (o->resume && o->out.empty())
+      throw InputError(Diagnostic{"--resume", {}, "batch", "--resume needs --out FILE", {}});
+    const auto [shard, shards] = o->shard.empty() ? std::pair{1, 1} : parse_shard(o->shard);
+    std::map<std::uint64_t, Row> rows;
+    if (o->resume && std::ifstream(o->out).good()) rows = read_rows({o->out});
+    std::vector<std::uint64_t> todo;
+    std::set<std::uint64_t> mine;
+    for (int k = 0; k < o->runs; ++k) {
+      if (k % shards != shard - 1) continue;
+      const auto seed = o->run.seed + static_cast<std::uint64_t>(k);
+      mine.insert(seed);
+      if (!rows.count(seed)) todo.push_back(seed);
+    }
+    for (auto it = rows.begin(); it != rows.end();)  // only this batch's seeds count
+      it = mine.count(it->first) ? std::next(it) : rows.erase(it);
+    std::ofstream out;
+    if (!o->out.empty()) {
+      // A line cut short by an interruption must not swallow the next one.
+      bool needs_newline = false;
+      if (std::ifstream tail(o->out, std::ios::binary | std::ios::ate); tail && tail.tellg() > 0) {
+        tail.seekg(-1, std::ios::end);
+        needs_newline = tail.get() != '\n';
+      }
+      out.open(o->out, std::ios::app);
+      if (needs_newline) out << '\n';
+      if (!out) throw InputError(Diagnostic{o->out, {}, "io", "cannot append to the file", {}});
+    }
+    std::atomic<std::size_t> next{0};
     std::exception_ptr error;
-    std::mutex error_mutex;
+    std::mutex mutex;
     const auto worker = [&] {
-      for (int k; (k = next++) < o->runs;) {
+      for (std::size_t k; (k = next++) < todo.size();) {
         try {
           auto opts = o->run;
-          opts.seed = o->run.seed + static_cast<std::uint64_t>(k);
-          auto r = supervisor::run_mission(opts);
-          r.trajectory.clear();
-          r.marks.clear();
-          results[static_cast<std::size_t>(k)] = std::move(r);
+          opts.seed = todo[k];
+          const auto r = supervisor::run_mission(opts);
+          const auto line = supervisor::run_json(r);
+          std::lock_guard lock(mutex);
+          rows[r.seed] = row_of(nlohmann::json::parse(line));
+          if (out.is_open()) out << line << '\n' << std::flush;
         } catch (...) {
-          std::lock_guard lock(error_mutex);
+          std::lock_guard lock(mutex);
           if (!error) error = std::current_exception();
-          next = o->runs;
+          next = todo.size();
         }
       }
     };
     std::vector<std::thread> threads;
-    for (int j = 0; j < std::min(o->jobs, o->runs); ++j) threads.emplace_back(worker);
+    for (int j = 0; j < std::min<int>(o->jobs, static_cast<int>(todo.size())); ++j)
+      threads.emplace_back(worker);
     for (auto& t : threads) t.join();
     if (error) std::rethrow_exception(error);
-    int successes = 0, collisions = 0, falls = 0, collision_free = 0;
-    std::map<std::string, int> outcomes;
-    std::vector<int> motions;
-    std::vector<double> times;
-    for (const auto& r : results) {
-      successes += r.success;
-      collision_free += r.success && r.collisions == 0;
-      collisions += r.collisions;
-      falls += r.falls;
-      ++outcomes[r.outcome];
-      motions.push_back(r.motions);
-      times.push_back(r.sim_time_s);
-    }
-    std::sort(motions.begin(), motions.end());
-    std::sort(times.begin(), times.end());
-    const auto [lo, hi] = wilson95(successes, o->runs);
-    const double rate = static_cast<double>(successes) / o->runs;
-    if (o->json) {
-      std::printf(
-          "{ \"mission\": \"%s\", \"world\": \"%s\", \"runs\": %d, \"successes\": %d, "
-          "\"success_rate\": %.4f, \"wilson95\": [%.4f, %.4f], \"collision_free_successes\": %d, "
-          "\"collisions\": %d, \"falls\": %d, \"median_motions\": %d, \"median_time_s\": %.1f, "
-          "\"outcomes\": {",
-          results[0].mission.c_str(), results[0].world.c_str(), o->runs, successes, rate, lo, hi,
-          collision_free, collisions, falls, motions[motions.size() / 2], times[times.size() / 2]);
-      bool first = true;
-      for (const auto& [k, v] : outcomes) {
-        std::printf("%s\"%s\": %d", first ? "" : ", ", k.c_str(), v);
-        first = false;
-      }
-      std::printf("} }\n");
-    } else {
-      std::printf(
-          "%s in %s: %d of %d succeeded (%.1f %%, Wilson 95 %% [%.1f, %.1f]), %d without a "
-          "collision; %d collisions, %d falls; median %d motions, %.1f s\n",
-          results[0].mission.c_str(), results[0].world.c_str(), successes, o->runs, 100 * rate,
-          100 * lo, 100 * hi, collision_free, collisions, falls, motions[motions.size() / 2],
-          times[times.size() / 2]);
-      for (const auto& [k, v] : outcomes) std::printf("  %-22s %d\n", k.c_str(), v);
-    }
+    print_summary(rows, o->json);
     exit_code = kExitOk;
   });
 }

@@ -135,3 +135,57 @@ TEST(Cli, HelpNamesTheSubcommands) {
 }
 
 }  // namespace
+
+// The mission commands: run's JSON contract, batch's independence of --jobs, resuming and
+// sharding, replay.
+namespace {
+
+TEST(Cli, RunPrintsTheContractsJson) {
+  const auto r = run("run --world config1 --body bioloid-ideal --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"world", "seed", "success", "outcome", "motions", "sim_time_s",
+                          "collisions", "falls", "path_m", "fired"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["outcome"], "target_knocked_down");
+  EXPECT_EQ(j["fired"][0], "T1");
+  const auto bad = run("run --world nosuch");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("no shipped world of that name"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, BatchDoesNotDependOnJobsAndResumesAndShards) {
+  const auto one = run("batch --world config1 --runs 12 --jobs 1 --json");
+  const auto two = run("batch --world config1 --runs 12 --jobs 2 --json");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.out, two.out);
+  const auto j = nlohmann::json::parse(one.out);
+  EXPECT_EQ(j["runs"], 12);
+  // Interrupted after 5 runs (and a line cut short), then resumed: the same summary.
+  const auto full = write_temp("full.jsonl", "");
+  ASSERT_EQ(run("batch --world config1 --runs 12 --out " + full).exit_code, 0);
+  std::ifstream in(full);
+  std::string partial, line;
+  for (int k = 0; k < 5 && std::getline(in, line); ++k) partial += line + "\n";
+  const auto cut = write_temp("cut.jsonl", partial + "{\"seed\": 11, \"succ");
+  const auto resumed = run("batch --world config1 --runs 12 --json --resume --out " + cut);
+  EXPECT_EQ(resumed.out, one.out);
+  EXPECT_EQ(run("batch merge --json " + cut).out, one.out);
+  // Two shards, merged.
+  const auto a = write_temp("a.jsonl", ""), b = write_temp("b.jsonl", "");
+  ASSERT_EQ(run("batch --world config1 --runs 12 --shard 1/2 --out " + a).exit_code, 0);
+  ASSERT_EQ(run("batch --world config1 --runs 12 --shard 2/2 --out " + b).exit_code, 0);
+  EXPECT_EQ(run("batch merge --json " + a + " " + b).out, one.out);
+  EXPECT_EQ(run("batch --runs 4 --shard 3/2").exit_code, 2);
+}
+
+TEST(Cli, ReplayChecksALoggedRun) {
+  const auto log = write_temp("run.jsonl", "");
+  ASSERT_EQ(run("run --world u-trap --seed 3 --log " + log).exit_code, 0);
+  const auto r = run("replay " + log);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("every decision the same"), std::string::npos) << r.out;
+  EXPECT_EQ(run("replay " + write_temp("junk.jsonl", "hello\n")).exit_code, 2);
+}
+
+}  // namespace
