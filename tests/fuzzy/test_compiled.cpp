@@ -69,6 +69,18 @@ void expect_same_as_reference(const std::string& name, WeightedSemantics semanti
     }
     fast.process();
     reference.process();
+    for (std::size_t b = 0; b < engine.rule_blocks.size(); ++b) {
+      for (std::size_t k = 0; k < engine.rule_blocks[b].rules.size(); ++k) {
+        // A rule that does not fire may be 0 on one side and NaN on the other (a NaN input
+        // next to a zero degree: the compiled grid skips the cell).
+        const double x = fast.rule_activation(b, k), y = reference.rule_activation(b, k);
+        const bool quiet = !(x >= kTolerance) && !(y >= kTolerance);
+        if (!quiet && !same(x, y) && ++mismatches <= 5) {
+          ADD_FAILURE() << name << " row " << r << " rule " << b << "." << k << ": compiled " << x
+                        << ", reference " << y;
+        }
+      }
+    }
     for (std::size_t o = 0; o < engine.outputs.size(); ++o) {
       if (!same(fast.output(o), reference.output(o)) && ++mismatches <= 5) {
         ADD_FAILURE() << name << " row " << r << " output " << engine.outputs[o].name
@@ -124,6 +136,9 @@ TEST_P(CompiledEvaluator, BatchEqualsOneRowAtATime) {
     for (std::size_t o = 0; o < n_out; ++o) EXPECT_TRUE(same(out[r * n_out + o], b.output(o))) << r;
   }
   // Afterwards the evaluator stands where one-row-at-a-time left it.
+  for (std::size_t k = 0; !engine.rule_blocks.empty() && k < engine.rule_blocks[0].rules.size();
+       ++k)
+    EXPECT_TRUE(same(a.rule_activation(0, k), b.rule_activation(0, k)));
   for (std::size_t o = 0; o < n_out; ++o) {
     EXPECT_TRUE(same(a.output(o), b.output(o)));
     for (std::size_t t = 0; t < engine.outputs[o].terms.size(); ++t)

@@ -243,8 +243,12 @@ CompiledEngine::CompiledEngine(const Engine& engine, WeightedSemantics semantics
   output_state_.resize(engine.outputs.size());
   // Outputs first: a block's conclusions are grouped by what their outputs are.
   for (std::size_t o = 0; o < engine.outputs.size(); ++o) compile_output(o, engine.outputs[o]);
-  for (const auto& block : engine.rule_blocks) {
-    if (block.enabled) compile_block(block);
+  for (std::size_t i = 0; i < engine.rule_blocks.size(); ++i) {
+    if (!engine.rule_blocks[i].enabled) continue;
+    compile_block(engine.rule_blocks[i]);
+    blocks_.back().model_index = i;
+    blocks_.back().rule_base = rule_degree_.size();
+    rule_degree_.resize(rule_degree_.size() + engine.rule_blocks[i].rules.size(), 0.0);
   }
   leaf_value_.assign(leaves_.size(), 0.0);
   group_leaves();
@@ -367,7 +371,6 @@ void CompiledEngine::build_chains(Block& b) {
   b.chain = length;
   b.chain_norm = op == Op::Kind::kOr ? b.disjunction : b.conjunction;
   b.chain_leaves = std::move(leaves);
-  degrees_.resize(std::max(degrees_.size(), rules));
   for (const auto& c : b.consequents) {
     if (c.hedge_end > c.hedge_begin) return;
   }
@@ -680,7 +683,7 @@ void CompiledEngine::chain_degrees(const Block& b, Norm2 norm) {
   for (std::size_t r = 0; r < rules; ++r, leaves += length) {
     double d = leaf_value_[leaves[0]];
     for (std::size_t j = 1; j < length; ++j) d = norm(d, leaf_value_[leaves[j]]);
-    degrees_[r] = b.weight[r] * d;
+    rule_degree_[b.rule_base + r] = b.weight[r] * d;
   }
 }
 
@@ -693,7 +696,7 @@ void CompiledEngine::conclude_dense(const Block& b) {
     double acc = term_degree_[out.term_base + target.term];
     bool fired = false;
     for (auto i = target.begin; i < target.end; ++i) {
-      const double d = degrees_[b.target_rules[i]];
+      const double d = rule_degree_[b.rule_base + b.target_rules[i]];
       const bool fires = d >= kTolerance;
       const double aggregated = out.aggregation == Norm::kMaximum ? std::max(acc, d)
                                 : out.aggregation == Norm::kNone
@@ -710,7 +713,7 @@ void CompiledEngine::conclude_dense(const Block& b) {
     if (!out.enabled) continue;
     double sum = 0.0, weights = 0.0;
     for (auto i = target.begin; i < target.end; ++i) {
-      const double d = degrees_[b.target_rules[i]];
+      const double d = rule_degree_[b.rule_base + b.target_rules[i]];
       const bool fires = d >= kTolerance;
       sum += pick(fires, d * weighted_value(out, b.target_terms[i], d), 0.0);
       weights += pick(fires, d, 0.0);
@@ -739,12 +742,15 @@ void CompiledEngine::run_block(const Block& b) {
     if (b.dense) {
       conclude_dense(b);
     } else {
-      for (std::size_t r = 0; r < b.weight.size(); ++r) trigger(b, r, degrees_[r]);
+      for (std::size_t r = 0; r < b.weight.size(); ++r)
+        trigger(b, r, rule_degree_[b.rule_base + r]);
     }
     return;
   }
-  for (std::size_t r = 0; r + 1 < b.rule_begin.size(); ++r)
-    trigger(b, r, b.weight[r] * rule_degree(b, r));
+  for (std::size_t r = 0; r + 1 < b.rule_begin.size(); ++r) {
+    rule_degree_[b.rule_base + r] = b.weight[r] * rule_degree(b, r);
+    trigger(b, r, rule_degree_[b.rule_base + r]);
+  }
 }
 
 // Walks the cells whose every proposition has a non-zero degree (an odometer over the axes);
@@ -752,6 +758,8 @@ void CompiledEngine::run_block(const Block& b) {
 void CompiledEngine::run_grid(const Block& b) {
   const Grid& g = b.grid;
   const std::size_t axes = g.stride.size();
+  std::fill_n(rule_degree_.begin() + static_cast<std::ptrdiff_t>(b.rule_base), b.weight.size(),
+              0.0);
   std::uint32_t* count = odometer_.data();
   std::uint32_t* index = count + axes;
   std::uint32_t* cell = index + axes;
@@ -777,7 +785,8 @@ void CompiledEngine::run_grid(const Block& b) {
     const std::uint32_t c = cell[j];
     for (auto i = g.cell_begin[c]; i < g.cell_begin[c + 1]; ++i) {
       const std::uint32_t r = g.cell_rules[i];
-      trigger(b, r, b.weight[r] * prefix_[j]);
+      rule_degree_[b.rule_base + r] = b.weight[r] * prefix_[j];
+      trigger(b, r, rule_degree_[b.rule_base + r]);
     }
     while (++index[j] == count[j]) {
       if (j == 0) return;
@@ -927,6 +936,13 @@ double CompiledEngine::defuzzify_integral(Output& out) {
                                                                  : Maximum::kMean;
   return sampled_maximum(kind, out.resolution, out.lo, out.hi, out.dx,
                          [&](int i, double) { return out.scratch[static_cast<std::size_t>(i)]; });
+}
+
+double CompiledEngine::rule_activation(std::size_t block, std::size_t r) const {
+  for (const auto& b : blocks_) {
+    if (b.model_index == block) return rule_degree_[b.rule_base + r];
+  }
+  return 0.0;
 }
 
 void CompiledEngine::prepare_batch() {

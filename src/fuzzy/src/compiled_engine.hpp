@@ -40,6 +40,10 @@ class CompiledEngine {
   void infer_batch(const double* inputs, std::size_t rows, double* defuzzified,
                    unsigned char* fired);
 
+  // The firing degree (weight × antecedent) of rule r of the model's block `block` in the
+  // last evaluation; 0 for a disabled block.
+  double rule_activation(std::size_t block, std::size_t r) const;
+
   double term_activation(std::size_t o, std::size_t t) const {
     return term_degree_[outputs_[o].term_base + t];
   }
@@ -78,6 +82,8 @@ class CompiledEngine {
     std::vector<std::uint32_t> cell_begin, cell_rules;  // rules per cell, in rule order
   };
   struct Block {
+    std::size_t model_index = 0;  // in the engine's rule blocks
+    std::size_t rule_base = 0;    // its rules' degrees in rule_degree_
     Norm conjunction, disjunction;
     std::vector<Op> program;
     std::vector<std::uint32_t> rule_begin;  // program span of each rule
@@ -177,7 +183,8 @@ class CompiledEngine {
   mutable std::vector<double> stack_;                       // rule programs
   std::vector<std::uint32_t> active_, nonzero_, odometer_;  // scratch, sized at build
   std::size_t active_count_ = 0;                            // active_[0..count): fired terms
-  std::vector<double> prefix_, degrees_;
+  std::vector<double> prefix_;
+  std::vector<double> rule_degree_;  // every compiled rule's degree in the last evaluation
   // Batch scratch, row-minor: [input][row], [leaf][row], [rule][row], [output term][row], ...
   bool batchable_ = false;
   std::vector<double> batch_x_, batch_leaf_, batch_degree_, batch_term_, batch_sum_, batch_weights_;

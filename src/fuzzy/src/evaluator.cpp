@@ -185,6 +185,7 @@ void Evaluator::compile(const std::string& file) {
                       "Lowest [n], Proportional, Threshold [comparison] [value])");
     }
     blocks_.push_back(cb);
+    rule_log_.emplace_back(block.rules.size(), 0.0);
     degrees_.resize(std::max(degrees_.size(), block.rules.size()));
     order_.reserve(degrees_.size());
     auto& ants = antecedents_.emplace_back();
@@ -362,10 +363,18 @@ double Evaluator::defuzzify(std::size_t o) const {
   }
 }
 
-double Evaluator::rule_degree(std::size_t b, std::size_t r) const {
+double Evaluator::rule_degree(std::size_t b, std::size_t r) {
   const auto& rule = engine_.rule_blocks[b].rules[r];
-  return rule.weight * antecedent_degree(rule, antecedents_[b][r],
-                                         static_cast<int>(rule.antecedent.size()) - 1, blocks_[b]);
+  const double d =
+      rule.weight * antecedent_degree(rule, antecedents_[b][r],
+                                      static_cast<int>(rule.antecedent.size()) - 1, blocks_[b]);
+  rule_log_[b][r] = d;
+  return d;
+}
+
+double Evaluator::rule_activation(std::size_t b, std::size_t r) const {
+  if (fast_) return fast_->rule_activation(b, r);
+  return engine_.rule_blocks[b].enabled ? rule_log_[b][r] : 0.0;
 }
 
 void Evaluator::trigger(std::size_t b, std::size_t r, double degree) {

@@ -169,6 +169,11 @@ RunResult run_mission(const RunOptions& o) {
                      {"activation", ctx.pending.activation},
                      {"action", navigation::action_name(ctx.pending.action)},
                      {"walk_cm", ctx.pending.walk_cm}};
+      const auto& evaluator = navigator.fis();
+      for (std::size_t b = 0; b < evaluator.engine().rule_blocks.size(); ++b) {
+        for (std::size_t k = 0; k < evaluator.engine().rule_blocks[b].rules.size(); ++k)
+          line["fis"]["rules"].push_back(evaluator.rule_activation(b, k));
+      }
       line["commands"] = nlohmann::json::array();
       for (std::size_t k = 0; k < robot.commands().size(); ++k)
         line["commands"].push_back(detail::command_json(robot.commands()[k], robot.outcomes()[k]));

@@ -61,6 +61,9 @@ class Evaluator {
   // (its aggregation norm; a sum when none). A navigator reads these to see ties that a
   // defuzzified value hides.
   double term_activation(std::size_t o, std::size_t term) const;
+  // After process(): the firing degree (weight × antecedent) of rule r of rule block b, before
+  // the block's activation method chose which rules reach the outputs; 0 in a disabled block.
+  double rule_activation(std::size_t b, std::size_t r) const;
 
  private:
   struct Activated {
@@ -104,7 +107,7 @@ class Evaluator {
                            int node, const CompiledBlock& block) const;
   double defuzzify(std::size_t o) const;
   void finish_output(std::size_t o, bool fired, double defuzzified);
-  double rule_degree(std::size_t b, std::size_t r) const;
+  double rule_degree(std::size_t b, std::size_t r);  // and logs it
   void trigger(std::size_t b, std::size_t r, double degree);
   void activate_block(std::size_t b);
   void compile(const std::string& file);
@@ -122,6 +125,7 @@ class Evaluator {
   std::vector<std::vector<std::vector<CompiledProposition>>> antecedents_, consequents_;
   std::vector<std::vector<Activated>> activated_;         // per output, capacity reserved
   std::vector<double> degrees_;                           // per rule of the block being activated
+  std::vector<std::vector<double>> rule_log_;             // per block, per rule: last degree
   std::vector<std::uint32_t> order_;                      // rule order for Highest / Lowest
   std::vector<std::unique_ptr<FunctionSlot>> functions_;  // muparser formulas
   mutable double function_x_ = 0;

@@ -40,6 +40,8 @@ class WallFollower {
   Decision decide(const Ranges& ranges);
 
   std::optional<Action> last_turn() const { return last_turn_; }
+  // The FIS as last evaluated (its rule strengths, for logs and dashboards).
+  const fuzzy::Evaluator& fis() const { return fis_; }
   void forget_last_turn() { last_turn_.reset(); }
 
  private:
