@@ -217,7 +217,7 @@ TEST(Activities, KnockDownRetriesThenGivesUp) {
   ASSERT_EQ(h.robot.commands.size(), 2u);
   EXPECT_EQ(h.robot.commands[1].motion, robot::Motion::kWalkShort);
   knock->step(h.ctx);
-  EXPECT_EQ(h.ctx.finished, "knock_failed");
+  EXPECT_STREQ(h.ctx.finished, "knock_failed");
 }
 
 TEST(Activities, UnknownActivitiesAndParametersAreErrors) {
@@ -259,7 +259,7 @@ TEST(Supervisor, RunsThePapersNetToTheEnd) {
   h.robot.pixels = 654;  // 50 cm straight ahead
   for (int cycles = 0; s.cycle() && cycles < 100; ++cycles) {
   }
-  EXPECT_EQ(h.ctx.finished, "target_knocked_down");
+  EXPECT_STREQ(h.ctx.finished, "target_knocked_down");
   std::vector<std::string> fired;
   for (auto t : s.fired()) fired.push_back(s.net().transition(t).id);
   // Search, turn, focus, distance, walk (long), search again, ..., reached, knocked down.
@@ -283,7 +283,7 @@ TEST(Supervisor, AFallGoesThroughTheRobustNetsFaultPlaceAndBack) {
   ASSERT_NE(at, fired.end()) << ::testing::PrintToString(fired);
   EXPECT_EQ(*(at + 1), "T23");  // got up
   EXPECT_EQ(*(at + 2), "T2");   // and searched again
-  EXPECT_EQ(h.ctx.finished, "target_knocked_down");
+  EXPECT_STREQ(h.ctx.finished, "target_knocked_down");
 }
 
 TEST(Supervisor, ALostLinkHoldsStillAndResumesTheSameActivity) {

@@ -130,7 +130,7 @@ ReplayResult replay_log(const std::string& path) {
         return result;
       }
     }
-    result.outcome = ctx.finished.value_or("unfinished");
+    result.outcome = (ctx.finished ? ctx.finished : "unfinished");
   } catch (const nlohmann::json::exception& e) {
     fail(0, std::string("malformed log: ") + e.what());
   } catch (const std::out_of_range& e) {

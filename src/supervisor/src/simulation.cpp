@@ -181,7 +181,7 @@ RunResult run_mission(const RunOptions& o) {
     }
   }
   result.success = ctx.success;
-  result.outcome = ctx.finished.value_or("timeout");
+  result.outcome = (ctx.finished ? ctx.finished : "timeout");
   result.motions = ctx.stats.motions;
   result.collisions = ctx.stats.bumps;
   result.falls = ctx.stats.falls;

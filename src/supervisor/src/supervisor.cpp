@@ -122,7 +122,7 @@ bool Supervisor::cycle() {
   }
   if (ctx_.robot.time_s() > mission_.time_limit_s || cycles_ >= mission_.cycle_limit)
     ctx_.finished = "timeout";
-  return !ctx_.finished;
+  return ctx_.finished == nullptr;
 }
 
 }  // namespace pfnav::supervisor

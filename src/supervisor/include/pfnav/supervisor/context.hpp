@@ -59,7 +59,8 @@ struct Context {
   // Dead reckoning from the commanded motions (the supervisor does not know the true pose).
   double x = 0, y = 0, heading = 0;
   Stats stats;
-  std::optional<std::string> finished;  // the outcome, once the mission has ended
+  const char* finished = nullptr;  // the outcome, once the mission has ended (a literal: no
+                                   // allocation in the control cycle)
   bool success = false;
 
   // Executes a motion, counts it, integrates it, and senses afterwards.
