@@ -174,13 +174,13 @@ void add_batch_command(CLI::App& app, int& exit_code) {
     const auto [shard, shards] = o->shard.empty() ? std::pair{1, 1} : parse_shard(o->shard);
     std::map<std::uint64_t, Row> rows;
     if (o->resume && std::ifstream(o->out).good()) rows = read_rows({o->out});
-    std::vector<std::uint64_t> todo;
+    std::vector<std::uint64_t> to_run;
     std::set<std::uint64_t> mine;
     for (int k = 0; k < o->runs; ++k) {
       if (k % shards != shard - 1) continue;
       const auto seed = o->run.seed + static_cast<std::uint64_t>(k);
       mine.insert(seed);
-      if (!rows.count(seed)) todo.push_back(seed);
+      if (!rows.count(seed)) to_run.push_back(seed);
     }
     for (auto it = rows.begin(); it != rows.end();)  // only this batch's seeds count
       it = mine.count(it->first) ? std::next(it) : rows.erase(it);
@@ -200,10 +200,10 @@ void add_batch_command(CLI::App& app, int& exit_code) {
     std::exception_ptr error;
     std::mutex mutex;
     const auto worker = [&] {
-      for (std::size_t k; (k = next++) < todo.size();) {
+      for (std::size_t k; (k = next++) < to_run.size();) {
         try {
           auto opts = o->run;
-          opts.seed = todo[k];
+          opts.seed = to_run[k];
           const auto r = supervisor::run_mission(opts);
           const auto line = supervisor::run_json(r);
           std::lock_guard lock(mutex);
@@ -212,12 +212,12 @@ void add_batch_command(CLI::App& app, int& exit_code) {
         } catch (...) {
           std::lock_guard lock(mutex);
           if (!error) error = std::current_exception();
-          next = todo.size();
+          next = to_run.size();
         }
       }
     };
     std::vector<std::thread> threads;
-    for (int j = 0; j < std::min<int>(o->jobs, static_cast<int>(todo.size())); ++j)
+    for (int j = 0; j < std::min<int>(o->jobs, static_cast<int>(to_run.size())); ++j)
       threads.emplace_back(worker);
     for (auto& t : threads) t.join();
     if (error) std::rethrow_exception(error);

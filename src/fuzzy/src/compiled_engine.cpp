@@ -6,6 +6,7 @@
 #include <map>
 #include <tuple>
 
+#include "fll_grammar.hpp"
 #include "sampled_defuzzifiers.hpp"
 #include "shape_kernels.hpp"
 #include "tolerant.hpp"
@@ -31,11 +32,6 @@ bool is_weighted(const std::string& kind) {
 }
 bool is_sugeno_term(TermKind k) {
   return k == TermKind::kConstant || k == TermKind::kLinear || k == TermKind::kFunction;
-}
-std::string trimmed(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
 Norm norm_named(const std::string& name) {
   Norm n = Norm::kNone;
@@ -170,7 +166,7 @@ std::string CompiledEngine::unsupported_reason(const Engine& e, WeightedSemantic
   }
   for (const auto& block : e.rule_blocks) {
     if (!block.enabled) continue;
-    const auto activation = trimmed(block.activation);
+    const auto activation = trim(block.activation);
     if (!activation.empty() && activation != "General")
       return "rule block '" + block.name + "' uses activation " + activation;
     for (const auto& rule : block.rules) {
@@ -599,32 +595,10 @@ void CompiledEngine::evaluate_leaves(const double* inputs) {
   for (auto& g : shape_groups_) {
     const std::size_t n = g.leaf.size();
     for (std::size_t i = 0; i < n; ++i) g.x[i] = inputs[g.input[i]];
-    const auto run = [&](auto kernel) {
-      kernel(g.p0.data(), g.p1.data(), g.p2.data(), g.p3.data(), g.height.data(), g.x.data(),
-             g.value.data(), n);
-    };
-    switch (g.kind) {
-      case TermKind::kTriangle:
-        run(evaluate_group<TermKind::kTriangle>);
-        break;
-      case TermKind::kTrapezoid:
-        run(evaluate_group<TermKind::kTrapezoid>);
-        break;
-      case TermKind::kRectangle:
-        run(evaluate_group<TermKind::kRectangle>);
-        break;
-      case TermKind::kRamp:
-        run(evaluate_group<TermKind::kRamp>);
-        break;
-      case TermKind::kSShape:
-        run(evaluate_group<TermKind::kSShape>);
-        break;
-      case TermKind::kZShape:
-        run(evaluate_group<TermKind::kZShape>);
-        break;
-      default:
-        run(evaluate_group<TermKind::kPiShape>);
-    }
+    with_shape_kind(g.kind, [&](auto kind) {
+      evaluate_group<decltype(kind)::value>(g.p0.data(), g.p1.data(), g.p2.data(), g.p3.data(),
+                                            g.height.data(), g.x.data(), g.value.data(), n);
+    });
     for (std::size_t i = 0; i < n; ++i) leaf_value_[g.leaf[i]] = g.value[i];
   }
   for (const auto i : other_leaves_) leaf_value_[i] = leaf_membership(leaves_[i], inputs);
@@ -984,28 +958,9 @@ void CompiledEngine::batch_leaves(std::size_t rows) {
       const double p[4] = {g.p0[i], g.p1[i], g.p2[i], g.p3[i]};
       const double* x = batch_x_.data() + g.input[i] * kBatch;
       double* out = batch_leaf_.data() + g.leaf[i] * kBatch;
-      switch (g.kind) {
-        case TermKind::kTriangle:
-          batch_group<TermKind::kTriangle>(p, g.height[i], x, out, rows);
-          break;
-        case TermKind::kTrapezoid:
-          batch_group<TermKind::kTrapezoid>(p, g.height[i], x, out, rows);
-          break;
-        case TermKind::kRectangle:
-          batch_group<TermKind::kRectangle>(p, g.height[i], x, out, rows);
-          break;
-        case TermKind::kRamp:
-          batch_group<TermKind::kRamp>(p, g.height[i], x, out, rows);
-          break;
-        case TermKind::kSShape:
-          batch_group<TermKind::kSShape>(p, g.height[i], x, out, rows);
-          break;
-        case TermKind::kZShape:
-          batch_group<TermKind::kZShape>(p, g.height[i], x, out, rows);
-          break;
-        default:
-          batch_group<TermKind::kPiShape>(p, g.height[i], x, out, rows);
-      }
+      with_shape_kind(g.kind, [&](auto kind) {
+        batch_group<decltype(kind)::value>(p, g.height[i], x, out, rows);
+      });
     }
   }
   for (const auto i : other_leaves_) {

@@ -13,6 +13,7 @@ namespace pfnav::fuzzy {
 namespace {
 
 using detail::format_number;
+using detail::trim;
 
 struct Names {
   const char* fll;
@@ -156,28 +157,17 @@ class FclReader {
     if (tag == "RULEBLOCK") return "END_RULEBLOCK";
     return "";
   }
-  static std::string trim(const std::string& s) {
-    const auto b = s.find_first_not_of(" \t\r");
-    if (b == std::string::npos) return {};
-    return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-  }
-  static std::string strip(std::string s) {
-    for (const char* comment : {"//", "#"}) {
-      const auto at = s.find(comment);
-      if (at != std::string::npos) s.erase(at);
-    }
+  static std::string strip(std::string s) {  // FCL's ';' terminators go too
     s.erase(std::remove(s.begin(), s.end(), ';'), s.end());
-    return trim(s);
+    return detail::strip_comments(s);
   }
   [[noreturn]] void fail(int line, const std::string& message) {
     throw InputError(Diagnostic{file_, {line, 1}, "fcl", message, {}});
   }
   double number(const std::string& w, int line) {
-    const std::string t = trim(w);
-    char* end = nullptr;
-    const double v = std::strtod(t.c_str(), &end);
-    if (t.empty() || *end != '\0') fail(line, "expected a number, found '" + t + "'");
-    return v;
+    const auto v = detail::parse_number(trim(w));
+    if (!v) fail(line, "expected a number, found '" + trim(w) + "'");
+    return *v;
   }
   // The value after "KEY :" (or "KEY :=").
   std::string value_of(const std::string& line, int at) {

@@ -18,6 +18,7 @@ namespace pfnav::fuzzy {
 namespace {
 
 using detail::format_number;
+using detail::trim;
 
 struct Names {
   const char* fll;
@@ -293,7 +294,7 @@ class FisReader {
     RuleBlock* block = nullptr;
     while (std::getline(lines, raw)) {
       ++line_no;
-      std::string line = strip(raw);
+      std::string line = detail::strip_comments(raw);
       if (line.empty() || line[0] == '%') continue;
       line.erase(std::remove(line.begin(), line.end(), '\''), line.end());
       if (line.rfind("[System]", 0) == 0) {
@@ -324,27 +325,13 @@ class FisReader {
  private:
   enum class Section { kNone, kSystem, kInput, kOutput, kRules };
 
-  static std::string trim(const std::string& s) {
-    const auto b = s.find_first_not_of(" \t\r");
-    if (b == std::string::npos) return {};
-    return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-  }
-  static std::string strip(std::string s) {
-    for (const char* comment : {"//", "#"}) {
-      const auto at = s.find(comment);
-      if (at != std::string::npos) s.erase(at);
-    }
-    return trim(s);
-  }
   [[noreturn]] void fail(int line, const std::string& message) {
     throw InputError(Diagnostic{file_, {line, 1}, "fis", message, {}});
   }
   double number(const std::string& w, int line) {
-    char* end = nullptr;
-    const std::string t = trim(w);
-    const double v = std::strtod(t.c_str(), &end);
-    if (t.empty() || *end != '\0') fail(line, "expected a number, found '" + t + "'");
-    return v;
+    const auto v = detail::parse_number(trim(w));
+    if (!v) fail(line, "expected a number, found '" + trim(w) + "'");
+    return *v;
   }
 
   void property(const std::string& line, int at) {

@@ -3,12 +3,20 @@
 // ... then o is t ... [with w]"), shared by every format reader: FCL writes terms and rules
 // the same way, and FIS rules are translated to this text.
 
+#include <optional>
 #include <string>
 
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/fuzzy/engine.hpp"
 
 namespace pfnav::fuzzy::detail {
+
+// Without leading and trailing spaces, tabs and carriage returns.
+std::string trim(const std::string& s);
+// A line without its "//" or "#" comment, trimmed (the FIS and FCL convention).
+std::string strip_comments(std::string line);
+// A number as FLL writes it: decimal, "nan", "inf", "-inf", an optional '+'.
+std::optional<double> parse_number(const std::string& w);
 
 // Throws InputError at `at` (line, and the column where `text` starts) in `file`, with the
 // diagnostic category given (e.g. "fis").

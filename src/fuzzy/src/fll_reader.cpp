@@ -14,6 +14,9 @@ namespace pfnav::fuzzy {
 
 namespace {
 
+using detail::parse_number;
+using detail::trim;
+
 constexpr int kMaxNesting = 64;
 constexpr const char* kHedges[] = {"any", "not", "extremely", "seldom", "somewhat", "very"};
 
@@ -55,19 +58,6 @@ std::vector<Token> tokenize(const std::string& s, int first_column) {
 bool is_tnorm_name(const std::string& v) {
   Norm n;
   return norm_from_name(v, n) && is_tnorm(n);
-}
-
-std::optional<double> parse_number(const std::string& w) {
-  if (w == "nan" || w == "NaN") return std::numeric_limits<double>::quiet_NaN();
-  if (w == "inf" || w == "+inf") return std::numeric_limits<double>::infinity();
-  if (w == "-inf") return -std::numeric_limits<double>::infinity();
-  double v = 0;
-  const char* b = w.data();
-  const char* e = b + w.size();
-  if (!w.empty() && *b == '+') ++b;
-  const auto [ptr, ec] = std::from_chars(b, e, v);
-  if (ec != std::errc() || ptr != e) return std::nullopt;
-  return v;
 }
 
 // A rule against the variables of an engine (shared by the FLL, FIS and FCL readers).
@@ -207,13 +197,6 @@ struct RuleParser {
   }
 };
 
-std::string trimmed(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return {};
-  const auto e = s.find_last_not_of(" \t");
-  return s.substr(b, e - b + 1);
-}
-
 class FllReader {
  public:
   FllReader(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {}
@@ -253,13 +236,6 @@ class FllReader {
     std::string text;
     SourcePosition position;
   };
-
-  static std::string trim(const std::string& s) {
-    const auto b = s.find_first_not_of(" \t");
-    if (b == std::string::npos) return {};
-    const auto e = s.find_last_not_of(" \t");
-    return s.substr(b, e - b + 1);
-  }
 
   [[noreturn]] void fail(int line, int col, std::string message) {
     throw InputError(Diagnostic{file_, {line, col}, "fll", std::move(message), {}});
@@ -428,6 +404,34 @@ class FllReader {
 }  // namespace
 
 namespace detail {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+std::string strip_comments(std::string line) {
+  for (const char* comment : {"//", "#"}) {
+    const auto at = line.find(comment);
+    if (at != std::string::npos) line.erase(at);
+  }
+  return trim(line);
+}
+
+std::optional<double> parse_number(const std::string& w) {
+  if (w == "nan" || w == "NaN") return std::numeric_limits<double>::quiet_NaN();
+  if (w == "inf" || w == "+inf") return std::numeric_limits<double>::infinity();
+  if (w == "-inf") return -std::numeric_limits<double>::infinity();
+  double v = 0;
+  const char* b = w.data();
+  const char* e = b + w.size();
+  if (!w.empty() && *b == '+') ++b;
+  const auto [ptr, ec] = std::from_chars(b, e, v);
+  if (ec != std::errc() || ptr != e) return std::nullopt;
+  return v;
+}
+
 Term parse_term(const std::string& value, const std::string& file, SourcePosition at, int col,
                 const char* category) {
   const auto fail = [&](int line, int column, const std::string& message) {
@@ -448,7 +452,7 @@ Term parse_term(const std::string& value, const std::string& file, SourcePositio
   }
   if (t.kind == TermKind::kFunction) {
     const auto start = static_cast<std::size_t>(words[1].column - col) + words[1].text.size();
-    t.formula = trimmed(value.substr(std::min(start, value.size())));
+    t.formula = trim(value.substr(std::min(start, value.size())));
     if (t.formula.empty()) fail(at.line, words[1].column, "Function needs a formula");
     return t;
   }

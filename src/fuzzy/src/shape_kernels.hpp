@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "pfnav/fuzzy/operators.hpp"
 #include "tolerant.hpp"
@@ -77,6 +78,29 @@ inline bool has_shape_kernel(TermKind kind) {
       return true;
     default:
       return false;
+  }
+}
+
+// Calls f with the kind as a compile-time constant (std::integral_constant), for a kind that
+// has_shape_kernel(); a kind without one is taken as PiShape (callers check first).
+template <class F>
+void with_shape_kind(TermKind kind, F&& f) {
+  const auto as = [&](auto k) { f(k); };
+  switch (kind) {
+    case TermKind::kTriangle:
+      return as(std::integral_constant<TermKind, TermKind::kTriangle>{});
+    case TermKind::kTrapezoid:
+      return as(std::integral_constant<TermKind, TermKind::kTrapezoid>{});
+    case TermKind::kRectangle:
+      return as(std::integral_constant<TermKind, TermKind::kRectangle>{});
+    case TermKind::kRamp:
+      return as(std::integral_constant<TermKind, TermKind::kRamp>{});
+    case TermKind::kSShape:
+      return as(std::integral_constant<TermKind, TermKind::kSShape>{});
+    case TermKind::kZShape:
+      return as(std::integral_constant<TermKind, TermKind::kZShape>{});
+    default:
+      return as(std::integral_constant<TermKind, TermKind::kPiShape>{});
   }
 }
 

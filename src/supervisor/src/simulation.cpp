@@ -33,12 +33,10 @@ class RecordingRobot final : public RobotPort {
     return o;
   }
   robot::SensorFrame sense() override {
-    last_ = body_.sense();
-    senses_.push_back(last_);
-    return last_;
+    senses_.push_back(body_.sense());
+    return senses_.back();
   }
   double time_s() const override { return body_.time_s(); }
-  const robot::SensorFrame& last_frame() const { return last_; }
   std::vector<robot::Command>& commands() { return commands_; }
   std::vector<robot::Outcome>& outcomes() { return outcomes_; }
   std::vector<robot::SensorFrame>& senses() { return senses_; }
@@ -46,7 +44,6 @@ class RecordingRobot final : public RobotPort {
  private:
   robot::Body& body_;
   RunResult& result_;
-  robot::SensorFrame last_;
   std::vector<robot::Command> commands_;
   std::vector<robot::Outcome> outcomes_;
   std::vector<robot::SensorFrame> senses_;

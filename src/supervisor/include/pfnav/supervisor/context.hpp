@@ -23,7 +23,6 @@ class LoopDetector {
   static constexpr double kCell = 0.25;  // m
   // Counts a visit; true when this cell has now been visited `limit` times (then forgotten).
   bool visit(double x, double y, int limit);
-  void clear() { counts_.fill(0); }
 
  private:
   std::array<std::uint8_t, kSide * kSide> counts_{};
