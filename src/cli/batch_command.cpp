@@ -139,7 +139,7 @@ std::pair<int, int> parse_shard(const std::string& s) {
 void add_batch_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<BatchOptions>();
   auto* cmd = app.add_subcommand("batch", "Run many simulated missions (Monte Carlo over seeds).");
-  cmd->add_option("--mission", o->run.mission, "a mission file, or paper / robust")
+  cmd->add_option("--mission", o->run.mission, "a mission file, or paper / robust / careful")
       ->capture_default_str();
   cmd->add_option("--world", o->run.world, "a world file, or a shipped world's name")
       ->capture_default_str();

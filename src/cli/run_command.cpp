@@ -16,7 +16,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto svg = std::make_shared<std::string>();
   auto* cmd = app.add_subcommand(
       "run", "Run one simulated mission: the Petri net supervisor drives the simulated robot.");
-  cmd->add_option("--mission", o->mission, "a mission file, or paper / robust")
+  cmd->add_option("--mission", o->mission, "a mission file, or paper / robust / careful")
       ->capture_default_str();
   cmd->add_option("--world", o->world, "a world file, or a shipped world's name")
       ->capture_default_str();

@@ -151,9 +151,14 @@ TEST(Activities, TurnFocusAndDistance) {
   h.robot.cx = 80 - h.ctx.focal_px * std::tan(20 * M_PI / 180);  // 20° to the left
   h.ctx.look();
   activity("turn_to_goal")->step(h.ctx);
-  ASSERT_FALSE(h.robot.commands.empty());
-  EXPECT_EQ(h.robot.commands[0].motion, robot::Motion::kTurnLeft);
-  EXPECT_NEAR(h.robot.commands[0].angle_deg, 20, 0.01);
+  // The turn goes in pieces of at most 10°, sensed after each, and adds up to the bearing.
+  ASSERT_EQ(h.robot.commands.size(), 2u);
+  for (const auto& c : h.robot.commands) {
+    EXPECT_EQ(c.motion, robot::Motion::kTurnLeft);
+    EXPECT_NEAR(c.angle_deg, 10, 0.01);
+  }
+  EXPECT_EQ(h.ctx.stats.motions, 1);  // one motion for the statistics
+  EXPECT_NEAR(h.ctx.heading, 20 * M_PI / 180, 1e-9);
   EXPECT_EQ(h.vars[Var::kTurnDone], 1);
   auto focus = activity("focus", {{"tolerance_deg", {6}}});
   focus->step(h.ctx);
@@ -185,6 +190,50 @@ TEST(Activities, WalkToGoalStepsReachesOrReportsABlockedPath) {
   h.ctx.target_distance_cm = 18;
   walk->step(h.ctx);
   EXPECT_EQ(h.vars[Var::kReached], 1);
+}
+
+TEST(Activities, WalksStayClearOfRememberedCornersAndScanFirst) {
+  Harness h;
+  h.ctx.memory = navigation::ObstacleMemory(6);
+  auto walk = activity("walk_to_goal", {{"reach_cm", {19}}, {"scan_deg", {20}}});
+  h.ctx.look();
+  h.ctx.target_distance_cm = 100;
+  // A corner 25 cm ahead and 8 cm to the left: the front beam does not see it, the body would
+  // hit it. Remembered, it allows only a short walk.
+  h.ctx.memory.record(0.25, 0.08, h.ctx.stats.motions);
+  walk->step(h.ctx);
+  ASSERT_FALSE(h.robot.commands.empty());
+  EXPECT_EQ(h.robot.commands.back().motion, robot::Motion::kWalkShort);
+  // Without it, the walk first scans ±20° (in 10° pieces: 2 + 4 + 2), then goes long.
+  Harness g;
+  g.ctx.memory = navigation::ObstacleMemory(6);
+  g.ctx.look();
+  g.ctx.target_distance_cm = 100;
+  g.vars.clear_outcomes();
+  walk->step(g.ctx);
+  ASSERT_EQ(g.robot.commands.size(), 9u);
+  double turned = 0;
+  for (std::size_t k = 0; k < 8; ++k) {
+    const auto& c = g.robot.commands[k];
+    turned += c.motion == robot::Motion::kTurnLeft ? c.angle_deg : -c.angle_deg;
+  }
+  EXPECT_NEAR(turned, 0, 1e-9);
+  EXPECT_EQ(g.robot.commands.back().motion, robot::Motion::kWalkLong);
+}
+
+TEST(Activities, ExploreTurnsAwayFromARememberedObstacleTheFisCannotSee) {
+  Harness h;
+  h.ctx.memory = navigation::ObstacleMemory(6);
+  auto explore = activity("explore");
+  auto change = activity("change_direction", {{"turn_deg", {30}}});
+  h.robot.front = h.robot.left = h.robot.right = 120;  // all clear: the FIS walks forward
+  h.ctx.look();
+  h.ctx.memory.record(0.14, -0.05, h.ctx.stats.motions);  // just ahead, to the right
+  explore->step(h.ctx);
+  ASSERT_EQ(h.ctx.pending.action, navigation::Action::kForward);
+  change->step(h.ctx);
+  ASSERT_FALSE(h.robot.commands.empty());
+  for (const auto& c : h.robot.commands) EXPECT_EQ(c.motion, robot::Motion::kTurnLeft);
 }
 
 TEST(Activities, ExploreAsksTheFisAndEverySoOftenForASearch) {
@@ -248,6 +297,17 @@ TEST(MissionFile, EveryPlaceAndTransitionMustBeBound) {
   }
   EXPECT_THROW(read_mission("net: x.pnml\nplaces: {}\ntransitions: {}\nwhat: 1\n", "m.yaml"),
                InputError);
+  const std::string head = "net: x.pnml\nplaces: {}\ntransitions: {}\n";
+  EXPECT_EQ(read_mission(head + "obstacle_memory_motions: 6\n", "m.yaml").obstacle_memory_motions,
+            6);
+  EXPECT_EQ(read_mission_file(kModels + "mission-paper.yaml").obstacle_memory_motions, 0);
+  EXPECT_EQ(read_mission_file(resolve_mission("careful")).obstacle_memory_motions, 6);
+  try {
+    read_mission(head + "obstacle_memory_motions: 2.5\n", "m.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("m.yaml:4:26: error"), std::string::npos) << e.what();
+  }
 }
 
 // The paper's net, driven by the scripted robot through a whole mission: the target ahead at

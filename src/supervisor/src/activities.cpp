@@ -49,16 +49,41 @@ class Params {
   const std::string& file_;
 };
 
+// Remembered obstacle points are placed by dead reckoning: keep them this far from the body's
+// side and from its front.
+constexpr double kMemoryLateralMarginM = 0.03, kMemoryAheadMarginCm = 3;
+// The target as seen by eq. 1 and dead reckoning is this uncertain (the front beam sees it too).
+constexpr double kTargetUncertaintyM = 0.12;
+
+// How far the body can walk before the remembered IR hits (the corridor a walk sweeps).
+navigation::Clearance remembered_clearance(const Context& c) {
+  const navigation::Disk target{c.target_x, c.target_y, c.target_seen ? kTargetUncertaintyM : -1.0};
+  return c.memory.clearance({c.x, c.y, c.heading}, c.radius_m, kMemoryLateralMarginM, 10.0,
+                            c.stats.motions, target);
+}
+
 // The longest walk (of at most `wanted` cm) that keeps `margin_cm` between the body and what
-// the front IR sees; nothing when even the short one would not.
+// the front IR sees, and clear of what the beams saw during the last motions (the obstacle
+// memory, when the mission keeps one); nothing when even the short one would not.
 std::optional<Motion> safe_walk(const Context& c, double wanted_cm, double margin_cm) {
-  const double room = c.vars[Var::kFront] - c.edge_cm - margin_cm;
+  const double seen = c.vars[Var::kFront] - c.edge_cm - margin_cm;
+  const double room = std::min(seen, 100 * remembered_clearance(c).travel_m - kMemoryAheadMarginCm);
   const double side = std::min(c.vars[Var::kLeft], c.vars[Var::kRight]) - c.edge_cm;
   if (side < 10) wanted_cm = std::min(wanted_cm, 15.0);  // squeezing past something: go slowly
   if (wanted_cm >= 22.5 && room >= 30) return Motion::kWalkLong;
   if (wanted_cm >= 10 && room >= 15) return Motion::kWalkMedium;
   if (room >= 5) return Motion::kWalkShort;
   return std::nullopt;
+}
+
+// Looks left and right of the heading by `deg` and back, the IR streaming into the obstacle
+// memory: the front beam alone misses a corner a little off the heading that the body's width
+// would still hit.
+void scan_corridor(Context& c, double deg) {
+  if (deg <= 0) return;
+  c.command({Motion::kTurnLeft, deg});
+  c.command({Motion::kTurnRight, 2 * deg});
+  c.command({Motion::kTurnLeft, deg});
 }
 
 // After a bump the beams may not see what was hit (a corner between them): turn towards the
@@ -131,9 +156,10 @@ struct ComputeDistance final : Activity {
 // P6: one walk towards the target, long, medium or short by the distance left; "reached" when
 // within knocking distance; "blocked" when the front IR sees something nearer than the target.
 struct WalkToGoal final : Activity {
-  double reach_cm, margin_cm;
+  double reach_cm, margin_cm, scan_deg;
   int explore_moves;
-  WalkToGoal(double r, double m, int e) : reach_cm(r), margin_cm(m), explore_moves(e) {}
+  WalkToGoal(double r, double m, int e, double s)
+      : reach_cm(r), margin_cm(m), scan_deg(s), explore_moves(e) {}
   void step(Context& c) override {
     const double d = c.target_distance_cm;
     if (d <= reach_cm) {
@@ -149,7 +175,12 @@ struct WalkToGoal final : Activity {
       return;
     }
     // Near the target the front IR sees the target itself: keep only a small margin then.
-    const auto m = safe_walk(c, left, front + 12 >= d ? 0.0 : margin_cm);
+    const double margin = front + 12 >= d ? 0.0 : margin_cm;
+    auto m = safe_walk(c, left, margin);
+    if (m && *m != Motion::kWalkShort) {
+      scan_corridor(c, scan_deg);
+      m = safe_walk(c, left, margin);
+    }
     if (!m || c.command({*m, 0}).bumped) {  // blocked, or hit something the beams missed
       c.vars[Var::kBlocked] = 1;
       c.ignore_target_moves = explore_moves;
@@ -224,9 +255,15 @@ struct ChangeDirection final : Activity {
       case navigation::Action::kForward:
         break;
     }
-    if (const auto m = safe_walk(c, c.pending.walk_cm, stop_cm)) {
-      if (c.command({*m, 0}).bumped) bump_reflex(c, 60);
+    auto m = safe_walk(c, c.pending.walk_cm, stop_cm);
+    if (!m && c.pending.action == navigation::Action::kForward) {
+      // The FIS sees the way clear but something remembered is in the corridor: turn away from
+      // it, and walk if the way is clear then.
+      const int side = remembered_clearance(c).side;
+      c.command({side > 0 ? Motion::kTurnRight : Motion::kTurnLeft, turn_deg});
+      m = safe_walk(c, c.pending.walk_cm, stop_cm);
     }
+    if (m && c.command({*m, 0}).bumped) bump_reflex(c, 60);
     ++c.moves_since_search;
     if (c.ignore_target_moves > 0) --c.ignore_target_moves;
     c.vars[Var::kDirectionDone] = 1;
@@ -237,6 +274,7 @@ struct ChangeDirection final : Activity {
 struct GetUp final : Activity {
   void step(Context& c) override {
     c.command({Motion::kGetUp, 0});
+    c.memory.clear();  // the heading is new and unknown: what was remembered is misplaced
     c.vars[Var::kGotUp] = c.vars[Var::kFallen] == 0 ? 1 : 0;
   }
 };
@@ -279,9 +317,10 @@ std::unique_ptr<Activity> make_activity(const ActivityBinding& b, const std::str
     return std::make_unique<ComputeDistance>();
   }
   if (a == "walk_to_goal") {
-    const auto p = with({"reach_cm", "margin_cm", "explore_moves"});
+    const auto p = with({"reach_cm", "margin_cm", "explore_moves", "scan_deg"});
     return std::make_unique<WalkToGoal>(p.get("reach_cm", 19), p.get("margin_cm", 10),
-                                        static_cast<int>(p.get("explore_moves", 4)));
+                                        static_cast<int>(p.get("explore_moves", 4)),
+                                        p.get("scan_deg", 0));
   }
   if (a == "knock_down")
     return std::make_unique<KnockDown>(static_cast<int>(with({"attempts"}).get("attempts", 3)));

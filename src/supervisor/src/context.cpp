@@ -9,7 +9,9 @@ namespace pfnav::supervisor {
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
-}
+constexpr double kRememberBelowCm = 90;
+constexpr double kSweepStepDeg = 10;
+}  // namespace
 
 bool LoopDetector::visit(double x, double y, int limit) {
   const auto cell = [](double v) {
@@ -22,11 +24,25 @@ bool LoopDetector::visit(double x, double y, int limit) {
   return true;
 }
 
+void Context::set_body(const robot::BodyParams& body) {
+  radius_m = body.footprint_radius_m;
+  ir_offset_m = body.ir.mount_offset_m;
+  ir_deg = {body.ir.front_deg, body.ir.left_deg, body.ir.right_deg};
+  edge_cm = 100 * (radius_m - ir_offset_m);
+}
+
 void Context::perceive(const robot::SensorFrame& f) {
   vars[Var::kTime] = f.time_s;
-  vars[Var::kFront] = ir.range(f.ir_adc[0]).cm;
-  vars[Var::kLeft] = ir.range(f.ir_adc[1]).cm;
-  vars[Var::kRight] = ir.range(f.ir_adc[2]).cm;
+  constexpr std::array<Var, 3> kBeams{Var::kFront, Var::kLeft, Var::kRight};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double cm = ir.range(f.ir_adc[i]).cm;
+    vars[kBeams[i]] = cm;
+    // Far readings are too noisy to place an obstacle; they never limit a walk anyway.
+    if (!f.fallen && cm < kRememberBelowCm) {
+      const double along = ir_offset_m + cm / 100, angle = heading + ir_deg[i] * kDeg;
+      memory.record(x + along * std::cos(angle), y + along * std::sin(angle), stats.motions);
+    }
+  }
   vars[Var::kFallen] = f.fallen ? 1.0 : 0.0;
   vars[Var::kLinkOk] = robot.link_ok() ? 1.0 : 0.0;
   pan_deg = f.pan_deg;
@@ -44,15 +60,35 @@ void Context::perceive(const robot::SensorFrame& f) {
     target_seen = true;
     target_bearing_deg = t.bearing_rad / kDeg;
     target_distance_cm = t.distance_cm;
+    const double at = heading + t.bearing_rad, along = t.distance_cm / 100;
+    target_x = x + along * std::cos(at);
+    target_y = y + along * std::sin(at);
     vars[Var::kTargetBearing] = target_bearing_deg;
     vars[Var::kTargetDistance] = target_distance_cm;
   }
 }
 
 robot::Outcome Context::command(const robot::Command& c) {
+  const bool turn = c.motion == robot::Motion::kTurnLeft || c.motion == robot::Motion::kTurnRight;
+  const double angle = std::fabs(c.angle_deg);
+  if (!turn || angle <= kSweepStepDeg) return execute(c, true);
+  // A turn is several turn-page loops (notes: 10-30° each) with the IR streaming in between:
+  // sensing after each piece lets the front beam sweep the sector (into the obstacle memory).
+  const int pieces = static_cast<int>(std::ceil(angle / kSweepStepDeg - 1e-6));  // 20.0000001°: 2
+  robot::Outcome total;
+  for (int k = 0; k < pieces; ++k) {
+    const auto o = execute({c.motion, angle / pieces}, k == 0);
+    total.duration_s += o.duration_s;
+    total.fell = total.fell || o.fell;
+    total.refused = o.refused;
+    if (o.fell || o.refused) break;
+  }
+  return total;
+}
+
+robot::Outcome Context::execute(const robot::Command& c, bool counts_as_motion) {
   const auto o = robot.execute(c);
-  if (!o.refused && c.motion != robot::Motion::kPanCamera) ++stats.motions;
-  if (o.bumped) ++stats.bumps;
+  if (counts_as_motion && !o.refused && c.motion != robot::Motion::kPanCamera) ++stats.motions;
   if (o.fell) ++stats.falls;
   // Dead reckoning: what was asked for, not what happened.
   switch (c.motion) {
@@ -70,6 +106,14 @@ robot::Outcome Context::command(const robot::Command& c) {
         x += o.moved_m * std::cos(heading);
         y += o.moved_m * std::sin(heading);
       }
+  }
+  if (o.bumped) {
+    ++stats.bumps;
+    // Something the beams missed touches the front half of the body: remember it there.
+    for (const double deg : {0.0, 35.0, -35.0}) {
+      const double at = heading + deg * kDeg, along = radius_m + 0.01;
+      memory.record(x + along * std::cos(at), y + along * std::sin(at), stats.motions);
+    }
   }
   perceive(robot.sense());
   return o;

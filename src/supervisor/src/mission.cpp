@@ -45,14 +45,19 @@ class MissionReader {
         m.time_limit_s = number(v, key);
       else if (key == "cycle_limit")
         m.cycle_limit = static_cast<int>(number(v, key));
-      else if (key == "places")
+      else if (key == "obstacle_memory_motions") {
+        const double motions = number(v, key);
+        if (!(motions >= 0 && motions <= 1000) || motions != std::floor(motions))
+          fail(v, "'obstacle_memory_motions' is a whole number of motions from 0 to 1000");
+        m.obstacle_memory_motions = static_cast<int>(motions);
+      } else if (key == "places")
         places(v, m);
       else if (key == "transitions")
         transitions(v, m);
       else
         fail(kv.first, "unknown key '" + key +
                            "' (expected name, description, net, fis, places, transitions, "
-                           "time_limit_s, cycle_limit)");
+                           "time_limit_s, cycle_limit, obstacle_memory_motions)");
     }
     for (const char* key : {"net", "places", "transitions"}) {
       if (!root[key]) fail(root, std::string("missing '") + key + "'");
@@ -163,7 +168,7 @@ std::string resolve_mission(const std::string& name_or_path) {
                               {},
                               "mission",
                               "no such mission file, and no shipped mission of that name "
-                              "(paper, robust)",
+                              "(paper, robust, careful)",
                               {}});
 }
 

@@ -99,7 +99,8 @@ ReplayResult replay_log(const std::string& path) {
     Variables vars;
     const robot::Camera camera(params.camera);
     Context ctx(robot, vars, navigator, ir, params.camera, camera.focal_px());
-    ctx.edge_cm = 100 * (params.footprint_radius_m - params.ir.mount_offset_m);
+    ctx.set_body(params);
+    ctx.memory = navigation::ObstacleMemory(mission.obstacle_memory_motions);
     for (const auto& f : head.at("senses")) robot.frames.push_back(detail::frame_from_json(f));
     Supervisor sup(mission, ctx);
     result.mission = mission.name;

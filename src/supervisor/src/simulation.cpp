@@ -118,7 +118,8 @@ RunResult run_mission(const RunOptions& o) {
   RecordingRobot robot(body, result);
   Variables vars;
   Context ctx(robot, vars, navigator, ir, params.camera, body.camera().focal_px());
-  ctx.edge_cm = 100 * (params.footprint_radius_m - params.ir.mount_offset_m);
+  ctx.set_body(params);
+  ctx.memory = navigation::ObstacleMemory(mission.obstacle_memory_motions);
   Supervisor sup(mission, ctx);
   std::ofstream log;
   if (!o.log_path.empty()) {

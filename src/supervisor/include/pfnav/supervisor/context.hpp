@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "pfnav/navigation/obstacle_memory.hpp"
 #include "pfnav/navigation/wall_follower.hpp"
 #include "pfnav/perception/ir_calibration.hpp"
 #include "pfnav/robot/body_params.hpp"
@@ -44,6 +45,8 @@ struct Context {
   robot::CameraParams camera;
   double focal_px = 0;
   double edge_cm = 16;  // from an IR sensor to the body's edge along its beam
+  double radius_m = 0.10, ir_offset_m = -0.06;  // the footprint; the IR mounts (body_params)
+  std::array<double, 3> ir_deg{0, 90, -90};     // the front, left and right beams
 
   // The last sighting of the target (bearing relative to the body, deg; distance, cm).
   double target_bearing_deg = 0, target_distance_cm = 0;
@@ -54,6 +57,9 @@ struct Context {
   int moves_since_search = 0;
   int ignore_target_moves = 0;  // after a blocked approach, explore before looking again
   LoopDetector loops;
+  // IR hits of the last motions, in the dead-reckoned frame (off unless the mission asks).
+  navigation::ObstacleMemory memory{0};
+  double target_x = 0, target_y = 0;  // where the target was last seen (dead-reckoned frame)
   int loops_broken = 0;
   // Dead reckoning from the commanded motions (the supervisor does not know the true pose).
   double x = 0, y = 0, heading = 0;
@@ -62,11 +68,16 @@ struct Context {
                                    // allocation in the control cycle)
   bool success = false;
 
+  // The body's footprint and IR mounts.
+  void set_body(const robot::BodyParams& body);
   // Executes a motion, counts it, integrates it, and senses afterwards.
   robot::Outcome command(const robot::Command& c);
   // A fresh frame without moving.
   void look();
   void perceive(const robot::SensorFrame& f);
+
+ private:
+  robot::Outcome execute(const robot::Command& c, bool counts_as_motion);
 };
 
 }  // namespace pfnav::supervisor

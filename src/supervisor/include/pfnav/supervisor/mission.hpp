@@ -31,6 +31,9 @@ struct MissionFile {
   std::vector<ActivityBinding> activities;
   std::vector<TransitionBinding> transitions;
   double time_limit_s = 900;
+  // How many motions the IR hits are remembered to keep walks clear of corners the beams miss
+  // (0: not at all, as in the paper).
+  int obstacle_memory_motions = 0;
   int cycle_limit = 20000;
 };
 
