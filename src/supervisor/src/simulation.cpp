@@ -17,32 +17,40 @@ namespace pfnav::supervisor {
 
 namespace {
 
-// The simulated robot, recording what really happened (the supervisor never sees this).
+// The robot, recording what it was told, what it answered and sensed (for the log), and, for
+// the simulated body, what really happened (the supervisor never sees that).
 class RecordingRobot final : public RobotPort {
  public:
-  RecordingRobot(robot::Body& body, RunResult& result) : body_(body), result_(result) {}
+  RecordingRobot(RobotPort& inner, const robot::Body* truth, RunResult& result)
+      : inner_(inner), truth_(truth), result_(result) {}
   robot::Outcome execute(const robot::Command& c) override {
-    const auto before = body_.pose();
-    const auto o = body_.execute(c);
-    result_.path_m += std::hypot(body_.pose().x - before.x, body_.pose().y - before.y);
-    const world::Vec2 at{body_.pose().x, body_.pose().y};
-    if (o.bumped) result_.marks.push_back({at, "x", "#d62728", "collision"});
-    if (o.fell) result_.marks.push_back({at, "o", "#9467bd", "fall"});
+    const auto before = truth_ ? truth_->pose() : world::Pose{};
+    const auto o = inner_.execute(c);
+    if (truth_) {
+      result_.path_m += std::hypot(truth_->pose().x - before.x, truth_->pose().y - before.y);
+      const world::Vec2 at{truth_->pose().x, truth_->pose().y};
+      if (o.bumped) result_.marks.push_back({at, "x", "#d62728", "collision"});
+      if (o.fell) result_.marks.push_back({at, "o", "#9467bd", "fall"});
+    } else {
+      result_.path_m += o.moved_m;
+    }
     commands_.push_back(c);
     outcomes_.push_back(o);
     return o;
   }
   robot::SensorFrame sense() override {
-    senses_.push_back(body_.sense());
+    senses_.push_back(inner_.sense());
     return senses_.back();
   }
-  double time_s() const override { return body_.time_s(); }
+  double time_s() const override { return inner_.time_s(); }
+  bool link_ok() const override { return inner_.link_ok(); }
   std::vector<robot::Command>& commands() { return commands_; }
   std::vector<robot::Outcome>& outcomes() { return outcomes_; }
   std::vector<robot::SensorFrame>& senses() { return senses_; }
 
  private:
-  robot::Body& body_;
+  RobotPort& inner_;
+  const robot::Body* truth_;
   RunResult& result_;
   std::vector<robot::Command> commands_;
   std::vector<robot::Outcome> outcomes_;
@@ -99,13 +107,20 @@ FaultProfile read_fault_profile(const std::string& name_or_path) {
   return f;
 }
 
+SimulationSetup load_setup(const RunOptions& o) {
+  SimulationSetup s{world::read_world_file(world::resolve_world(o.world)),
+                    robot::read_body_file(robot::resolve_body(o.body))};
+  const auto faults = read_fault_profile(o.faults);
+  s.body.noise.fall_per_step = faults.fall_per_step;
+  s.body.noise.fall_on_bump = faults.fall_on_bump;
+  return s;
+}
+
 RunResult run_mission(const RunOptions& o) {
   const auto mission = read_mission_file(resolve_mission(o.mission));
-  const auto w = world::read_world_file(world::resolve_world(o.world));
-  auto params = robot::read_body_file(robot::resolve_body(o.body));
-  const auto faults = read_fault_profile(o.faults);
-  params.noise.fall_per_step = faults.fall_per_step;
-  params.noise.fall_on_bump = faults.fall_on_bump;
+  const auto setup = load_setup(o);
+  const auto& w = setup.world;
+  const auto& params = setup.body;
   const auto ir = perception::read_ir_calibration(models_path("ir-calibration.csv"));
   const std::string fis =
       mission.fis_path.empty() ? models_path("wall-follower.fll") : mission.fis_path;
@@ -115,7 +130,10 @@ RunResult run_mission(const RunOptions& o) {
   result.world = w.name();
   result.seed = o.seed;
   robot::Body body(params, w, o.seed);
-  RecordingRobot robot(body, result);
+  SimulatedRobot simulated(body);
+  // Over a link the body is the robot's (or the emulator's); here only what the link tells.
+  const robot::Body* truth = o.robot ? nullptr : &body;
+  RecordingRobot robot(o.robot ? *o.robot : simulated, truth, result);
   Variables vars;
   Context ctx(robot, vars, navigator, ir, params.camera, body.camera().focal_px());
   ctx.set_body(params);
@@ -137,7 +155,14 @@ RunResult run_mission(const RunOptions& o) {
     log << head.dump() << '\n' << std::flush;
   }
   const auto place_id = [&] { return sup.net().place(sup.current_place()).id; };
-  result.trajectory.push_back({{body.pose().x, body.pose().y}, place_id()});
+  // The true path in simulation; over a link, the dead-reckoned one (in the world's frame).
+  const auto where = [&]() -> world::Vec2 {
+    if (truth) return {body.pose().x, body.pose().y};
+    const auto& s = w.start();
+    return {s.x + ctx.x * std::cos(s.heading) - ctx.y * std::sin(s.heading),
+            s.y + ctx.x * std::sin(s.heading) + ctx.y * std::cos(s.heading)};
+  };
+  result.trajectory.push_back({where(), place_id()});
   for (bool running = true; running;) {
     const std::size_t fired_before = sup.fired().size();
     const std::string place = place_id();
@@ -145,13 +170,13 @@ RunResult run_mission(const RunOptions& o) {
     robot.outcomes().clear();
     robot.senses().clear();
     running = sup.cycle();
-    result.trajectory.push_back({{body.pose().x, body.pose().y}, place});
+    result.trajectory.push_back({where(), place});
     if (log.is_open()) {
       nlohmann::json line;
       line["cycle"] = sup.cycles();
-      line["time_s"] = body.time_s();
+      line["time_s"] = robot.time_s();
       line["place"] = place;
-      line["true_pose"] = {body.pose().x, body.pose().y, body.pose().heading};
+      if (truth) line["true_pose"] = {body.pose().x, body.pose().y, body.pose().heading};
       line["believed_pose"] = {ctx.x, ctx.y, ctx.heading};
       line["senses"] = nlohmann::json::array();
       for (const auto& f : robot.senses()) line["senses"].push_back(detail::frame_json(f));
@@ -185,7 +210,7 @@ RunResult run_mission(const RunOptions& o) {
   result.falls = ctx.stats.falls;
   result.cycles = sup.cycles();
   result.loops_broken = ctx.loops_broken;
-  result.sim_time_s = body.time_s();
+  result.sim_time_s = robot.time_s();
   for (const auto t : sup.fired()) result.fired.push_back(sup.net().transition(t).id);
   return result;
 }
@@ -205,6 +230,7 @@ std::string run_json(const RunResult& r) {
   j["cycles"] = r.cycles;
   j["loops_broken"] = r.loops_broken;
   j["fired"] = r.fired;
+  for (const auto& [name, value] : r.link) j["link"][name] = value;
   return j.dump();
 }
 

@@ -4,8 +4,11 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "pfnav/robot/body_params.hpp"
+#include "pfnav/supervisor/robot_port.hpp"
 #include "pfnav/world/svg.hpp"
 #include "pfnav/world/world.hpp"
 
@@ -18,6 +21,10 @@ struct RunOptions {
   std::string faults = "none";     // a fault profile file or shipped name (none, paper, harsh)
   std::uint64_t seed = 1;
   std::string log_path;  // one JSON line per control cycle, flushed as it goes
+  // A robot to drive instead of the simulated body (a link to the real robot or the emulator):
+  // then the world and body files give only the geometry the supervisor needs, the faults are
+  // the robot's business, and the trajectory is the dead-reckoned one.
+  RobotPort* robot = nullptr;
 };
 
 struct TrajectoryPoint {
@@ -35,9 +42,19 @@ struct RunResult {
   std::vector<std::string> fired;
   std::vector<TrajectoryPoint> trajectory;
   std::vector<world::SvgMark> marks;  // collisions and falls where they happened
+  // Link statistics (name → value) when the run went over a link: the run's JSON has them.
+  std::vector<std::pair<std::string, double>> link;
 };
 
 RunResult run_mission(const RunOptions& options);
+
+// The world and the body's parameters (with the fault profile applied) as run_mission loads
+// them: what the robot emulator needs to build the same body.
+struct SimulationSetup {
+  world::World world;
+  robot::BodyParams body;
+};
+SimulationSetup load_setup(const RunOptions& options);
 
 // A fault profile (models/faults-NAME.yaml): what it sets in a body's parameters.
 struct FaultProfile {

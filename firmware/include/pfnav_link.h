@@ -1,0 +1,172 @@
+/* pfnav link protocol, the robot's side (and the PC's: pfnav links this same code).
+ * C99, no malloc, no floating point, no I/O: the caller moves the bytes. docs/protocol.md
+ * specifies the frames; firmware/test-vectors.txt holds vectors both sides are tested against.
+ *
+ * Frame: A5 5A | version | type | seq | ack | length | payload[length] | CRC-16 (big endian)
+ * The CRC (CCITT-FALSE: poly 0x1021, init 0xFFFF) covers version..payload. */
+#ifndef PFNAV_LINK_H
+#define PFNAV_LINK_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define PFL_SYNC0 0xA5u
+#define PFL_SYNC1 0x5Au
+#define PFL_VERSION 1u
+#define PFL_HEADER_SIZE 7u
+#define PFL_OVERHEAD 9u /* header and CRC */
+#define PFL_MAX_PAYLOAD 96u
+#define PFL_MAX_FRAME (PFL_OVERHEAD + PFL_MAX_PAYLOAD)
+#define PFL_MAX_REGIONS 6u /* the largest colour regions a sensor frame carries */
+
+typedef enum {
+  PFL_SENSOR = 1,   /* robot -> PC: IR, pan, flags, colour regions */
+  PFL_COMMAND = 2,  /* PC -> robot: one motion; retransmitted until its status says done */
+  PFL_STATUS = 3,   /* robot -> PC: the state and outcome of a command */
+  PFL_HEARTBEAT = 4 /* either way: "still here" when there is nothing else to send */
+} pfl_type;
+
+typedef struct {
+  uint8_t type, seq, ack, length;
+  uint8_t payload[PFL_MAX_PAYLOAD];
+} pfl_frame;
+
+uint16_t pfl_crc16(const uint8_t* data, size_t size, uint16_t crc);
+#define PFL_CRC_INIT 0xFFFFu
+
+/* Writes the frame into out (at least PFL_OVERHEAD + length bytes); returns its size, or 0 when
+ * the frame is invalid (unknown type, payload too long) or out is too small. */
+size_t pfl_encode(const pfl_frame* frame, uint8_t* out, size_t capacity);
+
+/* Why bytes were thrown away; counters only grow (they wrap at 2^32). */
+typedef struct {
+  uint32_t frames;        /* complete frames with a good CRC */
+  uint32_t crc_errors;    /* a well-formed header whose CRC did not match */
+  uint32_t header_errors; /* sync found, but version, type or length impossible */
+  uint32_t dropped_bytes; /* bytes discarded while looking for the next frame */
+} pfl_decoder_stats;
+
+/* A byte-stream decoder: push bytes as they come, then take frames out while there are any. A
+ * corrupted or cut frame is rejected and counted, and the search resumes one byte after its
+ * sync, so a good frame that follows (or hides inside it) is still found. */
+typedef struct {
+  uint8_t buffer[PFL_MAX_FRAME];
+  size_t size;
+  pfl_decoder_stats stats;
+} pfl_decoder;
+
+void pfl_decoder_init(pfl_decoder* d);
+/* Returns 0 when the buffer is full: call pfl_decoder_next first (it always makes room). */
+int pfl_decoder_push(pfl_decoder* d, uint8_t byte);
+/* 1 and a frame when one is complete, else 0. */
+int pfl_decoder_next(pfl_decoder* d, pfl_frame* out);
+
+/* Messages: fixed-point fields, little endian on the wire. */
+typedef struct {
+  uint8_t color;
+  uint16_t pixels;
+  uint16_t cx16, cy16; /* centroid in 1/16 pixel */
+  uint8_t min_x, max_x, min_y, max_y;
+} pfl_region;
+
+#define PFL_FLAG_FALLEN 0x01u
+#define PFL_FLAG_BATTERY_LOW 0x02u
+#define PFL_FLAG_STOPPED 0x04u /* the watchdog stopped the robot: no command or heartbeat */
+
+typedef struct {
+  uint32_t time_ms;
+  uint16_t ir_adc[3]; /* front, left, right */
+  int16_t pan_cdeg;   /* camera pan, 1/100 degree, left positive */
+  uint8_t flags;      /* PFL_FLAG_* */
+  uint8_t region_count;
+  pfl_region regions[PFL_MAX_REGIONS];
+} pfl_sensor;
+
+#define PFL_MOTION_COUNT 9u /* walk short/medium/long, turn left/right/around, pan, knock, get up \
+                             */
+
+typedef struct {
+  uint8_t motion;     /* 0..PFL_MOTION_COUNT-1, in the order of pfnav::robot::Motion */
+  int16_t angle_cdeg; /* turn angle or pan target, 1/100 degree (|angle| <= 180°) */
+} pfl_command;
+
+typedef enum { PFL_RUNNING = 1, PFL_DONE = 2 } pfl_state;
+
+#define PFL_OUT_FELL 0x01u
+#define PFL_OUT_BUMPED 0x02u
+#define PFL_OUT_SLIPPED 0x04u
+#define PFL_OUT_KNOCKED_DOWN 0x08u
+#define PFL_OUT_REFUSED 0x10u
+#define PFL_OUT_ABORTED 0x20u /* stopped by the watchdog before the end */
+
+typedef struct {
+  uint8_t command_seq; /* the seq of the command this is about */
+  uint8_t state;       /* pfl_state */
+  uint32_t duration_ms;
+  uint16_t moved_mm;
+  uint8_t steps;
+  uint8_t outcome; /* PFL_OUT_* */
+} pfl_status;
+
+/* Each pack fills frame->type, length and payload (seq and ack are the caller's). Each unpack
+ * checks the type, the exact length and every field's range; 0 means "reject the frame". */
+void pfl_pack_sensor(const pfl_sensor* m, pfl_frame* f);
+int pfl_unpack_sensor(const pfl_frame* f, pfl_sensor* m);
+void pfl_pack_command(const pfl_command* m, pfl_frame* f);
+int pfl_unpack_command(const pfl_frame* f, pfl_command* m);
+void pfl_pack_status(const pfl_status* m, pfl_frame* f);
+int pfl_unpack_status(const pfl_frame* f, pfl_status* m);
+void pfl_pack_heartbeat(uint32_t time_ms, pfl_frame* f);
+int pfl_unpack_heartbeat(const pfl_frame* f, uint32_t* time_ms);
+
+/* The robot's session: which commands are new (execute once) and which are retransmissions
+ * (answer with the status again), the frames it sends, and the watchdog. Time is the caller's
+ * millisecond tick (wraps at 2^32; only differences are used). */
+typedef struct {
+  uint8_t tx_seq;       /* the seq of the robot's next frame */
+  uint8_t last_command; /* the seq of the last command accepted */
+  uint8_t has_command;
+  uint8_t stopped; /* the watchdog fired; cleared by the next command or heartbeat */
+  uint32_t watchdog_ms, last_heard_ms;
+  pfl_status status; /* of the last command: RUNNING, then DONE with its outcome */
+  uint32_t commands, duplicates, rejected, watchdog_stops;
+} pfl_robot;
+
+typedef enum { PFL_ROBOT_NONE = 0, PFL_ROBOT_EXECUTE = 1, PFL_ROBOT_REPLY = 2 } pfl_robot_action;
+
+void pfl_robot_init(pfl_robot* r, uint32_t watchdog_ms, uint32_t now_ms);
+/* A frame from the PC. EXECUTE: a new command, in *command: start it (its status is RUNNING
+ * now; send it). REPLY: a retransmission of the current command: send its status again, do not
+ * execute it twice. NONE: a heartbeat (or a frame that is not for the robot). */
+pfl_robot_action pfl_robot_receive(pfl_robot* r, const pfl_frame* f, uint32_t now_ms,
+                                   pfl_command* command);
+/* 1 once when nothing valid has been heard for watchdog_ms: stop moving now. */
+int pfl_robot_watchdog(pfl_robot* r, uint32_t now_ms);
+/* The current command has ended with this outcome (its status becomes DONE). */
+void pfl_robot_finish(pfl_robot* r, uint32_t duration_ms, uint16_t moved_mm, uint8_t steps,
+                      uint8_t outcome);
+/* The next frame to send: the current command's status, or a sensor frame. */
+void pfl_robot_status_frame(pfl_robot* r, pfl_frame* f);
+void pfl_robot_sensor_frame(pfl_robot* r, const pfl_sensor* m, pfl_frame* f);
+
+/* The stock Robotis link (RC-100 / Zigbee SDK): FF 55 DL ~DL DH ~DH, 16 bits per packet. */
+#define PFL_RC100_SIZE 6u
+void pfl_rc100_encode(uint16_t value, uint8_t out[PFL_RC100_SIZE]);
+typedef struct {
+  uint8_t buffer[PFL_RC100_SIZE];
+  size_t size;
+  uint32_t packets, rejected, dropped_bytes;
+} pfl_rc100_decoder;
+void pfl_rc100_init(pfl_rc100_decoder* d);
+/* 1 and the value when a packet with both complements right is complete. */
+int pfl_rc100_push(pfl_rc100_decoder* d, uint8_t byte, uint16_t* value);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,47 @@
+#pragma once
+// The link options `pfnav run --link` and `pfnav robot` share: fault profile, speed, watchdog.
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <string>
+
+#include "pfnav/link/emulator.hpp"
+#include "pfnav/link/link_faults.hpp"
+#include "pfnav/link/transport.hpp"
+
+namespace pfnav::cli {
+
+struct LinkSetup {
+  std::string faults = "none";  // a link fault profile (models/link-NAME.yaml) or file
+  double speed = 1;             // the emulator: simulated seconds per wall second
+  int watchdog_ms = 500;
+};
+
+inline void add_link_options(CLI::App& cmd, LinkSetup& s) {
+  cmd.add_option("--link-faults", s.faults,
+                 "link fault profile on what this side sends (none / flaky / harsh, or a file)")
+      ->capture_default_str();
+  cmd.add_option("--speed", s.speed, "the emulator runs this many times faster than real time")
+      ->check(CLI::Range(0.01, 1000.0))
+      ->capture_default_str();
+  cmd.add_option("--watchdog-ms", s.watchdog_ms,
+                 "the robot stops after this long without a command or heartbeat")
+      ->check(CLI::Range(50, 60000))
+      ->capture_default_str();
+}
+
+inline std::unique_ptr<link::Transport> with_faults(std::unique_ptr<link::Transport> t,
+                                                    const LinkSetup& s, std::uint64_t seed) {
+  const auto faults = link::read_link_faults(s.faults);
+  if (!faults.any()) return t;
+  return std::make_unique<link::FaultyTransport>(std::move(t), faults, seed, s.speed);
+}
+
+inline link::EmulatorOptions emulator_options(const LinkSetup& s) {
+  link::EmulatorOptions o;
+  o.speed = s.speed;
+  o.watchdog = std::chrono::milliseconds(s.watchdog_ms);
+  return o;
+}
+
+}  // namespace pfnav::cli

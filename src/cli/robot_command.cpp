@@ -1,0 +1,76 @@
+// pfnav robot: the robot emulator — the simulated body behind the link protocol.
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "commands.hpp"
+#include "link_setup.hpp"
+#include "pfnav/link/emulator.hpp"
+#include "pfnav/robot/body.hpp"
+#include "pfnav/supervisor/simulation.hpp"
+
+namespace pfnav::cli {
+
+namespace {
+
+// SIGINT/SIGTERM end the emulator cleanly; a signal handler may only touch a lock-free atomic.
+std::atomic<bool> g_interrupted{false};  // NOLINT: the one place a signal handler can write
+extern "C" void on_signal(int) {
+  g_interrupted.store(true);
+}
+
+}  // namespace
+
+void add_robot_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<supervisor::RunOptions>();
+  auto link = std::make_shared<LinkSetup>();
+  auto listen = std::make_shared<std::string>();
+  auto seconds = std::make_shared<double>(0);
+  auto* cmd = app.add_subcommand(
+      "robot",
+      "The robot emulator: the simulated body behind the link protocol, for `pfnav run --link`.");
+  cmd->add_option("--listen", *listen, "where to listen: udp://HOST:PORT or serial:///dev/X?baud=N")
+      ->required();
+  cmd->add_option("--world", o->world, "a world file, or a shipped world's name")
+      ->capture_default_str();
+  cmd->add_option("--body", o->body, "a body file, or bioloid / bioloid-ideal")
+      ->capture_default_str();
+  cmd->add_option("--faults", o->faults, "a fault profile for the body (none / paper / harsh)")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "random seed of the body")->capture_default_str();
+  add_link_options(*cmd, *link);
+  cmd->add_option("--for", *seconds, "stop after this many wall seconds (0: until interrupted)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->callback([o, link, listen, seconds, &exit_code] {
+    const auto setup = supervisor::load_setup(*o);
+    robot::Body body(setup.body, setup.world, o->seed);
+    auto transport = with_faults(link::open_transport(*listen, link::Role::kRobot), *link, o->seed);
+    link::RobotEmulator emulator(*transport, body, emulator_options(*link));
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    std::atomic<bool> stop{false};
+    std::cerr << "pfnav robot: " << transport->describe() << ", world " << setup.world.name()
+              << ", speed " << link->speed << "x; Ctrl-C stops\n";
+    const auto start = std::chrono::steady_clock::now();
+    std::thread timer([&] {
+      while (!stop.load()) {
+        const bool expired = *seconds > 0 && std::chrono::steady_clock::now() - start >
+                                                 std::chrono::duration<double>(*seconds);
+        if (expired || g_interrupted.load()) stop.store(true);
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+    });
+    emulator.serve(stop);
+    timer.join();
+    const auto s = emulator.stats();
+    std::cerr << "pfnav robot: " << s.commands << " commands (" << s.duplicates
+              << " retransmissions ignored), " << s.watchdog_stops << " watchdog stops, "
+              << s.crc_errors << " corrupted frames rejected\n";
+    exit_code = kExitOk;
+  });
+}
+
+}  // namespace pfnav::cli
