@@ -86,8 +86,9 @@ typedef struct {
   pfl_region regions[PFL_MAX_REGIONS];
 } pfl_sensor;
 
-#define PFL_MOTION_COUNT 9u /* walk short/medium/long, turn left/right/around, pan, knock, get up \
-                             */
+#define PFL_MOTION_COUNT                                                   \
+  9u /* walk short/medium/long, turn left/right/around, pan, knock, get up \
+      */
 
 typedef struct {
   uint8_t motion;     /* 0..PFL_MOTION_COUNT-1, in the order of pfnav::robot::Motion */
@@ -133,15 +134,19 @@ typedef struct {
   uint8_t stopped; /* the watchdog fired; cleared by the next command or heartbeat */
   uint32_t watchdog_ms, last_heard_ms;
   pfl_status status; /* of the last command: RUNNING, then DONE with its outcome */
-  uint32_t commands, duplicates, rejected, watchdog_stops;
+  uint32_t commands, duplicates, stale, rejected, watchdog_stops;
 } pfl_robot;
+
+/* Commands up to this many numbers older than the last are late copies, never executed. */
+#define PFL_STALE_WINDOW 16
 
 typedef enum { PFL_ROBOT_NONE = 0, PFL_ROBOT_EXECUTE = 1, PFL_ROBOT_REPLY = 2 } pfl_robot_action;
 
 void pfl_robot_init(pfl_robot* r, uint32_t watchdog_ms, uint32_t now_ms);
 /* A frame from the PC. EXECUTE: a new command, in *command: start it (its status is RUNNING
  * now; send it). REPLY: a retransmission of the current command: send its status again, do not
- * execute it twice. NONE: a heartbeat (or a frame that is not for the robot). */
+ * execute it twice. NONE: a heartbeat, a late copy of an older command, or a frame that is not
+ * for the robot. */
 pfl_robot_action pfl_robot_receive(pfl_robot* r, const pfl_frame* f, uint32_t now_ms,
                                    pfl_command* command);
 /* 1 once when nothing valid has been heard for watchdog_ms: stop moving now. */

@@ -239,6 +239,7 @@ void pfl_robot_init(pfl_robot* r, uint32_t watchdog_ms, uint32_t now_ms) {
 pfl_robot_action pfl_robot_receive(pfl_robot* r, const pfl_frame* f, uint32_t now_ms,
                                    pfl_command* command) {
   uint32_t t;
+  uint8_t was_stopped;
   if (f->type == PFL_HEARTBEAT && pfl_unpack_heartbeat(f, &t)) {
     r->last_heard_ms = now_ms;
     r->stopped = 0;
@@ -248,11 +249,22 @@ pfl_robot_action pfl_robot_receive(pfl_robot* r, const pfl_frame* f, uint32_t no
     ++r->rejected;
     return PFL_ROBOT_NONE;
   }
+  was_stopped = r->stopped;
   r->last_heard_ms = now_ms;
   r->stopped = 0;
-  if (r->has_command && f->seq == r->last_command) {
-    ++r->duplicates;
-    return PFL_ROBOT_REPLY;
+  if (r->has_command) {
+    /* Serial-number arithmetic: a command older than the last one is a late copy (delayed or
+     * reordered on the way) and must not run again. After a watchdog stop a far-away number is
+     * a PC that restarted: accept it. */
+    const int8_t age = (int8_t)(uint8_t)(r->last_command - f->seq);
+    if (age == 0) {
+      ++r->duplicates;
+      return PFL_ROBOT_REPLY;
+    }
+    if (age > 0 && !(was_stopped && age > PFL_STALE_WINDOW)) {
+      ++r->stale;
+      return PFL_ROBOT_NONE;
+    }
   }
   r->has_command = 1;
   r->last_command = f->seq;

@@ -26,8 +26,8 @@ struct EmulatorOptions {
 };
 
 struct EmulatorStats {
-  std::uint64_t commands = 0, duplicates = 0, rejected = 0, watchdog_stops = 0, aborted = 0,
-                frames_sent = 0, crc_errors = 0, dropped_bytes = 0;
+  std::uint64_t commands = 0, duplicates = 0, stale = 0, rejected = 0, watchdog_stops = 0,
+                aborted = 0, frames_sent = 0, crc_errors = 0, dropped_bytes = 0;
 };
 
 class RobotEmulator {

@@ -1,0 +1,5 @@
+add_executable(link_tests test_protocol.cpp test_transport.cpp test_linked_mission.cpp)
+target_link_libraries(link_tests PRIVATE pfnav::link GTest::gtest_main util)
+target_compile_definitions(link_tests PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pfnav_warnings(link_tests)
+gtest_discover_tests(link_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
