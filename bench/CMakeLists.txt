@@ -13,3 +13,7 @@ add_executable(world_bench world_bench.cpp)
 target_link_libraries(world_bench PRIVATE pfnav::robot benchmark::benchmark)
 target_compile_definitions(world_bench PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pfnav_warnings(world_bench)
+
+add_executable(link_bench link_bench.cpp)
+target_link_libraries(link_bench PRIVATE pfnav::link benchmark::benchmark)
+pfnav_warnings(link_bench)

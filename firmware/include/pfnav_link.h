@@ -170,6 +170,20 @@ void pfl_rc100_init(pfl_rc100_decoder* d);
 /* 1 and the value when a packet with both complements right is complete. */
 int pfl_rc100_push(pfl_rc100_decoder* d, uint8_t byte, uint16_t* value);
 
+/* The compatibility encoding inside the 16 bits (docs/protocol.md): a 4-bit channel, a 12-bit
+ * value. Channel 1 carries a command: motion << 8 | degrees (turns: 0..180; pan: angle + 90). */
+#define PFL_RC100_COMMAND 1u
+#define PFL_RC100_IR_FRONT 2u
+#define PFL_RC100_IR_LEFT 3u
+#define PFL_RC100_IR_RIGHT 4u
+#define PFL_RC100_PIXELS 5u
+#define PFL_RC100_CENTROID 6u
+#define PFL_RC100_STATUS 7u
+uint16_t pfl_rc100_word(uint8_t channel, uint16_t value); /* value & 0xFFF */
+uint16_t pfl_rc100_command_word(const pfl_command* c);
+/* 0 when the word is no valid command. */
+int pfl_rc100_parse_command(uint16_t word, pfl_command* c);
+
 #ifdef __cplusplus
 }
 #endif

@@ -338,3 +338,25 @@ int pfl_rc100_push(pfl_rc100_decoder* d, uint8_t byte, uint16_t* value) {
   }
   return 0;
 }
+
+uint16_t pfl_rc100_word(uint8_t channel, uint16_t value) {
+  return (uint16_t)(((unsigned)channel << 12) | (value & 0x0FFFu));
+}
+
+#define PAN_MOTION 6u
+
+uint16_t pfl_rc100_command_word(const pfl_command* c) {
+  int deg = (c->angle_cdeg >= 0 ? c->angle_cdeg + 50 : c->angle_cdeg - 50) / 100; /* rounded */
+  if (c->motion == PAN_MOTION) deg += 90;
+  if (deg < 0) deg = -deg;
+  if (deg > 255) deg = 255;
+  return pfl_rc100_word(PFL_RC100_COMMAND, (uint16_t)(((unsigned)c->motion << 8) | (unsigned)deg));
+}
+
+int pfl_rc100_parse_command(uint16_t word, pfl_command* c) {
+  const unsigned value = word & 0x0FFFu, motion = value >> 8, deg = value & 0xFFu;
+  if ((word >> 12) != PFL_RC100_COMMAND || motion >= PFL_MOTION_COUNT || deg > 180u) return 0;
+  c->motion = (uint8_t)motion;
+  c->angle_cdeg = (int16_t)(motion == PAN_MOTION ? ((int)deg - 90) * 100 : (int)deg * 100);
+  return 1;
+}

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "link_setup.hpp"
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/supervisor/simulation.hpp"
 
@@ -28,6 +29,8 @@ struct BatchOptions {
   supervisor::RunOptions run;
   int runs = 100;
   int jobs = 2;
+  std::string link;  // "inproc": every run over an in-process link to its own emulator
+  LinkSetup link_setup;
   bool json = false, resume = false;
   std::string out, shard;
 };
@@ -153,6 +156,11 @@ void add_batch_command(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::Range(1, 10000000));
   cmd->add_option("--jobs", o->jobs, "threads")->capture_default_str()->check(CLI::Range(1, 256));
+  cmd->add_option("--link", o->link,
+                  "inproc: run every mission over an in-process link to its own robot emulator "
+                  "(in real time divided by --speed)")
+      ->check(CLI::IsMember({"inproc"}));
+  add_link_options(*cmd, o->link_setup);
   cmd->add_option("--out", o->out, "append one JSON line per finished run to FILE");
   cmd->add_flag("--resume", o->resume, "skip the seeds FILE (--out) already has, and count them");
   cmd->add_option("--shard", o->shard, "K/N: run only seeds seed+k with k % N == K-1");
@@ -204,7 +212,8 @@ void add_batch_command(CLI::App& app, int& exit_code) {
         try {
           auto opts = o->run;
           opts.seed = to_run[k];
-          const auto r = supervisor::run_mission(opts);
+          const auto r = o->link.empty() ? supervisor::run_mission(opts)
+                                         : run_linked(opts, o->link, o->link_setup);
           const auto line = supervisor::run_json(r);
           std::lock_guard lock(mutex);
           rows[r.seed] = row_of(nlohmann::json::parse(line));

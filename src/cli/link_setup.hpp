@@ -8,6 +8,7 @@
 #include "pfnav/link/emulator.hpp"
 #include "pfnav/link/link_faults.hpp"
 #include "pfnav/link/transport.hpp"
+#include "pfnav/supervisor/simulation.hpp"
 
 namespace pfnav::cli {
 
@@ -43,5 +44,11 @@ inline link::EmulatorOptions emulator_options(const LinkSetup& s) {
   o.watchdog = std::chrono::milliseconds(s.watchdog_ms);
   return o;
 }
+
+// A mission over a link: to a robot (or `pfnav robot`) at `uri`, or, for "inproc", to an
+// emulator on a thread of this process with the run's world, body, faults and seed. The run's
+// result carries the link statistics.
+supervisor::RunResult run_linked(supervisor::RunOptions o, const std::string& uri,
+                                 const LinkSetup& setup);
 
 }  // namespace pfnav::cli

@@ -21,7 +21,7 @@ inline std::pair<std::unique_ptr<Transport>, int> bind_udp_robot() {
     const int port = 20000 + (static_cast<int>(::getpid()) * 7 + k) % 30000;
     try {
       return {open_transport("udp://127.0.0.1:" + std::to_string(port), Role::kRobot), port};
-    } catch (const std::system_error&) {
+    } catch (const std::exception&) {  // in use: the next one
     }
   }
   throw std::runtime_error("no free UDP port");

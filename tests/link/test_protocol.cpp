@@ -273,6 +273,17 @@ TEST(Rc100, PacketsAsTheRobotisSdkAndResynchronisesAfterGarbage) {
   }
   EXPECT_EQ(values, std::vector<std::uint16_t>{0x1234});
   EXPECT_EQ(d.rejected, 1u);
+  // Commands inside the 16 bits: channel 1, motion << 8 | degrees (pan: + 90).
+  const pfl_command turn{3, 3000}, pan{6, -4000};
+  EXPECT_EQ(pfl_rc100_command_word(&turn), 0x131E);
+  EXPECT_EQ(pfl_rc100_command_word(&pan), 0x1632);
+  pfl_command back;
+  ASSERT_TRUE(pfl_rc100_parse_command(0x1632, &back));
+  EXPECT_EQ(back.motion, 6);
+  EXPECT_EQ(back.angle_cdeg, -4000);
+  EXPECT_FALSE(pfl_rc100_parse_command(0x2123, &back));  // an IR channel, not a command
+  EXPECT_FALSE(pfl_rc100_parse_command(0x19FF, &back));  // motion 9 does not exist
+  EXPECT_EQ(pfl_rc100_word(PFL_RC100_IR_LEFT, 0x3FF), 0x33FF);
 }
 
 TEST(RobotSession, ExecutesACommandOnceAndStopsWhenThePcGoesQuiet) {

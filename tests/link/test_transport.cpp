@@ -37,7 +37,14 @@ TEST(Uri, ParsesTheThreeSchemesAndNamesWhatIsWrong) {
       EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
     }
   }
-  EXPECT_THROW(open_transport("serial:///dev/no-such-tty", Role::kPc), std::system_error);
+  try {
+    open_transport("serial:///dev/no-such-tty", Role::kPc);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot open /dev/no-such-tty: No such file"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 std::vector<std::uint8_t> receive_all(Transport& t, std::size_t want, milliseconds timeout) {

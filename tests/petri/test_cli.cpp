@@ -4,6 +4,7 @@
 
 #include <sys/wait.h>
 #include <unistd.h>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -152,6 +153,46 @@ TEST(Cli, RunPrintsTheContractsJson) {
   const auto bad = run("run --world nosuch");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("no shipped world of that name"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, RunDrivesTheRobotEmulatorOverUdp) {
+  const int port = 30000 + static_cast<int>(getpid()) % 20000;
+  const std::string uri = "udp://127.0.0.1:" + std::to_string(port);
+  const auto pid_file = write_temp("robot.pid", "");
+  const auto robot_err = write_temp("robot.err", "");
+  // The emulator in the background, as a user would start it in another terminal.
+  const std::string start = std::string(PFNAV_BINARY) + " robot --listen " + uri +
+                            " --speed 25 --for 60 2>" + robot_err + " & echo $! >" + pid_file;
+  ASSERT_EQ(std::system(start.c_str()), 0);
+  const auto r = run("run --link " + uri + " --speed 25 --json");
+  std::ifstream pid_in(pid_file);
+  int pid = 0;
+  pid_in >> pid;
+  if (pid > 0) ::kill(pid, SIGTERM);
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["outcome"], "target_knocked_down");
+  ASSERT_TRUE(j.contains("link"));
+  EXPECT_GT(j["link"]["commands"].get<double>(), 10);
+  EXPECT_EQ(j["link"]["given_up"].get<double>(), 0);
+  // Over an in-process link with the flaky profile, in both directions.
+  const auto flaky = run("run --link inproc --link-faults flaky --speed 25 --json --seed 3");
+  ASSERT_EQ(flaky.exit_code, 0) << flaky.err;
+  EXPECT_GT(nlohmann::json::parse(flaky.out)["link"]["retransmissions"].get<double>(), 0);
+}
+
+TEST(Cli, BadLinksAreNamedErrors) {
+  const auto scheme = run("run --link tcp://127.0.0.1:1");
+  EXPECT_EQ(scheme.exit_code, 2);
+  EXPECT_NE(scheme.err.find("tcp://127.0.0.1:1: error: [link] unknown scheme 'tcp'"),
+            std::string::npos)
+      << scheme.err;
+  const auto faults = run("run --link inproc --link-faults nosuch");
+  EXPECT_EQ(faults.exit_code, 2);
+  EXPECT_NE(faults.err.find("no shipped link fault profile"), std::string::npos) << faults.err;
+  const auto listen = run("robot --listen serial:///dev/no-such-tty --for 1");
+  EXPECT_EQ(listen.exit_code, 2);
+  EXPECT_NE(listen.err.find("/dev/no-such-tty"), std::string::npos) << listen.err;
 }
 
 TEST(Cli, BatchDoesNotDependOnJobsAndResumesAndShards) {

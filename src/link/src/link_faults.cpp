@@ -62,53 +62,45 @@ LinkFaults parse_link_faults(const std::string& text, const std::string& file) {
                   ", " + std::to_string(hi) + "]");
     return x;
   };
+  // Every setting: its key (a dotted one sits in a mapping), where it goes, its range.
+  struct Setting {
+    const char* key;
+    double* field;
+    double lo, hi;
+  };
+  const Setting settings[] = {{"loss.good", &f.good_loss, 0, 1},
+                              {"loss.bad", &f.bad_loss, 0, 1},
+                              {"loss.enter_bad", &f.p_enter_bad, 0, 1},
+                              {"loss.leave_bad", &f.p_leave_bad, 0, 1},
+                              {"bit_error_rate", &f.bit_error_rate, 0, 0.01},
+                              {"duplicate", &f.duplicate, 0, 1},
+                              {"reorder", &f.reorder, 0, 1},
+                              {"delay_ms", &f.delay_ms, 0, 10000},
+                              {"jitter_ms", &f.jitter_ms, 0, 10000},
+                              {"outage.every_s", &f.outage_every_s, 0, 1e6},
+                              {"outage.duration_s", &f.outage_s, 0, 600},
+                              {"byte_drop", &f.byte_drop, 0, 1}};
+  const auto set = [&](const YAML::Node& key_node, const std::string& key, const YAML::Node& v) {
+    for (const auto& s : settings) {
+      if (key == s.key) {
+        *s.field = number(v, key, s.lo, s.hi);
+        return;
+      }
+    }
+    std::string known = "name";
+    for (const auto& s : settings) known += std::string(", ") + s.key;
+    fail(key_node, "unknown key '" + key + "' (expected " + known + ")");
+  };
   for (const auto& kv : root) {
     const auto key = kv.first.as<std::string>();
-    const auto& v = kv.second;
     if (key == "name") {
-      f.name = v.as<std::string>();
-    } else if (key == "loss") {
-      if (!v.IsMap()) fail(v, "'loss' is a mapping: good, bad, enter_bad, leave_bad");
-      for (const auto& l : v) {
-        const auto k = l.first.as<std::string>();
-        if (k == "good")
-          f.good_loss = number(l.second, "loss.good", 0, 1);
-        else if (k == "bad")
-          f.bad_loss = number(l.second, "loss.bad", 0, 1);
-        else if (k == "enter_bad")
-          f.p_enter_bad = number(l.second, "loss.enter_bad", 0, 1);
-        else if (k == "leave_bad")
-          f.p_leave_bad = number(l.second, "loss.leave_bad", 0, 1);
-        else
-          fail(l.first, "unknown key 'loss." + k + "' (expected good, bad, enter_bad, leave_bad)");
-      }
-    } else if (key == "bit_error_rate") {
-      f.bit_error_rate = number(v, key, 0, 0.01);
-    } else if (key == "duplicate") {
-      f.duplicate = number(v, key, 0, 1);
-    } else if (key == "reorder") {
-      f.reorder = number(v, key, 0, 1);
-    } else if (key == "delay_ms") {
-      f.delay_ms = number(v, key, 0, 10000);
-    } else if (key == "jitter_ms") {
-      f.jitter_ms = number(v, key, 0, 10000);
-    } else if (key == "outage") {
-      if (!v.IsMap()) fail(v, "'outage' is a mapping: every_s, duration_s");
-      for (const auto& o : v) {
-        const auto k = o.first.as<std::string>();
-        if (k == "every_s")
-          f.outage_every_s = number(o.second, "outage.every_s", 0, 1e6);
-        else if (k == "duration_s")
-          f.outage_s = number(o.second, "outage.duration_s", 0, 600);
-        else
-          fail(o.first, "unknown key 'outage." + k + "' (expected every_s, duration_s)");
-      }
-    } else if (key == "byte_drop") {
-      f.byte_drop = number(v, key, 0, 1);
+      f.name = kv.second.as<std::string>();
+    } else if (key == "loss" || key == "outage") {
+      if (!kv.second.IsMap()) fail(kv.second, "'" + key + "' is a mapping of settings");
+      for (const auto& sub : kv.second)
+        set(sub.first, key + "." + sub.first.as<std::string>(), sub.second);
     } else {
-      fail(kv.first, "unknown key '" + key +
-                         "' (expected name, loss, bit_error_rate, duplicate, reorder, delay_ms, "
-                         "jitter_ms, outage, byte_drop)");
+      set(kv.first, key, kv.second);
     }
   }
   return f;

@@ -52,11 +52,7 @@ bool LinkedRobot::link_ok() const {
 
 void LinkedRobot::send_frame(pfl_frame& f) {
   f.seq = tx_seq_++;
-  f.ack = last_rx_seq_;
-  FrameBytes bytes;
-  transport_.send(encode(f, bytes));
-  ++stats_.frames_sent;
-  last_tx_ = Clock::now();
+  transmit(f);
 }
 
 void LinkedRobot::send_command() {
@@ -64,6 +60,10 @@ void LinkedRobot::send_command() {
   pfl_pack_command(&pending_, &f);
   // The command's own seq, the same in every retransmission: the robot's duplicate filter.
   f.seq = command_seq_;
+  transmit(f);
+}
+
+void LinkedRobot::transmit(pfl_frame& f) {
   f.ack = last_rx_seq_;
   FrameBytes bytes;
   transport_.send(encode(f, bytes));

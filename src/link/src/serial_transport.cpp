@@ -44,16 +44,21 @@ speed_t speed_of(int baud, const std::string& uri) {
 }
 
 class SerialTransport final : public Transport {
+  [[noreturn]] void refuse(int error, const std::string& what) const {
+    throw InputError(
+        Diagnostic{name_, {}, "link", what + ": " + std::generic_category().message(error), {}});
+  }
+
  public:
   explicit SerialTransport(const Uri& u) : name_("serial://" + u.path) {
     const speed_t speed = speed_of(u.baud, name_);
     fd_ = ::open(u.path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
-    if (fd_ < 0) throw std::system_error(errno, std::generic_category(), "serial: " + u.path);
+    if (fd_ < 0) refuse(errno, "cannot open " + u.path);
     termios t{};
     if (::tcgetattr(fd_, &t) != 0) {
       const int e = errno;
       ::close(fd_);
-      throw std::system_error(e, std::generic_category(), "serial: " + u.path + " is no tty");
+      refuse(e, u.path + " is no serial port");
     }
     ::cfmakeraw(&t);
     t.c_cflag &= ~static_cast<tcflag_t>(CSTOPB | PARENB | CRTSCTS);
@@ -65,7 +70,7 @@ class SerialTransport final : public Transport {
     if (::tcsetattr(fd_, TCSANOW, &t) != 0) {
       const int e = errno;
       ::close(fd_);
-      throw std::system_error(e, std::generic_category(), "serial: configure " + u.path);
+      refuse(e, "cannot configure " + u.path);
     }
     name_ += "?baud=" + std::to_string(u.baud);
   }

@@ -24,8 +24,11 @@ class UdpTransport final : public Transport {
     addrinfo* found = nullptr;
     const std::string port = std::to_string(u.port);
     if (getaddrinfo(u.host.c_str(), port.c_str(), &hints, &found) != 0 || !found)
-      throw std::system_error(EHOSTUNREACH, std::generic_category(),
-                              "udp: cannot resolve '" + u.host + "'");
+      throw InputError(Diagnostic{"udp://" + u.host + ":" + std::to_string(u.port),
+                                  {},
+                                  "link",
+                                  "cannot resolve '" + u.host + "'",
+                                  {}});
     std::memcpy(&peer_, found->ai_addr, sizeof peer_);
     freeaddrinfo(found);
     fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
@@ -36,7 +39,11 @@ class UdpTransport final : public Transport {
       if (::bind(fd_, reinterpret_cast<const sockaddr*>(&peer_), sizeof peer_) != 0) {
         const int e = errno;
         ::close(fd_);
-        throw std::system_error(e, std::generic_category(), "udp: bind " + u.host + ":" + port);
+        throw InputError(Diagnostic{"udp://" + u.host + ":" + port,
+                                    {},
+                                    "link",
+                                    "cannot listen there: " + std::generic_category().message(e),
+                                    {}});
       }
       have_peer_ = false;  // until the PC speaks
     } else {

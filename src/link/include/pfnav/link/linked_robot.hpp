@@ -54,6 +54,7 @@ class LinkedRobot final : public supervisor::RobotPort {
   using Clock = std::chrono::steady_clock;
   void send_frame(pfl_frame& f);
   void send_command();
+  void transmit(pfl_frame& f);
   void heartbeat_if_due();
   void pump(std::chrono::milliseconds wait);
   void handle(const pfl_frame& f);
