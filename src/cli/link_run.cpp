@@ -6,6 +6,7 @@
 #include "link_setup.hpp"
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/link/linked_robot.hpp"
+#include "pfnav/link/rc100_link.hpp"
 #include "pfnav/robot/body.hpp"
 
 namespace pfnav::cli {
@@ -30,8 +31,13 @@ supervisor::RunResult run_linked(supervisor::RunOptions o, const std::string& ur
   if (robot_end) {
     body = std::make_unique<robot::Body>(arena.body, arena.world, o.seed);
     emulator_thread = std::thread([&] {
-      link::RobotEmulator emulator(*robot_end, *body, emulator_options(setup));
-      emulator.serve(stop);
+      if (setup.protocol == "rc100") {
+        link::Rc100Emulator emulator(*robot_end, *body, setup.speed);
+        emulator.serve(stop);
+      } else {
+        link::RobotEmulator emulator(*robot_end, *body, emulator_options(setup));
+        emulator.serve(stop);
+      }
     });
   }
   struct Join {  // the emulator stops however the run ends
@@ -42,13 +48,25 @@ supervisor::RunResult run_linked(supervisor::RunOptions o, const std::string& ur
       if (t.joinable()) t.join();
     }
   } join{stop, emulator_thread};
-  link::LinkedRobot linked(*pc, link::LinkOptions{}.scaled(setup.speed));
-  if (!linked.connect(std::chrono::seconds(3)))
-    throw InputError(Diagnostic{
+  const auto no_answer = [&] {
+    return InputError(Diagnostic{
         uri, {}, "link", "no robot answers (is `pfnav robot --listen " + uri + "` running?)", {}});
-  o.robot = &linked;
-  auto r = supervisor::run_mission(o);
-  r.link = linked.stats().named();
+  };
+  supervisor::RunResult r;
+  if (setup.protocol == "rc100") {
+    link::Rc100Robot rc100(*pc, arena.body.motion, setup.speed);
+    if (!rc100.connect(std::chrono::seconds(3))) throw no_answer();
+    o.robot = &rc100;
+    r = supervisor::run_mission(o);
+    r.link = {{"packets", static_cast<double>(rc100.packets())},
+              {"rejected", static_cast<double>(rc100.rejected())}};
+  } else {
+    link::LinkedRobot linked(*pc, link::LinkOptions{}.scaled(setup.speed));
+    if (!linked.connect(std::chrono::seconds(3))) throw no_answer();
+    o.robot = &linked;
+    r = supervisor::run_mission(o);
+    r.link = linked.stats().named();
+  }
   return r;
 }
 

@@ -16,6 +16,7 @@ struct LinkSetup {
   std::string faults = "none";  // a link fault profile (models/link-NAME.yaml) or file
   double speed = 1;             // the emulator: simulated seconds per wall second
   int watchdog_ms = 500;
+  std::string protocol = "pfnav";  // or rc100: the stock Robotis packets (docs/protocol.md)
 };
 
 inline void add_link_options(CLI::App& cmd, LinkSetup& s) {
@@ -28,6 +29,11 @@ inline void add_link_options(CLI::App& cmd, LinkSetup& s) {
   cmd.add_option("--watchdog-ms", s.watchdog_ms,
                  "the robot stops after this long without a command or heartbeat")
       ->check(CLI::Range(50, 60000))
+      ->capture_default_str();
+  cmd.add_option("--protocol", s.protocol,
+                 "pfnav (the full protocol) or rc100 (the stock RC-100 packets a RoboPlus Task "
+                 "program understands; no retransmission, see docs/protocol.md)")
+      ->check(CLI::IsMember({"pfnav", "rc100"}))
       ->capture_default_str();
 }
 

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "link_setup.hpp"
 #include "pfnav/link/emulator.hpp"
+#include "pfnav/link/rc100_link.hpp"
 #include "pfnav/robot/body.hpp"
 #include "pfnav/supervisor/simulation.hpp"
 
@@ -48,7 +49,6 @@ void add_robot_command(CLI::App& app, int& exit_code) {
     const auto setup = supervisor::load_setup(*o);
     robot::Body body(setup.body, setup.world, o->seed);
     auto transport = with_faults(link::open_transport(*listen, link::Role::kRobot), *link, o->seed);
-    link::RobotEmulator emulator(*transport, body, emulator_options(*link));
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     std::atomic<bool> stop{false};
@@ -63,12 +63,21 @@ void add_robot_command(CLI::App& app, int& exit_code) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
       }
     });
-    emulator.serve(stop);
-    timer.join();
-    const auto s = emulator.stats();
-    std::cerr << "pfnav robot: " << s.commands << " commands (" << s.duplicates
-              << " retransmissions ignored), " << s.watchdog_stops << " watchdog stops, "
-              << s.crc_errors << " corrupted frames rejected\n";
+    if (link->protocol == "rc100") {
+      link::Rc100Emulator emulator(*transport, body, link->speed);
+      emulator.serve(stop);
+      timer.join();
+      std::cerr << "pfnav robot: " << emulator.commands() << " commands, " << emulator.rejected()
+                << " packets with a bad complement dropped\n";
+    } else {
+      link::RobotEmulator emulator(*transport, body, emulator_options(*link));
+      emulator.serve(stop);
+      timer.join();
+      const auto s = emulator.stats();
+      std::cerr << "pfnav robot: " << s.commands << " commands (" << s.duplicates
+                << " retransmissions ignored), " << s.watchdog_stops << " watchdog stops, "
+                << s.crc_errors << " corrupted frames rejected\n";
+    }
     exit_code = kExitOk;
   });
 }

@@ -11,6 +11,7 @@
 #include "pfnav/link/emulator.hpp"
 #include "pfnav/link/link_faults.hpp"
 #include "pfnav/link/linked_robot.hpp"
+#include "pfnav/link/rc100_link.hpp"
 #include "pfnav/link/wire.hpp"
 #include "pfnav/robot/body.hpp"
 #include "pfnav/supervisor/simulation.hpp"
@@ -120,6 +121,41 @@ TEST(LinkedMission, ShortOutagesAreRiddenThroughLongOnesGoThroughTheHoldPlaces) 
   }
   EXPECT_GT(lost, 0);
   EXPECT_EQ(lost, back);
+}
+
+TEST(Rc100Mission, TheStockRobotisPacketsCarryAWholeMissionOverASerialLine) {
+  test::Pty pty;
+  auto robot_end = open_transport("serial://" + pty.slave_path + "?baud=57600", Role::kRobot);
+  test::FdTransport pc(pty.master);
+  supervisor::RunOptions o;
+  o.seed = 6;
+  const auto setup = supervisor::load_setup(o);
+  robot::Body body(setup.body, setup.world, o.seed);
+  Rc100Emulator emulator(*robot_end, body, kSpeed);
+  std::atomic<bool> stop{false};
+  std::thread serving([&] { emulator.serve(stop); });
+  Rc100Robot robot(pc, setup.body.motion, kSpeed);
+  ASSERT_TRUE(robot.connect(milliseconds(2000)));
+  o.robot = &robot;
+  const auto r = supervisor::run_mission(o);
+  stop.store(true);
+  serving.join();
+  EXPECT_TRUE(r.success) << r.outcome;
+  EXPECT_EQ(robot.rejected(), 0u);
+  EXPECT_GT(emulator.commands(), 10u);
+}
+
+TEST(Rc100Mission, StatusPacketsCarryTheOutcome) {
+  robot::Outcome o;
+  o.duration_s = 2.5;
+  o.bumped = o.fell = true;
+  const auto w = rc100_status_word(o);
+  EXPECT_EQ(w >> 12, PFL_RC100_STATUS);
+  const auto back = rc100_outcome(w);
+  EXPECT_DOUBLE_EQ(back.duration_s, 2.5);
+  EXPECT_TRUE(back.bumped);
+  EXPECT_TRUE(back.fell);
+  EXPECT_FALSE(back.slipped);
 }
 
 TEST(Watchdog, TheRobotStopsWithinItsTimeoutWhenThePcGoesAway) {
