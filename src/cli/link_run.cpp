@@ -58,14 +58,11 @@ supervisor::RunResult run_linked(supervisor::RunOptions o, const std::string& ur
     if (!rc100.connect(std::chrono::seconds(3))) throw no_answer();
     o.robot = &rc100;
     r = supervisor::run_mission(o);
-    r.link = {{"packets", static_cast<double>(rc100.packets())},
-              {"rejected", static_cast<double>(rc100.rejected())}};
   } else {
     link::LinkedRobot linked(*pc, link::LinkOptions{}.scaled(setup.speed));
     if (!linked.connect(std::chrono::seconds(3))) throw no_answer();
     o.robot = &linked;
     r = supervisor::run_mission(o);
-    r.link = linked.stats().named();
   }
   return r;
 }

@@ -60,6 +60,7 @@ TEST(LinkedMission, InProcessWithoutFaultsIsTheSameMissionAsInSimulation) {
   const auto run = run_over(*pc, *robot, 1);
   EXPECT_TRUE(run.result.success) << run.result.outcome;
   EXPECT_EQ(run.pc.retransmissions, 0u);
+  EXPECT_EQ(run.pc.frames_missed, 0u);
   EXPECT_EQ(run.robot.stale, 0u);  // (its duplicates are the PC's status polls)
   EXPECT_EQ(run.pc.commands, run.robot.commands);
   EXPECT_GT(run.result.motions, 10);
@@ -94,6 +95,7 @@ TEST(LinkedMission, SurvivesEveryFaultKindInBothDirections) {
   EXPECT_GT(run.pc.crc_errors + run.pc.header_errors + run.pc.dropped_bytes, 0u);
   EXPECT_GT(run.robot.crc_errors + run.robot.dropped_bytes, 0u);
   EXPECT_GT(run.pc.retransmissions, 0u);
+  EXPECT_GT(run.pc.frames_missed, 0u);  // the robot's frames lost, seen as sequence gaps
   EXPECT_GT(pc.stats().duplicated + robot.stats().duplicated, 0u);
   EXPECT_GT(pc.stats().reordered + robot.stats().reordered, 0u);
   // Never more executions than commands (late copies of old commands are not run again).

@@ -176,9 +176,15 @@ TEST(Cli, RunDrivesTheRobotEmulatorOverUdp) {
   EXPECT_GT(j["link"]["commands"].get<double>(), 10);
   EXPECT_EQ(j["link"]["given_up"].get<double>(), 0);
   // Over an in-process link with the flaky profile, in both directions.
-  const auto flaky = run("run --link inproc --link-faults flaky --speed 25 --json --seed 3");
+  const auto log = ::testing::TempDir() + "/" + std::to_string(getpid()) + "_linked.log";
+  const auto flaky =
+      run("run --link inproc --link-faults flaky --speed 25 --json --seed 3 --log " + log);
   ASSERT_EQ(flaky.exit_code, 0) << flaky.err;
   EXPECT_GT(nlohmann::json::parse(flaky.out)["link"]["retransmissions"].get<double>(), 0);
+  EXPECT_GT(nlohmann::json::parse(flaky.out)["link"]["loss"].get<double>(), 0.05);
+  // Its log replays like a simulated one (every frame and outcome came over the link).
+  const auto replay = run("replay " + log);
+  EXPECT_EQ(replay.exit_code, 0) << replay.out << replay.err;
 }
 
 TEST(Cli, BadLinksAreNamedErrors) {

@@ -28,6 +28,11 @@ std::vector<std::pair<std::string, double>> LinkStats::named() const {
           {"rejected", static_cast<double>(rejected)},
           {"duplicate_statuses", static_cast<double>(duplicate_statuses)},
           {"link_losses", static_cast<double>(link_losses)},
+          {"frames_missed", static_cast<double>(frames_missed)},
+          {"loss", frames_missed + frames_received > 0
+                       ? static_cast<double>(frames_missed) /
+                             static_cast<double>(frames_missed + frames_received)
+                       : 0.0},
           {"given_up", static_cast<double>(given_up)},
           {"rtt_mean_ms", rtt_samples ? rtt_sum_ms / static_cast<double>(rtt_samples) : 0.0},
           {"rtt_max_ms", rtt_max_ms}};
@@ -80,7 +85,12 @@ void LinkedRobot::heartbeat_if_due() {
 
 void LinkedRobot::handle(const pfl_frame& f) {
   ++stats_.frames_received;
-  last_rx_seq_ = f.seq;
+  // The robot numbers every frame it sends: a gap is frames lost on the way (a repeat or a
+  // late one, "behind" the last, is not).
+  const auto gap = static_cast<std::uint8_t>(f.seq - last_rx_seq_ - 1);
+  if (heard_ && gap < 128) stats_.frames_missed += gap;
+  if (!heard_ || gap < 128) last_rx_seq_ = f.seq;
+  heard_ = true;
   switch (f.type) {
     case PFL_SENSOR: {
       pfl_sensor s{};

@@ -44,6 +44,9 @@ class RecordingRobot final : public RobotPort {
   }
   double time_s() const override { return inner_.time_s(); }
   bool link_ok() const override { return inner_.link_ok(); }
+  std::vector<std::pair<std::string, double>> link_statistics() const override {
+    return inner_.link_statistics();
+  }
   std::vector<robot::Command>& commands() { return commands_; }
   std::vector<robot::Outcome>& outcomes() { return outcomes_; }
   std::vector<robot::SensorFrame>& senses() { return senses_; }
@@ -197,6 +200,7 @@ RunResult run_mission(const RunOptions& o) {
         for (std::size_t k = 0; k < evaluator.engine().rule_blocks[b].rules.size(); ++k)
           line["fis"]["rules"].push_back(evaluator.rule_activation(b, k));
       }
+      for (const auto& [name, value] : robot.link_statistics()) line["link"][name] = value;
       line["commands"] = nlohmann::json::array();
       for (std::size_t k = 0; k < robot.commands().size(); ++k)
         line["commands"].push_back(detail::command_json(robot.commands()[k], robot.outcomes()[k]));
@@ -211,6 +215,7 @@ RunResult run_mission(const RunOptions& o) {
   result.cycles = sup.cycles();
   result.loops_broken = ctx.loops_broken;
   result.sim_time_s = robot.time_s();
+  result.link = robot.link_statistics();
   for (const auto t : sup.fired()) result.fired.push_back(sup.net().transition(t).id);
   return result;
 }

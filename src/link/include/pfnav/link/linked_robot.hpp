@@ -32,7 +32,8 @@ struct LinkOptions {
 struct LinkStats {
   std::uint64_t commands = 0, retransmissions = 0, frames_sent = 0, frames_received = 0,
                 crc_errors = 0, header_errors = 0, dropped_bytes = 0, rejected = 0,
-                duplicate_statuses = 0, link_losses = 0, given_up = 0, stale_frames = 0;
+                duplicate_statuses = 0, link_losses = 0, given_up = 0, stale_frames = 0,
+                frames_missed = 0;  // gaps in the robot's sequence numbers: its frames lost
   double rtt_sum_ms = 0, rtt_max_ms = 0;
   std::uint64_t rtt_samples = 0;  // first transmissions answered (Karn: no retransmitted ones)
   std::vector<std::pair<std::string, double>> named() const;
@@ -47,6 +48,9 @@ class LinkedRobot final : public supervisor::RobotPort {
   double time_s() const override { return latest_.time_s; }
   bool link_ok() const override;
   const LinkStats& stats() const;
+  std::vector<std::pair<std::string, double>> link_statistics() const override {
+    return stats().named();
+  }
   // Waits up to `timeout` for a first sensor frame (the robot is there).
   bool connect(std::chrono::milliseconds timeout);
 
@@ -63,6 +67,7 @@ class LinkedRobot final : public supervisor::RobotPort {
   LinkOptions o_;
   pfl_decoder decoder_{};
   std::uint8_t tx_seq_ = 0, command_seq_ = 0, last_rx_seq_ = 0;
+  bool heard_ = false;  // a first frame came (its seq starts the gap count)
   pfl_command pending_{};
   bool waiting_ = false, acknowledged_ = false, done_ = false, retransmitted_ = false;
   pfl_status status_{};

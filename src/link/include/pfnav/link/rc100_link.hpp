@@ -39,6 +39,11 @@ class Rc100Robot final : public supervisor::RobotPort {
   bool link_ok() const override;
   bool connect(std::chrono::milliseconds timeout);
   std::uint64_t packets() const { return decoder_.packets; }
+  std::vector<std::pair<std::string, double>> link_statistics() const override {
+    return {{"packets", static_cast<double>(decoder_.packets)},
+            {"rejected", static_cast<double>(decoder_.rejected)},
+            {"dropped_bytes", static_cast<double>(decoder_.dropped_bytes)}};
+  }
   std::uint64_t rejected() const { return decoder_.rejected; }
 
  private:

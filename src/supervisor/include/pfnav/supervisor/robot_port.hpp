@@ -1,4 +1,8 @@
 #pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
 // What the supervisor drives: a robot that executes motion commands and reports sensor frames.
 // The simulated body is one (SimulatedRobot); a robot over a serial or UDP link is another
 // (issue 6). The supervisor sees nothing else of the world.
@@ -15,6 +19,8 @@ class RobotPort {
   virtual double time_s() const = 0;
   // Whether frames and acknowledgements arrive (always, in process).
   virtual bool link_ok() const { return true; }
+  // The link's statistics so far, name → value (none in process): logs and the run's JSON.
+  virtual std::vector<std::pair<std::string, double>> link_statistics() const { return {}; }
 };
 
 class SimulatedRobot final : public RobotPort {
