@@ -82,11 +82,9 @@ void RobotEmulator::serve(const std::atomic<bool>& stop) {
         pfl_command c{};
         switch (pfl_robot_receive(&session_, &f, now_ms(), &c)) {
           case PFL_ROBOT_EXECUTE: {
-            if (running_) finish(PFL_OUT_ABORTED);  // the PC moved on: end the old one first
-            // pfl_robot_finish above overwrote the new command's status: start it afresh.
-            session_.status = {};
-            session_.status.command_seq = session_.last_command;
-            session_.status.state = PFL_RUNNING;
+            // A new command while one runs: the PC gave up on the old one (its status can no
+            // longer be asked for), so it just ends here.
+            if (running_) ++aborted_;
             const auto command = from_wire(c);
             outcome_ = body_.execute(*command);
             running_ = true;
