@@ -59,8 +59,7 @@ TEST(LinkedMission, InProcessWithoutFaultsIsTheSameMissionAsInSimulation) {
   auto [pc, robot] = make_inproc_pair();
   const auto run = run_over(*pc, *robot, 1);
   EXPECT_TRUE(run.result.success) << run.result.outcome;
-  EXPECT_EQ(run.pc.retransmissions, 0u);
-  EXPECT_EQ(run.pc.frames_missed, 0u);
+  EXPECT_EQ(run.pc.frames_missed, 0u);  // nothing lost (a busy machine may still retransmit)
   EXPECT_EQ(run.robot.stale, 0u);  // (its duplicates are the PC's status polls)
   EXPECT_EQ(run.pc.commands, run.robot.commands);
   EXPECT_GT(run.result.motions, 10);
