@@ -1,5 +1,7 @@
 add_executable(supervisor_tests test_supervisor.cpp)
-target_link_libraries(supervisor_tests PRIVATE pfnav::supervisor GTest::gtest_main)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(supervisor_tests PRIVATE pfnav::supervisor GTest::gtest_main
+                                               nlohmann_json::nlohmann_json)
 target_compile_definitions(supervisor_tests PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pfnav_warnings(supervisor_tests)
 gtest_discover_tests(supervisor_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -8,6 +8,7 @@
 
 #include <deque>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "pfnav/fuzzy/fll.hpp"
 #include "pfnav/perception/ir_calibration.hpp"
@@ -440,6 +441,30 @@ TEST(Replay, ALoggedRunReplaysWithTheSameDecisionsAndATamperedOneNamesTheCycle) 
   EXPECT_EQ(bad.mismatch.rfind("cycle ", 0), 0u) << bad.mismatch;
   std::ofstream(log + ".junk") << "{\"pfnav_log\": 1, \"mission\": \"nope\"}\nnot json\n";
   EXPECT_THROW(replay_log(log + ".junk"), InputError);
+}
+
+TEST(MissionRun, StepsACycleAtATimeAndFiresByHand) {
+  RunOptions o;
+  o.body = "bioloid-ideal";
+  MissionRun run(o);
+  EXPECT_FALSE(run.finished());
+  EXPECT_EQ(nlohmann::json::parse(run.state_json())["cycle"], 0);
+  EXPECT_THROW(run.fire("T99"), InputError);
+  EXPECT_FALSE(run.fire("T2"));  // not enabled: the token is in P1
+  EXPECT_TRUE(run.fire("T1"));   // the operator's instruction, before the activity says so
+  EXPECT_EQ(run.result().fired, std::vector<std::string>{"T1"});
+  ASSERT_TRUE(run.step());
+  const auto state = nlohmann::json::parse(run.state_json());
+  for (const char* key : {"cycle", "time_s", "place", "true_pose", "believed_pose", "senses",
+                          "variables", "marking", "fired", "fis", "commands"})
+    EXPECT_TRUE(state.contains(key)) << key;
+  EXPECT_EQ(state["place"], "P2");
+  EXPECT_EQ(run.result().outcome, "running");
+  while (run.step()) {
+  }
+  EXPECT_TRUE(run.finished());
+  EXPECT_EQ(run.result().outcome, "target_knocked_down");
+  EXPECT_FALSE(run.fire("T1"));  // the mission has ended
 }
 
 }  // namespace

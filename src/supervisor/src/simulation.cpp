@@ -50,6 +50,9 @@ class RecordingRobot final : public RobotPort {
   std::vector<robot::Command>& commands() { return commands_; }
   std::vector<robot::Outcome>& outcomes() { return outcomes_; }
   std::vector<robot::SensorFrame>& senses() { return senses_; }
+  const std::vector<robot::Command>& commands() const { return commands_; }
+  const std::vector<robot::Outcome>& outcomes() const { return outcomes_; }
+  const std::vector<robot::SensorFrame>& senses() const { return senses_; }
 
  private:
   RobotPort& inner_;
@@ -119,105 +122,177 @@ SimulationSetup load_setup(const RunOptions& o) {
   return s;
 }
 
-RunResult run_mission(const RunOptions& o) {
-  const auto mission = read_mission_file(resolve_mission(o.mission));
-  const auto setup = load_setup(o);
-  const auto& w = setup.world;
-  const auto& params = setup.body;
-  const auto ir = perception::read_ir_calibration(models_path("ir-calibration.csv"));
-  const std::string fis =
-      mission.fis_path.empty() ? models_path("wall-follower.fll") : mission.fis_path;
-  navigation::WallFollower navigator(fuzzy::read_fll_file(fis), fis);
-  RunResult result;
-  result.mission = mission.name;
-  result.world = w.name();
-  result.seed = o.seed;
-  robot::Body body(params, w, o.seed);
-  SimulatedRobot simulated(body);
-  // Over a link the body is the robot's (or the emulator's); here only what the link tells.
-  const robot::Body* truth = o.robot ? nullptr : &body;
-  RecordingRobot robot(o.robot ? *o.robot : simulated, truth, result);
-  Variables vars;
-  Context ctx(robot, vars, navigator, ir, params.camera, body.camera().focal_px());
-  ctx.set_body(params);
-  ctx.memory = navigation::ObstacleMemory(mission.obstacle_memory_motions);
-  Supervisor sup(mission, ctx);
-  std::ofstream log;
-  if (!o.log_path.empty()) {
-    log.open(o.log_path, std::ios::binary);
-    if (!log) throw InputError(Diagnostic{o.log_path, {}, "io", "cannot write the log", {}});
-    // The header: what replay needs to rebuild the supervisor, and the frame it first sensed.
-    nlohmann::json head = {{"pfnav_log", 1},
-                           {"cycle", 0},
-                           {"mission", resolve_mission(o.mission)},
-                           {"world", o.world},
-                           {"body", robot::resolve_body(o.body)},
-                           {"faults", o.faults},
-                           {"seed", o.seed}};
-    for (const auto& f : robot.senses()) head["senses"].push_back(detail::frame_json(f));
-    log << head.dump() << '\n' << std::flush;
+// Everything one mission needs, in the order it is built (members refer to earlier ones).
+struct MissionRun::Impl {
+  explicit Impl(const RunOptions& o)
+      : options(o),
+        mission(read_mission_file(resolve_mission(o.mission))),
+        setup(load_setup(o)),
+        ir(perception::read_ir_calibration(models_path("ir-calibration.csv"))),
+        fis_path(mission.fis_path.empty() ? models_path("wall-follower.fll") : mission.fis_path),
+        navigator(fuzzy::read_fll_file(fis_path), fis_path),
+        body(setup.body, setup.world, o.seed),
+        simulated(body),
+        // Over a link the body is the robot's (or the emulator's); here only what it tells.
+        truth(o.robot ? nullptr : &body),
+        robot(o.robot ? *o.robot : simulated, truth, result),
+        ctx(robot, vars, navigator, ir, setup.body.camera, body.camera().focal_px()) {
+    result.mission = mission.name;
+    result.world = setup.world.name();
+    result.seed = o.seed;
+    ctx.set_body(setup.body);
+    ctx.memory = navigation::ObstacleMemory(mission.obstacle_memory_motions);
+    supervisor = std::make_unique<Supervisor>(mission, ctx);
+    if (!o.log_path.empty()) open_log();
+    result.trajectory.push_back({where(), place_id()});
+    state = header_json();
   }
-  const auto place_id = [&] { return sup.net().place(sup.current_place()).id; };
+
+  std::string place_id() const { return supervisor->net().place(supervisor->current_place()).id; }
+
   // The true path in simulation; over a link, the dead-reckoned one (in the world's frame).
-  const auto where = [&]() -> world::Vec2 {
+  world::Vec2 where() const {
     if (truth) return {body.pose().x, body.pose().y};
-    const auto& s = w.start();
+    const auto& s = setup.world.start();
     return {s.x + ctx.x * std::cos(s.heading) - ctx.y * std::sin(s.heading),
             s.y + ctx.x * std::sin(s.heading) + ctx.y * std::cos(s.heading)};
-  };
-  result.trajectory.push_back({where(), place_id()});
-  for (bool running = true; running;) {
-    const std::size_t fired_before = sup.fired().size();
+  }
+
+  nlohmann::json header_json() {
+    // What replay needs to rebuild the supervisor, and the frame it first sensed.
+    nlohmann::json head = {{"pfnav_log", 1},
+                           {"cycle", 0},
+                           {"mission", resolve_mission(options.mission)},
+                           {"world", options.world},
+                           {"body", robot::resolve_body(options.body)},
+                           {"faults", options.faults},
+                           {"seed", options.seed}};
+    for (const auto& f : robot.senses()) head["senses"].push_back(detail::frame_json(f));
+    return head;
+  }
+
+  void open_log() {
+    log.open(options.log_path, std::ios::binary);
+    if (!log) throw InputError(Diagnostic{options.log_path, {}, "io", "cannot write the log", {}});
+    log << header_json().dump() << '\n' << std::flush;
+  }
+
+  nlohmann::json cycle_json(const std::string& place, std::size_t fired_before) const {
+    const auto& sup = *supervisor;
+    nlohmann::json line;
+    line["cycle"] = sup.cycles();
+    line["time_s"] = robot.time_s();
+    line["place"] = place;
+    if (truth) line["true_pose"] = {body.pose().x, body.pose().y, body.pose().heading};
+    line["believed_pose"] = {ctx.x, ctx.y, ctx.heading};
+    line["senses"] = nlohmann::json::array();
+    for (const auto& f : robot.senses()) line["senses"].push_back(detail::frame_json(f));
+    for (std::size_t v = 0; v < kVarNames.size(); ++v)
+      line["variables"][kVarNames[v]] = vars.value[v];
+    for (std::size_t p = 0; p < sup.marking().size(); ++p) {
+      if (sup.marking()[p] > 0) line["marking"][sup.net().place(p).id] = sup.marking()[p];
+    }
+    line["fired"] = sup.fired().size() > fired_before
+                        ? nlohmann::json(sup.net().transition(sup.fired().back()).id)
+                        : nlohmann::json();
+    line["fis"] = {{"inputs", {vars[Var::kFront], vars[Var::kLeft], vars[Var::kRight]}},
+                   {"activation", ctx.pending.activation},
+                   {"action", navigation::action_name(ctx.pending.action)},
+                   {"walk_cm", ctx.pending.walk_cm}};
+    const auto& evaluator = navigator.fis();
+    for (std::size_t b = 0; b < evaluator.engine().rule_blocks.size(); ++b) {
+      for (std::size_t k = 0; k < evaluator.engine().rule_blocks[b].rules.size(); ++k)
+        line["fis"]["rules"].push_back(evaluator.rule_activation(b, k));
+    }
+    for (const auto& [name, value] : robot.link_statistics()) line["link"][name] = value;
+    line["commands"] = nlohmann::json::array();
+    for (std::size_t k = 0; k < robot.commands().size(); ++k)
+      line["commands"].push_back(detail::command_json(robot.commands()[k], robot.outcomes()[k]));
+    return line;
+  }
+
+  bool step() {
+    if (ended) return false;
+    const std::size_t fired_before = supervisor->fired().size();
     const std::string place = place_id();
     robot.commands().clear();
     robot.outcomes().clear();
     robot.senses().clear();
-    running = sup.cycle();
+    ended = !supervisor->cycle();
     result.trajectory.push_back({where(), place});
-    if (log.is_open()) {
-      nlohmann::json line;
-      line["cycle"] = sup.cycles();
-      line["time_s"] = robot.time_s();
-      line["place"] = place;
-      if (truth) line["true_pose"] = {body.pose().x, body.pose().y, body.pose().heading};
-      line["believed_pose"] = {ctx.x, ctx.y, ctx.heading};
-      line["senses"] = nlohmann::json::array();
-      for (const auto& f : robot.senses()) line["senses"].push_back(detail::frame_json(f));
-      for (std::size_t v = 0; v < kVarNames.size(); ++v)
-        line["variables"][kVarNames[v]] = vars.value[v];
-      for (std::size_t p = 0; p < sup.marking().size(); ++p) {
-        if (sup.marking()[p] > 0) line["marking"][sup.net().place(p).id] = sup.marking()[p];
-      }
-      line["fired"] = sup.fired().size() > fired_before
-                          ? nlohmann::json(sup.net().transition(sup.fired().back()).id)
-                          : nlohmann::json();
-      line["fis"] = {{"inputs", {vars[Var::kFront], vars[Var::kLeft], vars[Var::kRight]}},
-                     {"activation", ctx.pending.activation},
-                     {"action", navigation::action_name(ctx.pending.action)},
-                     {"walk_cm", ctx.pending.walk_cm}};
-      const auto& evaluator = navigator.fis();
-      for (std::size_t b = 0; b < evaluator.engine().rule_blocks.size(); ++b) {
-        for (std::size_t k = 0; k < evaluator.engine().rule_blocks[b].rules.size(); ++k)
-          line["fis"]["rules"].push_back(evaluator.rule_activation(b, k));
-      }
-      for (const auto& [name, value] : robot.link_statistics()) line["link"][name] = value;
-      line["commands"] = nlohmann::json::array();
-      for (std::size_t k = 0; k < robot.commands().size(); ++k)
-        line["commands"].push_back(detail::command_json(robot.commands()[k], robot.outcomes()[k]));
-      log << line.dump() << '\n' << std::flush;
-    }
+    state = cycle_json(place, fired_before);
+    if (log.is_open()) log << state.dump() << '\n' << std::flush;
+    return !ended;
   }
-  result.success = ctx.success;
-  result.outcome = (ctx.finished ? ctx.finished : "timeout");
-  result.motions = ctx.stats.motions;
-  result.collisions = ctx.stats.bumps;
-  result.falls = ctx.stats.falls;
-  result.cycles = sup.cycles();
-  result.loops_broken = ctx.loops_broken;
-  result.sim_time_s = robot.time_s();
-  result.link = robot.link_statistics();
-  for (const auto t : sup.fired()) result.fired.push_back(sup.net().transition(t).id);
-  return result;
+
+  RunResult summary() const {
+    RunResult r = result;
+    r.success = ctx.success;
+    r.outcome = ctx.finished ? ctx.finished : (ended ? "timeout" : "running");
+    r.motions = ctx.stats.motions;
+    r.collisions = ctx.stats.bumps;
+    r.falls = ctx.stats.falls;
+    r.cycles = supervisor->cycles();
+    r.loops_broken = ctx.loops_broken;
+    r.sim_time_s = robot.time_s();
+    r.link = robot.link_statistics();
+    for (const auto t : supervisor->fired()) r.fired.push_back(supervisor->net().transition(t).id);
+    return r;
+  }
+
+  RunOptions options;
+  MissionFile mission;
+  SimulationSetup setup;
+  perception::IrCalibration ir;
+  std::string fis_path;
+  navigation::WallFollower navigator;
+  RunResult result;  // what the recording robot collects: path length, marks, trajectory
+  robot::Body body;
+  SimulatedRobot simulated;
+  const robot::Body* truth;
+  RecordingRobot robot;
+  Variables vars;
+  Context ctx;
+  std::unique_ptr<Supervisor> supervisor;
+  std::ofstream log;
+  nlohmann::json state;  // the last cycle, as its log line
+  bool ended = false;
+};
+
+MissionRun::MissionRun(const RunOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+MissionRun::~MissionRun() = default;
+bool MissionRun::step() {
+  return impl_->step();
+}
+bool MissionRun::finished() const {
+  return impl_->ended;
+}
+RunResult MissionRun::result() const {
+  return impl_->summary();
+}
+const Supervisor& MissionRun::supervisor() const {
+  return *impl_->supervisor;
+}
+const world::World& MissionRun::world() const {
+  return impl_->setup.world;
+}
+std::string MissionRun::state_json() const {
+  return impl_->state.dump();
+}
+
+bool MissionRun::fire(const std::string& transition_id) {
+  const auto& net = impl_->supervisor->net();
+  for (std::uint32_t t = 0; t < net.transition_count(); ++t) {
+    if (net.transition(t).id == transition_id) return impl_->supervisor->fire_by_hand(t);
+  }
+  throw InputError(Diagnostic{transition_id, {}, "mission", "the net has no such transition", {}});
+}
+
+RunResult run_mission(const RunOptions& o) {
+  MissionRun run(o);
+  while (run.step()) {
+  }
+  return run.result();
 }
 
 std::string run_json(const RunResult& r) {

@@ -89,6 +89,36 @@ void Supervisor::enter(std::size_t place) {
   activity_[place]->enter(ctx_);
 }
 
+void Supervisor::fire(std::uint32_t t) {
+  const auto& net = *net_;
+  // Conformance: the transition is enabled (the caller checked), and firing keeps the
+  // P-invariants.
+  for (const auto& e : net.effect(t)) {
+    marking_[e.place] =
+        static_cast<petri::Tokens>(static_cast<std::int64_t>(marking_[e.place]) + e.delta);
+  }
+  for (std::size_t i = 0; i < p_invariants_.size(); ++i) {
+    std::int64_t total = 0;
+    for (std::size_t p = 0; p < marking_.size(); ++p)
+      total += p_invariants_[i][p] * static_cast<std::int64_t>(marking_[p]);
+    if (total != invariant_totals_[i])
+      throw std::logic_error("conformance: firing " + net.transition(t).id +
+                             " broke a P-invariant");
+  }
+  fired_.push_back(t);
+  ctx_.vars.clear_outcomes();
+  for (const auto& e : net.effect(t)) {
+    if (e.delta > 0) enter(e.place);
+  }
+}
+
+bool Supervisor::fire_by_hand(std::uint32_t t) {
+  if (ctx_.finished || t >= net_->transition_count() || !petri::is_enabled(*net_, marking_, t))
+    return false;
+  fire(t);
+  return true;
+}
+
 bool Supervisor::cycle() {
   if (ctx_.finished) return false;
   const auto& net = *net_;
@@ -99,25 +129,7 @@ bool Supervisor::cycle() {
   }
   for (const auto t : order_) {
     if (!petri::is_enabled(net, marking_, t) || !guard_[t]->holds()) continue;
-    // Conformance: the transition is enabled (checked above), and firing keeps the
-    // P-invariants.
-    for (const auto& e : net.effect(t)) {
-      marking_[e.place] =
-          static_cast<petri::Tokens>(static_cast<std::int64_t>(marking_[e.place]) + e.delta);
-    }
-    for (std::size_t i = 0; i < p_invariants_.size(); ++i) {
-      std::int64_t total = 0;
-      for (std::size_t p = 0; p < marking_.size(); ++p)
-        total += p_invariants_[i][p] * static_cast<std::int64_t>(marking_[p]);
-      if (total != invariant_totals_[i])
-        throw std::logic_error("conformance: firing " + net.transition(t).id +
-                               " broke a P-invariant");
-    }
-    fired_.push_back(t);
-    ctx_.vars.clear_outcomes();
-    for (const auto& e : net.effect(t)) {
-      if (e.delta > 0) enter(e.place);
-    }
+    fire(t);
     break;
   }
   if (ctx_.robot.time_s() > mission_.time_limit_s || cycles_ >= mission_.cycle_limit)

@@ -3,6 +3,7 @@
 // driving the body through the robot port; what the run did, for JSON, SVG and batches.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,6 +48,33 @@ struct RunResult {
 };
 
 RunResult run_mission(const RunOptions& options);
+
+class Supervisor;
+
+// One mission a control cycle at a time: run_mission runs it to the end, the monitor steps it.
+class MissionRun {
+ public:
+  explicit MissionRun(const RunOptions& options);  // InputError for any bad file
+  ~MissionRun();
+  MissionRun(const MissionRun&) = delete;
+  MissionRun& operator=(const MissionRun&) = delete;
+
+  // One control cycle (and its log line); false once the mission has ended.
+  bool step();
+  bool finished() const;
+  // Fires an enabled transition by hand, whatever its guard says; false when it is not
+  // enabled; InputError when the net has no such transition.
+  bool fire(const std::string& transition_id);
+  RunResult result() const;  // so far (outcome "running" until it ends)
+  const Supervisor& supervisor() const;
+  const world::World& world() const;
+  // The last cycle as a JSON object with the keys of a log line (docs/cli.md).
+  std::string state_json() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // The world and the body's parameters (with the fault profile applied) as run_mission loads
 // them: what the robot emulator needs to build the same body.

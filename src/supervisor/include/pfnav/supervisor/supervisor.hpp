@@ -32,6 +32,9 @@ class Supervisor {
 
   // One control cycle; false once the mission has ended (ctx.finished says how).
   bool cycle();
+  // Fires transition t by hand (an operator's decision, whatever its guard says), with the same
+  // conformance checks; false when it is not enabled or the mission has ended.
+  bool fire_by_hand(std::uint32_t t);
 
   const petri::Net& net() const { return *net_; }
   const petri::Marking& marking() const { return marking_; }
@@ -42,6 +45,7 @@ class Supervisor {
 
  private:
   void enter(std::size_t place);
+  void fire(std::uint32_t t);
 
   const MissionFile& mission_;
   Context& ctx_;
