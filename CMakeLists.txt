@@ -55,6 +55,7 @@ add_subdirectory(src/robot)
 add_subdirectory(src/perception)
 add_subdirectory(src/supervisor)
 add_subdirectory(src/link)
+add_subdirectory(src/monitor)
 add_subdirectory(src/cli)
 
 if(PFNAV_TESTS)

@@ -288,6 +288,14 @@ bool MissionRun::fire(const std::string& transition_id) {
   throw InputError(Diagnostic{transition_id, {}, "mission", "the net has no such transition", {}});
 }
 
+void MissionRun::inject_fault(const std::string& fault) {
+  if (!impl_->truth)
+    throw InputError(Diagnostic{fault, {}, "fault", "over a link the body is the robot's", {}});
+  if (fault != "fall")
+    throw InputError(Diagnostic{fault, {}, "fault", "unknown fault (the simulator has: fall)", {}});
+  impl_->body.fall_over();
+}
+
 RunResult run_mission(const RunOptions& o) {
   MissionRun run(o);
   while (run.step()) {

@@ -56,6 +56,8 @@ class Body {
   const world::Pose& pose() const { return pose_; }
   double pan_rad() const { return pan_; }
   bool fallen() const { return fallen_; }
+  // An injected fault (the monitor's "fault: fall"): the robot lies on the floor now.
+  void fall_over() { fallen_ = true; }
   bool target_standing() const { return target_standing_; }
   double time_s() const { return time_; }
   const BodyParams& params() const { return p_; }

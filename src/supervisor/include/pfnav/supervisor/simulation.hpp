@@ -65,6 +65,9 @@ class MissionRun {
   // Fires an enabled transition by hand, whatever its guard says; false when it is not
   // enabled; InputError when the net has no such transition.
   bool fire(const std::string& transition_id);
+  // Injects a fault into the simulated body: "fall". InputError for another name, or over a
+  // link (the body is the robot's).
+  void inject_fault(const std::string& fault);
   RunResult result() const;  // so far (outcome "running" until it ends)
   const Supervisor& supervisor() const;
   const world::World& world() const;

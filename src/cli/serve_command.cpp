@@ -1,0 +1,71 @@
+// pfnav serve: the live monitor — a mission run live, with the dashboard and its API.
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "commands.hpp"
+#include "pfnav/monitor/server.hpp"
+
+namespace pfnav::cli {
+
+namespace {
+
+// SIGINT/SIGTERM stop the server; a signal handler may only touch a lock-free atomic.
+std::atomic<bool> g_stop_serving{false};  // NOLINT: the one place a signal handler can write
+extern "C" void on_serve_signal(int) {
+  g_stop_serving.store(true);
+}
+
+}  // namespace
+
+void add_serve_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<supervisor::RunOptions>();
+  auto server = std::make_shared<monitor::ServerOptions>();
+  auto speed = std::make_shared<double>(1.0);
+  auto start = std::make_shared<bool>(false);
+  server->assets = std::string(PFNAV_SOURCE_DIR) + "/web/dist";
+  auto* cmd = app.add_subcommand(
+      "serve", "The live monitor: a mission run live, its dashboard and API (docs/monitor.md).");
+  cmd->add_option("--port", server->port, "TCP port (0: any free one, printed)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  cmd->add_option("--host", server->host, "address to bind (not 127.0.0.1: needs --token)")
+      ->capture_default_str();
+  cmd->add_option("--token", server->token, "a secret the controls must send as a bearer token");
+  cmd->add_option("--assets", server->assets, "the built dashboard to serve at /")
+      ->capture_default_str();
+  cmd->add_option("--mission", o->mission, "a mission file, or paper / robust / careful")
+      ->capture_default_str();
+  cmd->add_option("--world", o->world, "a world file, or a shipped world's name")
+      ->capture_default_str();
+  cmd->add_option("--faults", o->faults, "a fault profile (none / paper / harsh)")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "random seed")->capture_default_str();
+  cmd->add_option("--speed", *speed, "simulated seconds per wall second")
+      ->check(CLI::Range(0.01, 1000.0))
+      ->capture_default_str();
+  cmd->add_flag("--start", *start, "start the mission at once (else: the dashboard's start)");
+  cmd->callback([o, server, speed, start, &exit_code] {
+    monitor::LiveMission mission(*o, *speed);
+    monitor::MonitorServer http(mission, *server);
+    const int port = http.bind();
+    std::cerr << "pfnav serve: http://" << server->host << ":" << port << "/ (API at /api/)"
+              << "; Ctrl-C stops\n";
+    if (*start) mission.start();
+    std::signal(SIGINT, on_serve_signal);
+    std::signal(SIGTERM, on_serve_signal);
+    std::thread watcher([&] {
+      while (!g_stop_serving.load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      http.stop();
+    });
+    http.serve();
+    g_stop_serving.store(true);
+    watcher.join();
+    exit_code = kExitOk;
+  });
+}
+
+}  // namespace pfnav::cli

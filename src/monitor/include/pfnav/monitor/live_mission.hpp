@@ -1,0 +1,70 @@
+#pragma once
+// A mission run live for the monitor: a thread steps it (paced to `speed` times real time),
+// and the controls start, pause, single-step, reset it, fire an enabled transition by hand or
+// inject a fault. Every cycle is published as one JSON object; readers take the newest one and
+// never hold the control loop up (a reader that falls behind skips cycles).
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "pfnav/supervisor/simulation.hpp"
+
+namespace pfnav::monitor {
+
+struct Published {
+  std::uint64_t sequence = 0;               // 1, 2, ... per published cycle
+  std::shared_ptr<const std::string> json;  // the cycle's state (the run log line's keys)
+};
+
+class LiveMission {
+ public:
+  explicit LiveMission(supervisor::RunOptions options, double speed = 1);
+  ~LiveMission();
+  LiveMission(const LiveMission&) = delete;
+  LiveMission& operator=(const LiveMission&) = delete;
+
+  void start();
+  void pause();
+  // One cycle now (paused or not); false once the mission has ended.
+  bool step();
+  // A fresh run; `world` empty keeps the current one. InputError for a bad world.
+  void reset(const std::string& world = "");
+  // false when the transition is not enabled; InputError when the net has no such transition.
+  bool fire(const std::string& transition);
+  void set_speed(double speed);
+  void inject_fault(const std::string& fault);  // InputError for an unknown one
+
+  bool running() const { return running_.load(); }
+  double speed() const { return speed_.load(); }
+  // The newest published cycle, at once.
+  Published latest() const;
+  // Waits until a cycle newer than `after` is published (or the timeout); the newest one.
+  Published wait_newer(std::uint64_t after, std::chrono::milliseconds timeout) const;
+  // The net, the run's summary so far, the world: for /api/net and /api/state.
+  std::string net_json() const;
+  std::string summary_json() const;
+  std::string world_name() const;
+
+ private:
+  void loop();
+  void publish_locked();
+
+  supervisor::RunOptions options_;
+  std::atomic<double> speed_;
+  std::atomic<bool> running_{false}, quit_{false};
+  mutable std::mutex run_mutex_;  // guards run_ (the control loop and the controls)
+  std::unique_ptr<supervisor::MissionRun> run_;
+  mutable std::mutex publish_mutex_;
+  mutable std::condition_variable published_;
+  Published latest_;
+  std::condition_variable wake_;  // the loop sleeps on it while paused
+  std::mutex wake_mutex_;
+  std::thread thread_;
+};
+
+}  // namespace pfnav::monitor

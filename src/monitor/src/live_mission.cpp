@@ -1,0 +1,163 @@
+#include "pfnav/monitor/live_mission.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "pfnav/supervisor/supervisor.hpp"
+
+namespace pfnav::monitor {
+
+LiveMission::LiveMission(supervisor::RunOptions options, double speed)
+    : options_(std::move(options)),
+      speed_(speed),
+      run_(std::make_unique<supervisor::MissionRun>(options_)) {
+  std::lock_guard lock(run_mutex_);
+  publish_locked();
+  thread_ = std::thread([this] { loop(); });
+}
+
+LiveMission::~LiveMission() {
+  quit_.store(true);
+  wake_.notify_all();
+  thread_.join();
+}
+
+void LiveMission::publish_locked() {
+  auto json = std::make_shared<const std::string>(run_->state_json());
+  {
+    std::lock_guard lock(publish_mutex_);
+    latest_ = {latest_.sequence + 1, std::move(json)};
+  }
+  published_.notify_all();
+}
+
+void LiveMission::loop() {
+  using Clock = std::chrono::steady_clock;
+  double sim_start = 0;
+  auto wall_start = Clock::now();
+  bool was_running = false;
+  while (!quit_.load()) {
+    if (!running_.load()) {
+      std::unique_lock lock(wake_mutex_);
+      wake_.wait_for(lock, std::chrono::milliseconds(50));
+      was_running = false;
+      continue;
+    }
+    double sim_now = 0;
+    {
+      std::lock_guard lock(run_mutex_);
+      if (!was_running) {  // (re)started: pace from here
+        sim_start = run_->result().sim_time_s;
+        wall_start = Clock::now();
+        was_running = true;
+      }
+      if (!run_->step()) running_.store(false);
+      publish_locked();
+      sim_now = run_->result().sim_time_s;
+    }
+    // Pace: the simulated time may run `speed` times faster than the wall clock, and at most
+    // 200 cycles per second go out (a cycle that takes no simulated time still takes 5 ms).
+    const auto due =
+        wall_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                         (sim_now - sim_start) / std::max(speed_.load(), 1e-3)));
+    const auto earliest = Clock::now() + std::chrono::milliseconds(5);
+    std::unique_lock lock(wake_mutex_);
+    wake_.wait_until(lock, std::max(due, earliest),
+                     [&] { return quit_.load() || !running_.load(); });
+  }
+}
+
+void LiveMission::start() {
+  running_.store(true);
+  wake_.notify_all();
+}
+
+void LiveMission::pause() {
+  running_.store(false);
+  wake_.notify_all();
+}
+
+bool LiveMission::step() {
+  std::lock_guard lock(run_mutex_);
+  const bool more = run_->step();
+  publish_locked();
+  return more;
+}
+
+void LiveMission::reset(const std::string& world) {
+  pause();
+  auto options = options_;
+  if (!world.empty()) options.world = world;
+  auto fresh = std::make_unique<supervisor::MissionRun>(options);  // may throw: keep the old
+  std::lock_guard lock(run_mutex_);
+  options_ = options;
+  run_ = std::move(fresh);
+  publish_locked();
+}
+
+bool LiveMission::fire(const std::string& transition) {
+  std::lock_guard lock(run_mutex_);
+  const bool fired = run_->fire(transition);
+  if (fired) publish_locked();
+  return fired;
+}
+
+void LiveMission::set_speed(double speed) {
+  speed_.store(speed);
+}
+
+void LiveMission::inject_fault(const std::string& fault) {
+  std::lock_guard lock(run_mutex_);
+  run_->inject_fault(fault);
+}
+
+Published LiveMission::latest() const {
+  std::lock_guard lock(publish_mutex_);
+  return latest_;
+}
+
+Published LiveMission::wait_newer(std::uint64_t after, std::chrono::milliseconds timeout) const {
+  std::unique_lock lock(publish_mutex_);
+  published_.wait_for(lock, timeout, [&] { return latest_.sequence > after; });
+  return latest_;
+}
+
+std::string LiveMission::net_json() const {
+  std::lock_guard lock(run_mutex_);
+  const auto& net = run_->supervisor().net();
+  nlohmann::json j;
+  j["name"] = net.name();
+  const auto node = [](const auto& n) {
+    nlohmann::json o = {{"id", n.id}, {"name", n.name}};
+    if (n.position) o["position"] = {n.position->x, n.position->y};
+    return o;
+  };
+  j["places"] = nlohmann::json::array();
+  for (std::size_t p = 0; p < net.place_count(); ++p) j["places"].push_back(node(net.place(p)));
+  j["transitions"] = nlohmann::json::array();
+  j["arcs"] = nlohmann::json::array();
+  for (std::size_t t = 0; t < net.transition_count(); ++t) {
+    j["transitions"].push_back(node(net.transition(t)));
+    for (const auto& a : net.pre(t))
+      j["arcs"].push_back(
+          {{"from", net.place(a.place).id}, {"to", net.transition(t).id}, {"weight", a.weight}});
+    for (const auto& a : net.post(t))
+      j["arcs"].push_back(
+          {{"from", net.transition(t).id}, {"to", net.place(a.place).id}, {"weight", a.weight}});
+  }
+  const auto m = net.initial_marking();
+  for (std::size_t p = 0; p < m.size(); ++p)
+    if (m[p] > 0) j["initial_marking"][net.place(p).id] = m[p];
+  return j.dump();
+}
+
+std::string LiveMission::summary_json() const {
+  std::lock_guard lock(run_mutex_);
+  return supervisor::run_json(run_->result());
+}
+
+std::string LiveMission::world_name() const {
+  std::lock_guard lock(run_mutex_);
+  return run_->world().name();
+}
+
+}  // namespace pfnav::monitor

@@ -1,0 +1,179 @@
+// The monitor API over real HTTP: every endpoint, the controls and their errors, the token,
+// and the event stream (a slow client skips cycles; the control loop does not wait for it).
+
+#include <gtest/gtest.h>
+#include <httplib.h>
+
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "pfnav/common/diagnostic.hpp"
+#include "pfnav/monitor/server.hpp"
+
+namespace pfnav::monitor {
+namespace {
+
+using nlohmann::json;
+
+struct Served {
+  LiveMission mission;
+  MonitorServer server;
+  int port;
+  std::thread thread;
+  explicit Served(ServerOptions o = {}, double speed = 1000, supervisor::RunOptions run = options())
+      : mission(run, speed), server(mission, with_port0(std::move(o))), port(server.bind()) {
+    thread = std::thread([this] { server.serve(); });
+  }
+  ~Served() {
+    server.stop();
+    thread.join();
+  }
+  static supervisor::RunOptions options() {
+    supervisor::RunOptions o;
+    o.body = "bioloid-ideal";
+    return o;
+  }
+  static ServerOptions with_port0(ServerOptions o) {
+    o.port = 0;
+    return o;
+  }
+  httplib::Client client() const {
+    httplib::Client c("127.0.0.1", port);
+    c.set_read_timeout(5, 0);
+    return c;
+  }
+  httplib::Result control(const json& body, const std::string& token = "") const {
+    auto c = client();
+    httplib::Headers h;
+    if (!token.empty()) h.emplace("Authorization", "Bearer " + token);
+    return c.Post("/api/control", h, body.dump(), "application/json");
+  }
+};
+
+TEST(MonitorApi, TheNetHasItsPlacesTransitionsAndArcs) {
+  Served s;
+  auto c = s.client();
+  const auto r = c.Get("/api/net");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  const auto net = json::parse(r->body);
+  EXPECT_EQ(net["places"].size(), 22u);  // the robust net
+  EXPECT_EQ(net["transitions"].size(), 53u);
+  EXPECT_EQ(net["places"][0]["id"], "P1");
+  EXPECT_EQ(net["initial_marking"]["P1"], 1);
+  EXPECT_GT(net["arcs"].size(), 100u);
+}
+
+TEST(MonitorApi, StepAndFireChangeTheState) {
+  Served s;
+  auto c = s.client();
+  const auto before = json::parse(c.Get("/api/state")->body);
+  EXPECT_EQ(before["running"], false);
+  EXPECT_EQ(before["state"]["cycle"], 0);
+  // Fire T1 by hand (the operator's instruction), then step once: the token is in P2.
+  ASSERT_EQ(s.control({{"command", "fire"}, {"transition", "T1"}})->status, 200);
+  const auto not_enabled = s.control({{"command", "fire"}, {"transition", "T9"}});
+  EXPECT_EQ(not_enabled->status, 409);
+  EXPECT_NE(not_enabled->body.find("T9 is not enabled"), std::string::npos);
+  ASSERT_EQ(s.control({{"command", "step"}})->status, 200);
+  const auto after = json::parse(c.Get("/api/state")->body);
+  EXPECT_GT(after["sequence"].get<int>(), before["sequence"].get<int>());
+  EXPECT_EQ(after["state"]["cycle"], 1);
+  EXPECT_EQ(after["state"]["place"], "P2");
+  EXPECT_EQ(after["summary"]["fired"][0], "T1");
+  // Start, let it run, pause; reset to another world.
+  ASSERT_EQ(s.control({{"command", "start"}})->status, 200);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ASSERT_EQ(s.control({{"command", "pause"}})->status, 200);
+  EXPECT_GT(json::parse(c.Get("/api/state")->body)["state"]["cycle"].get<int>(), 1);
+  ASSERT_EQ(s.control({{"command", "reset"}, {"world", "config2"}})->status, 200);
+  const auto fresh = json::parse(c.Get("/api/state")->body);
+  EXPECT_EQ(fresh["world"], "config2");
+  EXPECT_EQ(fresh["state"]["cycle"], 0);
+  ASSERT_EQ(s.control({{"command", "fault"}, {"fault", "fall"}})->status, 200);
+  ASSERT_EQ(s.control({{"command", "speed"}, {"speed", 5}})->status, 200);
+  EXPECT_EQ(json::parse(c.Get("/api/state")->body)["speed"], 5.0);
+}
+
+TEST(MonitorApi, BadRequestsGetA4xxWithAReason) {
+  Served s;
+  auto c = s.client();
+  const auto bad = [&](const std::string& body, int status, const std::string& reason) {
+    const auto r = c.Post("/api/control", body, "application/json");
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, status) << body;
+    EXPECT_NE(json::parse(r->body)["error"].get<std::string>().find(reason), std::string::npos)
+        << r->body;
+  };
+  bad("{not json", 400, "not JSON");
+  bad("[1,2]", 400, "expected {\"command\"");
+  bad(R"({"command": 3})", 400, "expected {\"command\"");
+  bad(R"({"command": "dance"})", 400, "unknown command 'dance'");
+  bad(R"({"command": "fire"})", 400, "fire needs");
+  bad(R"({"command": "fire", "transition": "T99"})", 400, "no such transition");
+  bad(R"({"command": "fault", "fault": "meteor"})", 400, "unknown fault");
+  bad(R"({"command": "speed", "speed": -1})", 400, "speed needs");
+  bad(R"({"command": "reset", "world": "atlantis"})", 400, "atlantis");
+  const auto missing = c.Get("/api/nothing");
+  EXPECT_EQ(missing->status, 404);
+  EXPECT_NE(missing->body.find("no such resource"), std::string::npos);
+  EXPECT_EQ(c.Get("/")->status, 404);  // no dashboard built in the test's assets
+  EXPECT_EQ(c.Post("/api/control", std::string(100 * 1024, 'x'), "application/json")->status,
+            413);  // too large
+  // Still serving after all that.
+  EXPECT_EQ(c.Get("/api/state")->status, 200);
+}
+
+TEST(MonitorApi, ATokenGuardsTheControlsAndIsNeededOffLoopback) {
+  ServerOptions o;
+  o.token = "s3cret";
+  Served s(o);
+  EXPECT_EQ(s.control({{"command", "step"}})->status, 401);
+  EXPECT_EQ(s.control({{"command", "step"}}, "wrong")->status, 401);
+  EXPECT_EQ(s.control({{"command", "step"}}, "s3cret")->status, 200);
+  EXPECT_EQ(s.client().Get("/api/state")->status, 200);  // reading needs none
+  LiveMission m(Served::options());
+  ServerOptions open;
+  open.host = "0.0.0.0";
+  EXPECT_THROW(MonitorServer(m, open), InputError);
+}
+
+TEST(MonitorApi, EventsStreamEveryCycleAndASlowClientSkips) {
+  supervisor::RunOptions long_run;  // config2 with a noisy body: hundreds of cycles
+  long_run.world = "config2";
+  Served s({}, 1000, long_run);
+  ASSERT_EQ(s.control({{"command", "start"}})->status, 200);
+  auto c = s.client();
+  // A client with a small receive window, so that the stream backs up to the server soon.
+  c.set_socket_options([](socket_t sock) {
+    int buffer = 4096;
+    ::setsockopt(sock, SOL_SOCKET, SO_RCVBUF, &buffer, sizeof buffer);
+  });
+  std::vector<long> ids;
+  std::string buffer;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(1500);
+  c.Get("/api/events", [&](const char* data, std::size_t size) {
+    buffer.append(data, size);
+    for (std::size_t at; (at = buffer.find("\n\n")) != std::string::npos;) {
+      const auto event = buffer.substr(0, at);
+      buffer.erase(0, at + 2);
+      if (event.rfind("id: ", 0) == 0) {
+        ids.push_back(std::stol(event.substr(4)));
+        const auto data_at = event.find("data: ");
+        EXPECT_NE(data_at, std::string::npos);
+        EXPECT_TRUE(json::parse(event.substr(data_at + 6)).contains("marking"));
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(40));  // a slow client
+    return std::chrono::steady_clock::now() < deadline;
+  });
+  ASSERT_GE(ids.size(), 5u);
+  EXPECT_TRUE(std::is_sorted(ids.begin(), ids.end()));
+  // The loop published more cycles than the client read: it skipped, the loop did not wait.
+  const auto published = json::parse(c.Get("/api/state")->body)["sequence"].get<long>();
+  EXPECT_GT(published, ids.back());
+  EXPECT_GT(ids.back() - ids.front() + 1, static_cast<long>(ids.size()));
+}
+
+}  // namespace
+}  // namespace pfnav::monitor
