@@ -8,6 +8,7 @@
 #include "link_setup.hpp"
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/supervisor/simulation.hpp"
+#include "serve_live.hpp"
 
 namespace pfnav::cli {
 
@@ -36,7 +37,24 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "drive a robot over a link instead: udp://HOST:PORT, serial:///dev/X?baud=N, "
                   "or inproc (an emulator in this process)");
   add_link_options(*cmd, *link_setup);
-  cmd->callback([o, json, svg, uri, link_setup, &exit_code] {
+  auto ui = std::make_shared<bool>(false);
+  auto ui_port = std::make_shared<int>(8080);
+  cmd->add_flag("--ui", *ui, "run it live in the monitor's dashboard instead (pfnav serve)");
+  cmd->add_option("--ui-port", *ui_port, "the dashboard's port with --ui (0: any free one)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  cmd->callback([o, json, svg, uri, link_setup, ui, ui_port, &exit_code] {
+    if (*ui) {
+      if (!uri->empty())
+        throw InputError(
+            Diagnostic{"--ui", {}, "cli", "--ui runs the simulator; not with --link", {}});
+      monitor::ServerOptions server;
+      server.port = *ui_port;
+      server.assets = default_assets();
+      serve_live(*o, server, link_setup->speed, true);
+      exit_code = kExitOk;
+      return;
+    }
     const auto r = uri->empty() ? supervisor::run_mission(*o) : run_linked(*o, *uri, *link_setup);
     if (*json) {
       std::cout << supervisor::run_json(r) << "\n";

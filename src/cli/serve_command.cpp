@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "pfnav/monitor/server.hpp"
+#include "serve_live.hpp"
 
 namespace pfnav::cli {
 
@@ -21,12 +21,16 @@ extern "C" void on_serve_signal(int) {
 
 }  // namespace
 
+std::string default_assets() {
+  return std::string(PFNAV_SOURCE_DIR) + "/web/dist";
+}
+
 void add_serve_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<supervisor::RunOptions>();
   auto server = std::make_shared<monitor::ServerOptions>();
   auto speed = std::make_shared<double>(1.0);
   auto start = std::make_shared<bool>(false);
-  server->assets = std::string(PFNAV_SOURCE_DIR) + "/web/dist";
+  server->assets = default_assets();
   auto* cmd = app.add_subcommand(
       "serve", "The live monitor: a mission run live, its dashboard and API (docs/monitor.md).");
   cmd->add_option("--port", server->port, "TCP port (0: any free one, printed)")
@@ -49,23 +53,28 @@ void add_serve_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_flag("--start", *start, "start the mission at once (else: the dashboard's start)");
   cmd->callback([o, server, speed, start, &exit_code] {
-    monitor::LiveMission mission(*o, *speed);
-    monitor::MonitorServer http(mission, *server);
-    const int port = http.bind();
-    std::cerr << "pfnav serve: http://" << server->host << ":" << port << "/ (API at /api/)"
-              << "; Ctrl-C stops\n";
-    if (*start) mission.start();
-    std::signal(SIGINT, on_serve_signal);
-    std::signal(SIGTERM, on_serve_signal);
-    std::thread watcher([&] {
-      while (!g_stop_serving.load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      http.stop();
-    });
-    http.serve();
-    g_stop_serving.store(true);
-    watcher.join();
+    serve_live(*o, *server, *speed, *start);
     exit_code = kExitOk;
   });
+}
+
+void serve_live(const supervisor::RunOptions& run, const monitor::ServerOptions& server,
+                double speed, bool start) {
+  monitor::LiveMission mission(run, speed);
+  monitor::MonitorServer http(mission, server);
+  const int port = http.bind();
+  std::cerr << "pfnav: the live monitor at http://" << server.host << ":" << port
+            << "/ (API at /api/); Ctrl-C stops\n";
+  if (start) mission.start();
+  std::signal(SIGINT, on_serve_signal);
+  std::signal(SIGTERM, on_serve_signal);
+  std::thread watcher([&] {
+    while (!g_stop_serving.load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    http.stop();
+  });
+  http.serve();
+  g_stop_serving.store(true);
+  watcher.join();
 }
 
 }  // namespace pfnav::cli

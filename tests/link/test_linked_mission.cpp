@@ -60,7 +60,7 @@ TEST(LinkedMission, InProcessWithoutFaultsIsTheSameMissionAsInSimulation) {
   const auto run = run_over(*pc, *robot, 1);
   EXPECT_TRUE(run.result.success) << run.result.outcome;
   EXPECT_EQ(run.pc.frames_missed, 0u);  // nothing lost (a busy machine may still retransmit)
-  EXPECT_EQ(run.robot.stale, 0u);  // (its duplicates are the PC's status polls)
+  EXPECT_EQ(run.robot.stale, 0u);       // (its duplicates are the PC's status polls)
   EXPECT_EQ(run.pc.commands, run.robot.commands);
   EXPECT_GT(run.result.motions, 10);
 }
@@ -199,7 +199,7 @@ TEST(Watchdog, TheRobotStopsWithinItsTimeoutWhenThePcGoesAway) {
   serving.join();
   EXPECT_TRUE(aborted);
   EXPECT_TRUE(emulator.stopped_by_watchdog());
-  EXPECT_GE(stopped_after.count(), 500);
+  EXPECT_GE(stopped_after.count(), 495);  // the timeout, less the session's 1 ms tick
   EXPECT_LE(stopped_after.count(), 600);  // the timeout, a 5 ms service tick and scheduling
   EXPECT_EQ(emulator.stats().watchdog_stops, 1u);
 }

@@ -62,6 +62,11 @@ TEST(MonitorApi, TheNetHasItsPlacesTransitionsAndArcs) {
   EXPECT_EQ(net["places"][0]["id"], "P1");
   EXPECT_EQ(net["initial_marking"]["P1"], 1);
   EXPECT_GT(net["arcs"].size(), 100u);
+  const auto world = json::parse(c.Get("/api/world")->body);
+  EXPECT_EQ(world["name"], "config1");
+  EXPECT_DOUBLE_EQ(world["width"].get<double>(), 2.0);
+  EXPECT_EQ(world["obstacles"].size(), 2u);
+  EXPECT_EQ(world["obstacles"][0].size(), 4u);  // a box: four corners
 }
 
 TEST(MonitorApi, StepAndFireChangeTheState) {

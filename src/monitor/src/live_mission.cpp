@@ -161,3 +161,23 @@ std::string LiveMission::world_name() const {
 }
 
 }  // namespace pfnav::monitor
+
+namespace pfnav::monitor {
+
+std::string LiveMission::world_json() const {
+  std::lock_guard lock(run_mutex_);
+  const auto& w = run_->world();
+  nlohmann::json j = {{"name", w.name()}, {"width", w.width()}, {"height", w.height()}};
+  j["obstacles"] = nlohmann::json::array();
+  for (const auto& o : w.obstacles()) {
+    nlohmann::json polygon = nlohmann::json::array();
+    for (const auto& v : o.polygon) polygon.push_back({v.x, v.y});
+    j["obstacles"].push_back(polygon);
+  }
+  const auto& t = w.target();
+  j["target"] = {{"x", t.center.x}, {"y", t.center.y}, {"radius", t.radius}, {"color", t.color}};
+  j["start"] = {{"x", w.start().x}, {"y", w.start().y}, {"heading", w.start().heading}};
+  return j.dump();
+}
+
+}  // namespace pfnav::monitor

@@ -79,6 +79,9 @@ void MonitorServer::routes() {
   s.Get("/api/net", [this](const httplib::Request&, httplib::Response& res) {
     res.set_content(mission_.net_json(), "application/json");
   });
+  s.Get("/api/world", [this](const httplib::Request&, httplib::Response& res) {
+    res.set_content(mission_.world_json(), "application/json");
+  });
   s.Get("/api/state", [this](const httplib::Request&, httplib::Response& res) {
     const auto latest = mission_.latest();
     nlohmann::json j;

@@ -145,7 +145,7 @@ struct MissionRun::Impl {
     supervisor = std::make_unique<Supervisor>(mission, ctx);
     if (!o.log_path.empty()) open_log();
     result.trajectory.push_back({where(), place_id()});
-    state = header_json();
+    state = cycle_json(place_id(), 0);  // cycle 0: the initial marking, the first frame
   }
 
   std::string place_id() const { return supervisor->net().place(supervisor->current_place()).id; }
@@ -283,7 +283,12 @@ std::string MissionRun::state_json() const {
 bool MissionRun::fire(const std::string& transition_id) {
   const auto& net = impl_->supervisor->net();
   for (std::uint32_t t = 0; t < net.transition_count(); ++t) {
-    if (net.transition(t).id == transition_id) return impl_->supervisor->fire_by_hand(t);
+    if (net.transition(t).id != transition_id) continue;
+    const std::size_t fired_before = impl_->supervisor->fired().size();
+    if (!impl_->supervisor->fire_by_hand(t)) return false;
+    // The state shows the new marking and the transition fired (the same cycle).
+    impl_->state = impl_->cycle_json(impl_->place_id(), fired_before);
+    return true;
   }
   throw InputError(Diagnostic{transition_id, {}, "mission", "the net has no such transition", {}});
 }

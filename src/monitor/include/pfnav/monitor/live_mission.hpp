@@ -49,6 +49,8 @@ class LiveMission {
   std::string net_json() const;
   std::string summary_json() const;
   std::string world_name() const;
+  // The arena: {"name", "width", "height", "obstacles": [[[x, y], ...]], "target", "start"}.
+  std::string world_json() const;
 
  private:
   void loop();

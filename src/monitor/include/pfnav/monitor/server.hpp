@@ -1,6 +1,7 @@
 #pragma once
 // The monitor's HTTP server (docs/monitor.md, the monitor API contract of ../shared/DESIGN.md):
 //   GET  /api/net      the net: places, transitions, arcs, names, positions
+//   GET  /api/world    the arena: size, obstacles, target, start
 //   GET  /api/state    the newest cycle (marking, poses, frames, variables, FIS, commands,
 //                      link statistics), the run's summary, running, speed, world
 //   GET  /api/events   Server-Sent Events, one `data:` JSON object per cycle; a client that

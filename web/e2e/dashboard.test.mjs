@@ -1,0 +1,117 @@
+// End to end in headless Chromium: `pfnav serve` with the built dashboard, driven by
+// playwright-core as a user would: load the page, start a mission and see the token move
+// through the places and the robot move in the arena, pause, step, fire a transition by hand,
+// inject a fall and see the robust net take it. Screenshots go to build/e2e/.
+//   node e2e/dashboard.test.mjs            (PFNAV_BINARY: the pfnav to serve with)
+import { spawn } from "node:child_process";
+import { existsSync, mkdirSync } from "node:fs";
+import { dirname, resolve } from "node:path";
+import { fileURLToPath } from "node:url";
+import { chromium } from "playwright-core";
+
+const here = dirname(fileURLToPath(import.meta.url));
+const root = resolve(here, "../..");
+const binary = process.env.PFNAV_BINARY ?? resolve(root, "build/default/src/cli/pfnav");
+const artifacts = process.env.PFNAV_E2E_ARTIFACTS ?? resolve(root, "build/e2e");
+const port = 20000 + (process.pid % 20000);
+const chromiumPath = process.env.CHROMIUM ?? "/usr/bin/chromium";
+// Exit 77 (CTest: skipped) when what the test needs is not there; scripts/setup provides it.
+for (const [what, path] of [["Chromium", chromiumPath], ["the dashboard build", resolve(here, "../dist/index.html")],
+  ["pfnav", binary]]) {
+  if (!existsSync(path)) {
+    console.log(`dashboard e2e: skipped: no ${what} at ${path} (run scripts/setup)`);
+    process.exit(77);
+  }
+}
+const base = `http://127.0.0.1:${port}`;
+mkdirSync(artifacts, { recursive: true });
+
+const server = spawn(binary, ["serve", "--port", String(port), "--assets", resolve(here, "../dist"),
+  "--speed", "20", "--world", "config1"], { stdio: ["ignore", "inherit", "inherit"] });
+let browser;
+const fail = (message) => { throw new Error(message); };
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+async function waitForServer() {
+  for (let i = 0; i < 100; ++i) {
+    try { if ((await fetch(`${base}/api/state`)).ok) return; } catch {}
+    await sleep(100);
+  }
+  fail("pfnav serve did not come up");
+}
+
+async function run() {
+  await waitForServer();
+  browser = await chromium.launch({
+    executablePath: chromiumPath,
+    args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+      "--disable-background-networking", "--disable-component-update", "--disable-sync"],
+  });
+  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(e.message));
+  await page.goto(base + "/");
+  await page.waitForFunction(() => document.querySelectorAll("#net .place").length === 22);
+  await page.waitForFunction(() => document.querySelectorAll("#arena .obstacle").length === 2);
+  if ((await page.textContent("#place")) !== "P1") fail("the mission does not start in P1");
+  await page.screenshot({ path: `${artifacts}/01-loaded.png` });
+
+  // Start: the token leaves P1 and the robot moves.
+  const x0 = await page.getAttribute("#arena .robot", "data-x");
+  await page.click("#start");
+  await page.waitForFunction(() => document.querySelector("#place").textContent !== "P1");
+  await page.waitForFunction((x) => document.querySelector("#arena .robot").dataset.x !== x, x0,
+    { timeout: 20000 });
+  const visited = new Set();
+  for (let i = 0; i < 20; ++i) {
+    visited.add(await page.textContent("#place"));
+    await sleep(100);
+  }
+  if (visited.size < 2) fail(`the token did not move through the places: ${[...visited]}`);
+  await page.screenshot({ path: `${artifacts}/02-running.png` });
+
+  // Pause: nothing moves; step: one cycle.
+  await page.click("#pause");
+  await page.waitForFunction(() => document.querySelector("#status").dataset.running === "false");
+  await sleep(300);
+  const paused = Number(await page.textContent("#cycle"));
+  await sleep(400);
+  if (Number(await page.textContent("#cycle")) !== paused) fail("the mission ran while paused");
+  await page.click("#step");
+  await page.waitForFunction((c) => Number(document.querySelector("#cycle").textContent) === c + 1,
+    paused);
+
+  // Reset, then fire T1 by hand: the token goes to P2.
+  await page.click("#reset");
+  await page.waitForFunction(() => document.querySelector("#cycle").textContent === "0");
+  await page.selectOption("#transition", "T1");
+  await page.click("#fire");
+  await page.waitForFunction(() =>
+    document.querySelector('#net .place[data-id="P2"]').classList.contains("marked"));
+  await page.screenshot({ path: `${artifacts}/03-fired-T1.png` });
+  // A transition that is not enabled: the page says so.
+  await page.selectOption("#transition", "T9");
+  await page.click("#fire");
+  await page.waitForFunction(() => document.querySelector("#error").textContent.includes("not enabled"));
+
+  // A fall while searching: the robust net goes to P11 (getting up).
+  await page.click("#fall");
+  await page.click("#step");
+  await page.waitForFunction(() =>
+    document.querySelector('#net .place[data-id="P11"]').classList.contains("marked"));
+  await page.screenshot({ path: `${artifacts}/04-fallen.png` });
+  if (errors.length) fail(`page errors: ${errors.join("; ")}`);
+}
+
+try {
+  await run();
+  console.log(`dashboard e2e: passed (screenshots in ${artifacts})`);
+} catch (e) {
+  console.error(`dashboard e2e: FAILED: ${e.stack}`);
+  process.exitCode = 1;
+  const pages = browser?.contexts().flatMap((c) => c.pages()) ?? [];
+  if (pages[0]) await pages[0].screenshot({ path: `${artifacts}/failure.png` }).catch(() => {});
+} finally {
+  await browser?.close();
+  server.kill("SIGTERM");
+}

@@ -1,0 +1,64 @@
+// The monitor API's shapes (docs/monitor.md) and its calls.
+
+export interface NetNode {
+  id: string;
+  name: string;
+  position?: [number, number];
+}
+export interface Net {
+  name: string;
+  places: NetNode[];
+  transitions: NetNode[];
+  arcs: { from: string; to: string; weight: number }[];
+  initial_marking: Record<string, number>;
+}
+export interface World {
+  name: string;
+  width: number;
+  height: number;
+  obstacles: [number, number][][];
+  target: { x: number; y: number; radius: number; color: string };
+  start: { x: number; y: number; heading: number };
+}
+export interface Frame {
+  pan_deg: number;
+  ir_adc: number[];
+}
+export interface CycleState {
+  cycle: number;
+  time_s?: number;
+  place: string;
+  true_pose?: [number, number, number];
+  believed_pose?: [number, number, number];
+  senses?: Frame[];
+  variables?: Record<string, number>;
+  marking?: Record<string, number>;
+  fired?: string | null;
+  fis?: { inputs: number[]; activation: number[]; action: string; walk_cm: number; rules?: number[] };
+}
+export interface State {
+  sequence: number;
+  state: CycleState;
+  summary: { outcome: string; fired: string[] };
+  running: boolean;
+  speed: number;
+  world: string;
+}
+
+async function json<T>(response: Response): Promise<T> {
+  const body = await response.json();
+  if (!response.ok) throw new Error(body.error ?? `HTTP ${response.status}`);
+  return body as T;
+}
+
+export const getNet = () => fetch("/api/net").then((r) => json<Net>(r));
+export const getWorld = () => fetch("/api/world").then((r) => json<World>(r));
+export const getState = () => fetch("/api/state").then((r) => json<State>(r));
+
+export function control(body: Record<string, unknown>, token?: string) {
+  const headers: Record<string, string> = { "Content-Type": "application/json" };
+  if (token) headers.Authorization = `Bearer ${token}`;
+  return fetch("/api/control", { method: "POST", headers, body: JSON.stringify(body) }).then((r) =>
+    json<{ ok: boolean; running: boolean }>(r),
+  );
+}

@@ -1,0 +1,91 @@
+// The live monitor's dashboard: the net, the arena, the sensors, the FIS's reasoning and the
+// events of the mission `pfnav serve` runs, streamed cycle by cycle (docs/monitor.md).
+import "./style.css";
+import { control, getNet, getState, getWorld, type CycleState, type State } from "./api";
+import { ArenaView } from "./arena_view";
+import { FisView } from "./fis_view";
+import { NetView } from "./net_view";
+import { SeriesView } from "./series_view";
+
+const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
+const token = new URLSearchParams(location.search).get("token") ?? undefined;
+
+async function main() {
+  const [net, world, first] = await Promise.all([getNet(), getWorld(), getState()]);
+  const netView = new NetView($<HTMLElement>("net") as unknown as SVGSVGElement, net);
+  let arena = new ArenaView($<HTMLElement>("arena") as unknown as SVGSVGElement, world);
+  const series = new SeriesView($<HTMLCanvasElement>("series"));
+  const fis = new FisView($("fis"));
+  const events = $<HTMLOListElement>("events");
+  const select = $<HTMLSelectElement>("transition");
+  for (const t of net.transitions) select.add(new Option(`${t.id} — ${t.name}`, t.id));
+  let lastSequence = 0;
+
+  const show = (s: CycleState, running?: boolean) => {
+    netView.update(s.marking ?? net.initial_marking, s.fired);
+    arena.update(s);
+    series.push(s.variables);
+    fis.update(s);
+    $("place").textContent = s.place ?? "–";
+    $("cycle").textContent = String(s.cycle);
+    $("time").textContent = (s.time_s ?? 0).toFixed(1);
+    if (s.fired) {
+      const li = document.createElement("li");
+      li.textContent = `cycle ${s.cycle}: ${s.fired} → ${s.place}`;
+      events.prepend(li);
+      while (events.children.length > 200) events.lastChild?.remove();
+    }
+    if (running !== undefined) setRunning(running);
+  };
+  const setRunning = (running: boolean) => {
+    const status = $("status");
+    status.dataset.running = String(running);
+    status.textContent = running ? "running" : "paused";
+  };
+  const showState = (st: State) => {
+    lastSequence = st.sequence;
+    $("world").textContent = st.world;
+    $<HTMLInputElement>("speed").value = String(st.speed);
+    show(st.state, st.running);
+  };
+  showState(first);
+
+  const stream = new EventSource("/api/events");
+  stream.onmessage = (e) => {
+    const id = Number(e.lastEventId);
+    if (id <= lastSequence) return;
+    lastSequence = id;
+    show(JSON.parse(e.data) as CycleState);
+  };
+
+  const act = async (body: Record<string, unknown>) => {
+    $("error").textContent = "";
+    try {
+      const r = await control(body, token);
+      setRunning(r.running);
+      if (body.command !== "start") showState(await getState());
+    } catch (err) {
+      $("error").textContent = String((err as Error).message);
+    }
+  };
+  $("start").onclick = () => act({ command: "start" });
+  $("pause").onclick = () => act({ command: "pause" });
+  $("step").onclick = () => act({ command: "step" });
+  $("fire").onclick = () => act({ command: "fire", transition: select.value });
+  $("fall").onclick = () => act({ command: "fault", fault: "fall" });
+  $("speed").onchange = () => act({ command: "speed", speed: Number($<HTMLInputElement>("speed").value) });
+  $("reset").onclick = async () => {
+    await act({ command: "reset", world: $<HTMLSelectElement>("reset-world").value });
+    const w = await getWorld();
+    const svg = $<HTMLElement>("arena") as unknown as SVGSVGElement;
+    svg.replaceChildren();
+    arena = new ArenaView(svg, w);
+    series.clear();
+    events.replaceChildren();
+    showState(await getState());
+  };
+}
+
+main().catch((err) => {
+  $("error").textContent = `cannot reach the monitor: ${(err as Error).message}`;
+});
