@@ -1,7 +1,7 @@
 add_executable(pfnav main.cpp analyze_command.cpp fire_command.cpp fis_command.cpp
                      world_command.cpp calibrate_command.cpp run_command.cpp
                      batch_command.cpp replay_command.cpp robot_command.cpp link_run.cpp
-                     serve_command.cpp)
+                     serve_command.cpp interrupted.cpp)
 target_link_libraries(pfnav PRIVATE pfnav::petri pfnav::fuzzy pfnav::world pfnav::robot
                                     pfnav::perception pfnav::supervisor pfnav::link pfnav::monitor
                                     CLI11::CLI11)

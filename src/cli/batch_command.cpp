@@ -18,6 +18,7 @@
 
 #include "commands.hpp"
 #include "link_setup.hpp"
+#include "mission_options.hpp"
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/supervisor/simulation.hpp"
 
@@ -142,16 +143,7 @@ std::pair<int, int> parse_shard(const std::string& s) {
 void add_batch_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<BatchOptions>();
   auto* cmd = app.add_subcommand("batch", "Run many simulated missions (Monte Carlo over seeds).");
-  cmd->add_option("--mission", o->run.mission, "a mission file, or paper / robust / careful")
-      ->capture_default_str();
-  cmd->add_option("--world", o->run.world, "a world file, or a shipped world's name")
-      ->capture_default_str();
-  cmd->add_option("--body", o->run.body, "a body file, or bioloid / bioloid-ideal")
-      ->capture_default_str();
-  cmd->add_option("--faults", o->run.faults, "a fault profile file, or none / paper / harsh")
-      ->capture_default_str();
-  cmd->add_option("--seed", o->run.seed, "the first seed; run k uses seed + k")
-      ->capture_default_str();
+  add_mission_options(*cmd, o->run, "the first seed; run k uses seed + k");
   cmd->add_option("--runs", o->runs, "how many missions")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000000));

@@ -1,29 +1,19 @@
 // pfnav robot: the robot emulator — the simulated body behind the link protocol.
 
 #include <atomic>
-#include <csignal>
 #include <iostream>
 #include <memory>
 #include <thread>
 
 #include "commands.hpp"
 #include "link_setup.hpp"
+#include "mission_options.hpp"
 #include "pfnav/link/emulator.hpp"
 #include "pfnav/link/rc100_link.hpp"
 #include "pfnav/robot/body.hpp"
 #include "pfnav/supervisor/simulation.hpp"
 
 namespace pfnav::cli {
-
-namespace {
-
-// SIGINT/SIGTERM end the emulator cleanly; a signal handler may only touch a lock-free atomic.
-std::atomic<bool> g_interrupted{false};  // NOLINT: the one place a signal handler can write
-extern "C" void on_signal(int) {
-  g_interrupted.store(true);
-}
-
-}  // namespace
 
 void add_robot_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<supervisor::RunOptions>();
@@ -35,13 +25,7 @@ void add_robot_command(CLI::App& app, int& exit_code) {
       "The robot emulator: the simulated body behind the link protocol, for `pfnav run --link`.");
   cmd->add_option("--listen", *listen, "where to listen: udp://HOST:PORT or serial:///dev/X?baud=N")
       ->required();
-  cmd->add_option("--world", o->world, "a world file, or a shipped world's name")
-      ->capture_default_str();
-  cmd->add_option("--body", o->body, "a body file, or bioloid / bioloid-ideal")
-      ->capture_default_str();
-  cmd->add_option("--faults", o->faults, "a fault profile for the body (none / paper / harsh)")
-      ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "random seed of the body")->capture_default_str();
+  add_mission_options(*cmd, *o, "random seed of the body", MissionOptions::kBodyOnly);
   add_link_options(*cmd, *link);
   cmd->add_option("--for", *seconds, "stop after this many wall seconds (0: until interrupted)")
       ->check(CLI::NonNegativeNumber);
@@ -49,8 +33,6 @@ void add_robot_command(CLI::App& app, int& exit_code) {
     const auto setup = supervisor::load_setup(*o);
     robot::Body body(setup.body, setup.world, o->seed);
     auto transport = with_faults(link::open_transport(*listen, link::Role::kRobot), *link, o->seed);
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
     std::atomic<bool> stop{false};
     std::cerr << "pfnav robot: " << transport->describe() << ", world " << setup.world.name()
               << ", speed " << link->speed << "x; Ctrl-C stops\n";
@@ -59,7 +41,7 @@ void add_robot_command(CLI::App& app, int& exit_code) {
       while (!stop.load()) {
         const bool expired = *seconds > 0 && std::chrono::steady_clock::now() - start >
                                                  std::chrono::duration<double>(*seconds);
-        if (expired || g_interrupted.load()) stop.store(true);
+        if (expired || interrupted()) stop.store(true);
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
       }
     });

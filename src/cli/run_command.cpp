@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "link_setup.hpp"
+#include "mission_options.hpp"
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/supervisor/simulation.hpp"
 #include "serve_live.hpp"
@@ -18,16 +19,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto svg = std::make_shared<std::string>();
   auto* cmd = app.add_subcommand(
       "run", "Run one simulated mission: the Petri net supervisor drives the simulated robot.");
-  cmd->add_option("--mission", o->mission, "a mission file, or paper / robust / careful")
-      ->capture_default_str();
-  cmd->add_option("--world", o->world, "a world file, or a shipped world's name")
-      ->capture_default_str();
-  cmd->add_option("--body", o->body, "a body file, or bioloid / bioloid-ideal")
-      ->capture_default_str();
-  cmd->add_option("--faults", o->faults, "a fault profile file, or none / paper / harsh")
-      ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "random seed: the same seed gives the same run")
-      ->capture_default_str();
+  add_mission_options(*cmd, *o);
   cmd->add_option("--log", o->log_path, "write one JSON line per control cycle to FILE");
   cmd->add_option("--svg", *svg, "draw the trajectory, coloured by Petri net place");
   cmd->add_flag("--json", *json, "print the result as JSON");

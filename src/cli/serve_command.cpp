@@ -1,25 +1,15 @@
 // pfnav serve: the live monitor — a mission run live, with the dashboard and its API.
 
 #include <atomic>
-#include <csignal>
 #include <iostream>
 #include <memory>
 #include <thread>
 
 #include "commands.hpp"
+#include "mission_options.hpp"
 #include "serve_live.hpp"
 
 namespace pfnav::cli {
-
-namespace {
-
-// SIGINT/SIGTERM stop the server; a signal handler may only touch a lock-free atomic.
-std::atomic<bool> g_stop_serving{false};  // NOLINT: the one place a signal handler can write
-extern "C" void on_serve_signal(int) {
-  g_stop_serving.store(true);
-}
-
-}  // namespace
 
 std::string default_assets() {
   return std::string(PFNAV_SOURCE_DIR) + "/web/dist";
@@ -41,13 +31,7 @@ void add_serve_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--token", server->token, "a secret the controls must send as a bearer token");
   cmd->add_option("--assets", server->assets, "the built dashboard to serve at /")
       ->capture_default_str();
-  cmd->add_option("--mission", o->mission, "a mission file, or paper / robust / careful")
-      ->capture_default_str();
-  cmd->add_option("--world", o->world, "a world file, or a shipped world's name")
-      ->capture_default_str();
-  cmd->add_option("--faults", o->faults, "a fault profile (none / paper / harsh)")
-      ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "random seed")->capture_default_str();
+  add_mission_options(*cmd, *o);
   cmd->add_option("--speed", *speed, "simulated seconds per wall second")
       ->check(CLI::Range(0.01, 1000.0))
       ->capture_default_str();
@@ -66,14 +50,14 @@ void serve_live(const supervisor::RunOptions& run, const monitor::ServerOptions&
   std::cerr << "pfnav: the live monitor at http://" << server.host << ":" << port
             << "/ (API at /api/); Ctrl-C stops\n";
   if (start) mission.start();
-  std::signal(SIGINT, on_serve_signal);
-  std::signal(SIGTERM, on_serve_signal);
+  std::atomic<bool> served{false};
   std::thread watcher([&] {
-    while (!g_stop_serving.load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    while (!interrupted() && !served.load())
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
     http.stop();
   });
   http.serve();
-  g_stop_serving.store(true);
+  served.store(true);
   watcher.join();
 }
 

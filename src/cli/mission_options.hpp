@@ -1,0 +1,33 @@
+#pragma once
+// Options several subcommands share: what to run (mission, world, body, faults, seed), and
+// stopping cleanly on Ctrl-C or SIGTERM.
+
+#include <CLI/CLI.hpp>
+
+#include "pfnav/supervisor/simulation.hpp"
+
+namespace pfnav::cli {
+
+enum class MissionOptions { kAll, kBodyOnly };  // kBodyOnly: the robot's side (no --mission)
+
+inline void add_mission_options(
+    CLI::App& cmd, supervisor::RunOptions& o,
+    const char* seed_help = "random seed: the same seed gives the same run",
+    MissionOptions which = MissionOptions::kAll) {
+  if (which == MissionOptions::kAll)
+    cmd.add_option("--mission", o.mission, "a mission file, or paper / robust / careful")
+        ->capture_default_str();
+  cmd.add_option("--world", o.world, "a world file, or a shipped world's name")
+      ->capture_default_str();
+  cmd.add_option("--body", o.body, "a body file, or bioloid / bioloid-ideal")
+      ->capture_default_str();
+  cmd.add_option("--faults", o.faults,
+                 "a fault profile for the body: none / paper / harsh, or a file")
+      ->capture_default_str();
+  cmd.add_option("--seed", o.seed, seed_help)->capture_default_str();
+}
+
+// Installs SIGINT and SIGTERM handlers (once) and tells whether either has come.
+bool interrupted();
+
+}  // namespace pfnav::cli
