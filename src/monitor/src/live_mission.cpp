@@ -1,10 +1,21 @@
 #include "pfnav/monitor/live_mission.hpp"
 
+#include <time.h>
+
 #include <nlohmann/json.hpp>
 
 #include "pfnav/supervisor/supervisor.hpp"
 
 namespace pfnav::monitor {
+
+namespace {
+// The calling thread's CPU time: the loop's own work, whatever else the machine runs.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+}  // namespace
 
 LiveMission::LiveMission(supervisor::RunOptions options, double speed)
     : options_(std::move(options)),
@@ -50,8 +61,13 @@ void LiveMission::loop() {
         wall_start = Clock::now();
         was_running = true;
       }
+      const auto t0 = Clock::now();
+      const double cpu0 = thread_cpu_seconds();
       if (!run_->step()) running_.store(false);
       publish_locked();
+      ++loop_stats_.cycles;
+      loop_stats_.step_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+      loop_stats_.step_cpu_seconds += thread_cpu_seconds() - cpu0;
       sim_now = run_->result().sim_time_s;
     }
     // Pace: the simulated time may run `speed` times faster than the wall clock, and at most
@@ -108,6 +124,11 @@ void LiveMission::set_speed(double speed) {
 void LiveMission::inject_fault(const std::string& fault) {
   std::lock_guard lock(run_mutex_);
   run_->inject_fault(fault);
+}
+
+LiveMission::LoopStats LiveMission::loop_stats() const {
+  std::lock_guard lock(run_mutex_);
+  return loop_stats_;
 }
 
 Published LiveMission::latest() const {

@@ -40,6 +40,14 @@ class LiveMission {
   void inject_fault(const std::string& fault);  // InputError for an unknown one
 
   bool running() const { return running_.load(); }
+  // The control loop's own work: cycles stepped and the wall time they took (what readers
+  // must not slow down).
+  struct LoopStats {
+    std::uint64_t cycles = 0;
+    double step_seconds = 0;      // wall time
+    double step_cpu_seconds = 0;  // the loop thread's CPU time
+  };
+  LoopStats loop_stats() const;
   double speed() const { return speed_.load(); }
   // The newest published cycle, at once.
   Published latest() const;
@@ -64,6 +72,7 @@ class LiveMission {
   mutable std::mutex publish_mutex_;
   mutable std::condition_variable published_;
   Published latest_;
+  LoopStats loop_stats_;          // guarded by run_mutex_
   std::condition_variable wake_;  // the loop sleeps on it while paused
   std::mutex wake_mutex_;
   std::thread thread_;
