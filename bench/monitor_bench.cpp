@@ -31,10 +31,9 @@ struct Phase {
 
 Phase run_phase(int clients, double seconds) {
   supervisor::RunOptions o;
-  o.world = "config2";  // a long mission: it must not end during the phase
-  o.seed = 3;
-  // Simulated cycles take ~1-3 s; at 120× the loop makes about 50 cycles per second.
-  monitor::LiveMission mission(o, 120);
+  o.world = "corridor";  // a long mission (it times out at 900 s): it runs through the phase
+  // About 1 s of simulated time per cycle: at 50× the loop makes about 50 cycles per second.
+  monitor::LiveMission mission(o, 50);
   monitor::ServerOptions so;
   so.port = 0;
   monitor::MonitorServer server(mission, so);

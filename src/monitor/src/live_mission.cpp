@@ -21,6 +21,7 @@ LiveMission::LiveMission(supervisor::RunOptions options, double speed)
     : options_(std::move(options)),
       speed_(speed),
       run_(std::make_unique<supervisor::MissionRun>(options_)) {
+  fan_out_thread_ = std::thread([this] { fan_out(); });
   std::lock_guard lock(run_mutex_);
   publish_locked();
   thread_ = std::thread([this] { loop(); });
@@ -30,6 +31,24 @@ LiveMission::~LiveMission() {
   quit_.store(true);
   wake_.notify_all();
   thread_.join();
+  {
+    std::lock_guard lock(fan_out_mutex_);
+    fan_out_pending_ = true;
+  }
+  fan_out_.notify_one();
+  fan_out_thread_.join();
+}
+
+void LiveMission::fan_out() {
+  for (;;) {
+    {
+      std::unique_lock lock(fan_out_mutex_);
+      fan_out_.wait(lock, [&] { return fan_out_pending_; });
+      fan_out_pending_ = false;
+    }
+    published_.notify_all();
+    if (quit_.load()) return;
+  }
 }
 
 void LiveMission::publish_locked() {
@@ -38,7 +57,11 @@ void LiveMission::publish_locked() {
     std::lock_guard lock(publish_mutex_);
     latest_ = {latest_.sequence + 1, std::move(json)};
   }
-  published_.notify_all();
+  {
+    std::lock_guard lock(fan_out_mutex_);
+    fan_out_pending_ = true;
+  }
+  fan_out_.notify_one();
 }
 
 void LiveMission::loop() {

@@ -39,10 +39,12 @@ MonitorServer::MonitorServer(LiveMission& mission, ServerOptions options)
   http_->set_payload_max_length(64 * 1024);
   // A small send buffer bounds how far a slow client lags: its stream blocks after a few
   // cycles, and the next cycle it gets is the newest (it skips the rest).
+  // No Nagle: an event goes out at once, not after the client's delayed ACK (~40 ms).
   http_->set_socket_options([](socket_t sock) {
     int yes = 1, buffer = kSendBufferBytes;
     ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
     ::setsockopt(sock, SOL_SOCKET, SO_SNDBUF, &buffer, sizeof buffer);
+    ::setsockopt(sock, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
   });
   routes();
 }

@@ -63,6 +63,7 @@ class LiveMission {
  private:
   void loop();
   void publish_locked();
+  void fan_out();
 
   supervisor::RunOptions options_;
   std::atomic<double> speed_;
@@ -75,6 +76,12 @@ class LiveMission {
   LoopStats loop_stats_;          // guarded by run_mutex_
   std::condition_variable wake_;  // the loop sleeps on it while paused
   std::mutex wake_mutex_;
+  // Waking every reader costs a system call each: a thread of its own does it, so that the
+  // control loop's cost does not grow with the number of readers (it wakes one thread).
+  std::mutex fan_out_mutex_;
+  std::condition_variable fan_out_;
+  bool fan_out_pending_ = false;
+  std::thread fan_out_thread_;
   std::thread thread_;
 };
 
