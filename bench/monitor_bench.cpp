@@ -32,8 +32,8 @@ struct Phase {
 Phase run_phase(int clients, double seconds) {
   supervisor::RunOptions o;
   o.world = "corridor";  // a long mission (it times out at 900 s): it runs through the phase
-  // About 1 s of simulated time per cycle: at 50× the loop makes about 50 cycles per second.
-  monitor::LiveMission mission(o, 50);
+  // About 1.1 s of simulated time per cycle: at 55× the loop makes about 50 cycles per second.
+  monitor::LiveMission mission(o, 55);
   monitor::ServerOptions so;
   so.port = 0;
   monitor::MonitorServer server(mission, so);

@@ -1,4 +1,4 @@
-// A mission over a link (pfnav run --link, pfnav batch --link inproc).
+// A robot over a link for pfnav run --link, pfnav batch --link inproc and pfnav serve --link.
 
 #include <atomic>
 #include <thread>
@@ -11,60 +11,70 @@
 
 namespace pfnav::cli {
 
-// A mission over a link: to a robot (or `pfnav robot`) at `uri`, or, for "inproc", to an
-// emulator on a thread of this process with the run's world, body, faults and seed.
-supervisor::RunResult run_linked(supervisor::RunOptions o, const std::string& uri,
-                                 const LinkSetup& setup) {
+struct LinkSession::Parts {
   std::unique_ptr<link::Transport> pc, robot_end;
+  std::unique_ptr<robot::Body> body;
+  std::atomic<bool> stop{false};
+  std::thread emulator;
+  std::unique_ptr<supervisor::RobotPort> port;
+  ~Parts() {  // the emulator stops however the session ends
+    stop.store(true);
+    if (emulator.joinable()) emulator.join();
+  }
+};
+
+LinkSession::LinkSession(const supervisor::RunOptions& o, const std::string& uri,
+                         const LinkSetup& setup)
+    : parts_(std::make_unique<Parts>()) {
+  auto& p = *parts_;
   if (link::parse_uri(uri).scheme == "inproc") {
     auto [a, b] = link::make_inproc_pair();
-    pc = std::move(a);
-    robot_end = with_faults(std::move(b), setup, o.seed + 1);
+    p.pc = std::move(a);
+    p.robot_end = with_faults(std::move(b), setup, o.seed + 1);
   } else {
-    pc = link::open_transport(uri, link::Role::kPc);
+    p.pc = link::open_transport(uri, link::Role::kPc);
   }
-  pc = with_faults(std::move(pc), setup, o.seed);
-  std::atomic<bool> stop{false};
-  std::thread emulator_thread;
-  std::unique_ptr<robot::Body> body;
+  p.pc = with_faults(std::move(p.pc), setup, o.seed);
   const auto arena = supervisor::load_setup(o);
-  if (robot_end) {
-    body = std::make_unique<robot::Body>(arena.body, arena.world, o.seed);
-    emulator_thread = std::thread([&] {
+  if (p.robot_end) {
+    p.body = std::make_unique<robot::Body>(arena.body, arena.world, o.seed);
+    p.emulator = std::thread([&p, setup] {
       if (setup.protocol == "rc100") {
-        link::Rc100Emulator emulator(*robot_end, *body, setup.speed);
-        emulator.serve(stop);
+        link::Rc100Emulator emulator(*p.robot_end, *p.body, setup.speed);
+        emulator.serve(p.stop);
       } else {
-        link::RobotEmulator emulator(*robot_end, *body, emulator_options(setup));
-        emulator.serve(stop);
+        link::RobotEmulator emulator(*p.robot_end, *p.body, emulator_options(setup));
+        emulator.serve(p.stop);
       }
     });
   }
-  struct Join {  // the emulator stops however the run ends
-    std::atomic<bool>& stop;
-    std::thread& t;
-    ~Join() {
-      stop.store(true);
-      if (t.joinable()) t.join();
-    }
-  } join{stop, emulator_thread};
-  const auto no_answer = [&] {
-    return InputError(Diagnostic{
-        uri, {}, "link", "no robot answers (is `pfnav robot --listen " + uri + "` running?)", {}});
-  };
-  supervisor::RunResult r;
+  bool connected = false;
   if (setup.protocol == "rc100") {
-    link::Rc100Robot rc100(*pc, arena.body.motion, setup.speed);
-    if (!rc100.connect(std::chrono::seconds(3))) throw no_answer();
-    o.robot = &rc100;
-    r = supervisor::run_mission(o);
+    auto rc100 = std::make_unique<link::Rc100Robot>(*p.pc, arena.body.motion, setup.speed);
+    connected = rc100->connect(std::chrono::seconds(3));
+    p.port = std::move(rc100);
   } else {
-    link::LinkedRobot linked(*pc, link::LinkOptions{}.scaled(setup.speed));
-    if (!linked.connect(std::chrono::seconds(3))) throw no_answer();
-    o.robot = &linked;
-    r = supervisor::run_mission(o);
+    auto linked =
+        std::make_unique<link::LinkedRobot>(*p.pc, link::LinkOptions{}.scaled(setup.speed));
+    connected = linked->connect(std::chrono::seconds(3));
+    p.port = std::move(linked);
   }
-  return r;
+  if (!connected)
+    throw InputError(Diagnostic{
+        uri, {}, "link", "no robot answers (is `pfnav robot --listen " + uri + "` running?)", {}});
+}
+
+LinkSession::~LinkSession() = default;
+
+supervisor::RobotPort& LinkSession::port() {
+  return *parts_->port;
+}
+
+supervisor::RunResult run_linked(supervisor::RunOptions o, const std::string& uri,
+                                 const LinkSetup& setup) {
+  LinkSession session(o, uri, setup);
+  o.robot = &session.port();
+  return supervisor::run_mission(o);
 }
 
 }  // namespace pfnav::cli

@@ -51,9 +51,23 @@ inline link::EmulatorOptions emulator_options(const LinkSetup& s) {
   return o;
 }
 
-// A mission over a link: to a robot (or `pfnav robot`) at `uri`, or, for "inproc", to an
-// emulator on a thread of this process with the run's world, body, faults and seed. The run's
-// result carries the link statistics.
+// A robot over a link: at `uri` (the real one, or `pfnav robot`), or, for "inproc", an emulator
+// on a thread of this process with the run's world, body, faults and seed. Connects (InputError
+// when nothing answers within 3 s); the emulator stops with the session.
+class LinkSession {
+ public:
+  LinkSession(const supervisor::RunOptions& run, const std::string& uri, const LinkSetup& setup);
+  ~LinkSession();
+  LinkSession(const LinkSession&) = delete;
+  LinkSession& operator=(const LinkSession&) = delete;
+  supervisor::RobotPort& port();
+
+ private:
+  struct Parts;
+  std::unique_ptr<Parts> parts_;
+};
+
+// A mission over a link (a LinkSession); the run's result carries the link statistics.
 supervisor::RunResult run_linked(supervisor::RunOptions o, const std::string& uri,
                                  const LinkSetup& setup);
 

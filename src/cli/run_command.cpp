@@ -37,13 +37,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->callback([o, json, svg, uri, link_setup, ui, ui_port, &exit_code] {
     if (*ui) {
-      if (!uri->empty())
-        throw InputError(
-            Diagnostic{"--ui", {}, "cli", "--ui runs the simulator; not with --link", {}});
       monitor::ServerOptions server;
       server.port = *ui_port;
       server.assets = default_assets();
-      serve_live(*o, server, link_setup->speed, true);
+      serve_live(*o, server, link_setup->speed, true, *uri, link_setup.get());
       exit_code = kExitOk;
       return;
     }

@@ -36,14 +36,29 @@ void add_serve_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0.01, 1000.0))
       ->capture_default_str();
   cmd->add_flag("--start", *start, "start the mission at once (else: the dashboard's start)");
-  cmd->callback([o, server, speed, start, &exit_code] {
-    serve_live(*o, *server, *speed, *start);
+  auto uri = std::make_shared<std::string>();
+  auto link_setup = std::make_shared<LinkSetup>();
+  cmd->add_option("--link", *uri,
+                  "drive a robot over a link: udp://HOST:PORT, serial:///dev/X?baud=N or inproc");
+  cmd->add_option("--link-faults", link_setup->faults, "link fault profile (with --link)")
+      ->capture_default_str();
+  cmd->add_option("--protocol", link_setup->protocol, "pfnav or rc100 (with --link)")
+      ->check(CLI::IsMember({"pfnav", "rc100"}))
+      ->capture_default_str();
+  cmd->callback([o, server, speed, start, uri, link_setup, &exit_code] {
+    link_setup->speed = *speed;  // the emulator runs at the monitor's speed
+    serve_live(*o, *server, *speed, *start, *uri, link_setup.get());
     exit_code = kExitOk;
   });
 }
 
-void serve_live(const supervisor::RunOptions& run, const monitor::ServerOptions& server,
-                double speed, bool start) {
+void serve_live(supervisor::RunOptions run, const monitor::ServerOptions& server, double speed,
+                bool start, const std::string& link, const LinkSetup* link_setup) {
+  std::unique_ptr<LinkSession> session;
+  if (!link.empty()) {
+    session = std::make_unique<LinkSession>(run, link, link_setup ? *link_setup : LinkSetup{});
+    run.robot = &session->port();
+  }
   monitor::LiveMission mission(run, speed);
   monitor::MonitorServer http(mission, server);
   const int port = http.bind();

@@ -3,13 +3,15 @@
 
 #include <string>
 
+#include "link_setup.hpp"
 #include "pfnav/monitor/server.hpp"
 #include "pfnav/supervisor/simulation.hpp"
 
 namespace pfnav::cli {
 
 std::string default_assets();  // the built dashboard, web/dist
-void serve_live(const supervisor::RunOptions& run, const monitor::ServerOptions& server,
-                double speed, bool start);
+// With `link` non-empty the mission drives a robot over that link (LinkSession).
+void serve_live(supervisor::RunOptions run, const monitor::ServerOptions& server, double speed,
+                bool start, const std::string& link = "", const LinkSetup* link_setup = nullptr);
 
 }  // namespace pfnav::cli

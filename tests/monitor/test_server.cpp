@@ -8,7 +8,10 @@
 #include <thread>
 
 #include "pfnav/common/diagnostic.hpp"
+#include "pfnav/link/emulator.hpp"
+#include "pfnav/link/linked_robot.hpp"
 #include "pfnav/monitor/server.hpp"
+#include "pfnav/robot/body.hpp"
 
 namespace pfnav::monitor {
 namespace {
@@ -67,6 +70,8 @@ TEST(MonitorApi, TheNetHasItsPlacesTransitionsAndArcs) {
   EXPECT_DOUBLE_EQ(world["width"].get<double>(), 2.0);
   EXPECT_EQ(world["obstacles"].size(), 2u);
   EXPECT_EQ(world["obstacles"][0].size(), 4u);  // a box: four corners
+  EXPECT_EQ(json::parse(c.Get("/api/world?name=config2")->body)["name"], "config2");
+  EXPECT_EQ(c.Get("/api/world?name=atlantis")->status, 404);
 }
 
 TEST(MonitorApi, StepAndFireChangeTheState) {
@@ -141,6 +146,33 @@ TEST(MonitorApi, ATokenGuardsTheControlsAndIsNeededOffLoopback) {
   ServerOptions open;
   open.host = "0.0.0.0";
   EXPECT_THROW(MonitorServer(m, open), InputError);
+}
+
+TEST(MonitorApi, ALinkedRobotsStateCarriesTheLinkStatistics) {
+  // A robot emulator over an in-process link; the monitor sees only what comes over it.
+  auto [pc, robot_end] = link::make_inproc_pair();
+  supervisor::RunOptions run = Served::options();
+  const auto setup = supervisor::load_setup(run);
+  robot::Body body(setup.body, setup.world, 1);
+  link::EmulatorOptions eo;
+  eo.speed = 20;
+  link::RobotEmulator emulator(*robot_end, body, eo);
+  std::atomic<bool> stop{false};
+  std::thread serving([&] { emulator.serve(stop); });
+  link::LinkedRobot robot(*pc, link::LinkOptions{}.scaled(20));
+  ASSERT_TRUE(robot.connect(std::chrono::milliseconds(2000)));
+  run.robot = &robot;
+  {
+    Served s({}, 20, run);
+    for (int k = 0; k < 5; ++k) ASSERT_EQ(s.control({{"command", "step"}})->status, 200);
+    const auto state = json::parse(s.client().Get("/api/state")->body)["state"];
+    EXPECT_FALSE(state.contains("true_pose"));  // the truth is the robot's
+    ASSERT_TRUE(state.contains("link"));
+    EXPECT_GT(state["link"]["commands"].get<double>(), 0);
+    EXPECT_EQ(s.control({{"command", "fault"}, {"fault", "fall"}})->status, 400);  // not here
+  }
+  stop.store(true);
+  serving.join();
 }
 
 TEST(MonitorApi, EventsStreamEveryCycleAndASlowClientSkips) {

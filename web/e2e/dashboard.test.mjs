@@ -1,7 +1,8 @@
 // End to end in headless Chromium: `pfnav serve` with the built dashboard, driven by
 // playwright-core as a user would: load the page, start a mission and see the token move
 // through the places and the robot move in the arena, pause, step, fire a transition by hand,
-// inject a fall and see the robust net take it. Screenshots go to build/e2e/.
+// inject a fall and see the robust net take it, replay a run log and scrub through it.
+// Screenshots go to build/e2e/.
 //   node e2e/dashboard.test.mjs            (PFNAV_BINARY: the pfnav to serve with)
 import { spawn } from "node:child_process";
 import { existsSync, mkdirSync } from "node:fs";
@@ -100,6 +101,25 @@ async function run() {
   await page.waitForFunction(() =>
     document.querySelector('#net .place[data-id="P11"]').classList.contains("marked"));
   await page.screenshot({ path: `${artifacts}/04-fallen.png` });
+
+  // Replay a run log of another world: scrub to its start and to its end.
+  const log = `${artifacts}/replayed.log`;
+  const made = spawn(binary, ["run", "--world", "config2", "--seed", "2", "--log", log],
+    { stdio: "ignore" });
+  await new Promise((r) => made.on("exit", r));
+  await page.setInputFiles("#replay-file", log);
+  await page.waitForFunction(() => document.querySelector("#replay-status").textContent.startsWith("replaying"));
+  await page.waitForFunction(() => document.querySelectorAll("#arena .obstacle").length === 4);  // config2
+  const cycles = Number(await page.getAttribute("#scrub", "max")) + 1;
+  if (cycles < 20) fail(`the replayed log has only ${cycles} cycles`);
+  if (!(await page.textContent("#events")).includes("T10")) fail("the replay's end is not the knock-down");
+  await page.screenshot({ path: `${artifacts}/05-replay-end.png` });
+  await page.$eval("#scrub", (e) => { e.value = "0"; e.dispatchEvent(new Event("input")); });
+  await page.waitForFunction(() => document.querySelector("#replay-status").textContent.startsWith("replaying: cycle 1 "));
+  if ((await page.textContent("#events")).includes("T10")) fail("scrubbing back did not rewind");
+  await page.screenshot({ path: `${artifacts}/06-replay-start.png` });
+  await page.click("#live");
+  await page.waitForFunction(() => document.querySelector("#replay-status").textContent === "live");
   if (errors.length) fail(`page errors: ${errors.join("; ")}`);
 }
 

@@ -35,6 +35,7 @@ export interface CycleState {
   marking?: Record<string, number>;
   fired?: string | null;
   fis?: { inputs: number[]; activation: number[]; action: string; walk_cm: number; rules?: number[] };
+  link?: Record<string, number>;
 }
 export interface State {
   sequence: number;
@@ -52,7 +53,10 @@ async function json<T>(response: Response): Promise<T> {
 }
 
 export const getNet = () => fetch("/api/net").then((r) => json<Net>(r));
-export const getWorld = () => fetch("/api/world").then((r) => json<World>(r));
+export const getWorld = (name?: string) =>
+  fetch(name ? `/api/world?name=${encodeURIComponent(name)}` : "/api/world").then((r) =>
+    json<World>(r),
+  );
 export const getState = () => fetch("/api/state").then((r) => json<State>(r));
 
 export function control(body: Record<string, unknown>, token?: string) {

@@ -26,6 +26,7 @@ async function main() {
     arena.update(s);
     series.push(s.variables);
     fis.update(s);
+    showLink(s.link);
     $("place").textContent = s.place ?? "–";
     $("cycle").textContent = String(s.cycle);
     $("time").textContent = (s.time_s ?? 0).toFixed(1);
@@ -36,6 +37,23 @@ async function main() {
       while (events.children.length > 200) events.lastChild?.remove();
     }
     if (running !== undefined) setRunning(running);
+  };
+  // Over a link: its statistics (docs/protocol.md), the most telling first.
+  const showLink = (link?: Record<string, number>) => {
+    const panel = $("link-panel");
+    panel.hidden = !link;
+    if (!link) return;
+    const keys = ["loss", "link_losses", "retransmissions", "rtt_mean_ms", "commands", "crc_errors", "given_up"];
+    $("link").replaceChildren(
+      ...keys.filter((k) => k in link).flatMap((k) => {
+        const dt = document.createElement("dt");
+        dt.textContent = k.replaceAll("_", " ");
+        const dd = document.createElement("dd");
+        dd.dataset.key = k;
+        dd.textContent = k === "loss" ? `${(100 * link[k]).toFixed(1)} %` : link[k].toFixed(k.endsWith("ms") ? 2 : 0);
+        return [dt, dd];
+      }),
+    );
   };
   const setRunning = (running: boolean) => {
     const status = $("status");
@@ -50,10 +68,11 @@ async function main() {
   };
   showState(first);
 
+  let replaying: CycleState[] | null = null;  // a loaded run log: live events are not shown
   const stream = new EventSource("/api/events");
   stream.onmessage = (e) => {
     const id = Number(e.lastEventId);
-    if (id <= lastSequence) return;
+    if (replaying || id <= lastSequence) return;
     lastSequence = id;
     show(JSON.parse(e.data) as CycleState);
   };
@@ -74,6 +93,53 @@ async function main() {
   $("fire").onclick = () => act({ command: "fire", transition: select.value });
   $("fall").onclick = () => act({ command: "fault", fault: "fall" });
   $("speed").onchange = () => act({ command: "speed", speed: Number($<HTMLInputElement>("speed").value) });
+  // Replay: a run log's cycles, drawn up to the scrubbed one (the views are rebuilt from the
+  // start, so that the path and the series are those of the cycles before it).
+  const arenaSvg = $<HTMLElement>("arena") as unknown as SVGSVGElement;
+  const scrub = $<HTMLInputElement>("scrub");
+  const fresh = async (worldName?: string) => {
+    arenaSvg.replaceChildren();
+    arena = new ArenaView(arenaSvg, await getWorld(worldName));
+    series.clear();
+    events.replaceChildren();
+  };
+  const drawUpTo = async (k: number) => {
+    if (!replaying) return;
+    await fresh(replayWorld);
+    for (let i = 0; i <= k && i < replaying.length; ++i) show(replaying[i]);
+    $("replay-status").textContent = `replaying: cycle ${replaying[k]?.cycle ?? 0} of ${replaying.length}`;
+    $("world").textContent = `${replayWorld ?? "?"} (log)`;
+  };
+  let replayWorld: string | undefined;
+  $<HTMLInputElement>("replay-file").onchange = async (e) => {
+    const file = (e.target as HTMLInputElement).files?.[0];
+    if (!file) return;
+    const lines = (await file.text()).split("\n").filter((l) => l.trim());
+    try {
+      const parsed = lines.map((l) => JSON.parse(l));
+      const header = parsed.find((l) => "pfnav_log" in l);
+      replayWorld = header?.world;
+      replaying = parsed.filter((l) => !("pfnav_log" in l)) as CycleState[];
+    } catch (err) {
+      $("error").textContent = `not a run log: ${(err as Error).message}`;
+      return;
+    }
+    scrub.max = String(Math.max(0, replaying.length - 1));
+    scrub.value = scrub.max;
+    scrub.disabled = false;
+    $<HTMLButtonElement>("live").disabled = false;
+    await drawUpTo(replaying.length - 1);
+  };
+  scrub.oninput = () => drawUpTo(Number(scrub.value));
+  $("live").onclick = async () => {
+    replaying = null;
+    scrub.disabled = true;
+    $<HTMLButtonElement>("live").disabled = true;
+    $("replay-status").textContent = "live";
+    await fresh();
+    showState(await getState());
+  };
+
   $("reset").onclick = async () => {
     await act({ command: "reset", world: $<HTMLSelectElement>("reset-world").value });
     const w = await getWorld();

@@ -208,9 +208,7 @@ std::string LiveMission::world_name() const {
 
 namespace pfnav::monitor {
 
-std::string LiveMission::world_json() const {
-  std::lock_guard lock(run_mutex_);
-  const auto& w = run_->world();
+std::string world_json(const world::World& w) {
   nlohmann::json j = {{"name", w.name()}, {"width", w.width()}, {"height", w.height()}};
   j["obstacles"] = nlohmann::json::array();
   for (const auto& o : w.obstacles()) {
@@ -222,6 +220,11 @@ std::string LiveMission::world_json() const {
   j["target"] = {{"x", t.center.x}, {"y", t.center.y}, {"radius", t.radius}, {"color", t.color}};
   j["start"] = {{"x", w.start().x}, {"y", w.start().y}, {"heading", w.start().heading}};
   return j.dump();
+}
+
+std::string LiveMission::world_json() const {
+  std::lock_guard lock(run_mutex_);
+  return monitor::world_json(run_->world());
 }
 
 }  // namespace pfnav::monitor

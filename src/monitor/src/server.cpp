@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "pfnav/common/diagnostic.hpp"
+#include "pfnav/world/world.hpp"
 
 namespace pfnav::monitor {
 
@@ -81,8 +82,15 @@ void MonitorServer::routes() {
   s.Get("/api/net", [this](const httplib::Request&, httplib::Response& res) {
     res.set_content(mission_.net_json(), "application/json");
   });
-  s.Get("/api/world", [this](const httplib::Request&, httplib::Response& res) {
-    res.set_content(mission_.world_json(), "application/json");
+  s.Get("/api/world", [this](const httplib::Request& req, httplib::Response& res) {
+    if (!req.has_param("name")) return res.set_content(mission_.world_json(), "application/json");
+    try {  // another world, for a replayed log
+      res.set_content(
+          world_json(world::read_world_file(world::resolve_world(req.get_param_value("name")))),
+          "application/json");
+    } catch (const InputError& e) {
+      reply_error(res, 404, e.what());
+    }
   });
   s.Get("/api/state", [this](const httplib::Request&, httplib::Response& res) {
     const auto latest = mission_.latest();

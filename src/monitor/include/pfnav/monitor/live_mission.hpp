@@ -21,6 +21,9 @@ struct Published {
   std::shared_ptr<const std::string> json;  // the cycle's state (the run log line's keys)
 };
 
+// A world as the monitor API gives it (GET /api/world).
+std::string world_json(const world::World& w);
+
 class LiveMission {
  public:
   explicit LiveMission(supervisor::RunOptions options, double speed = 1);
