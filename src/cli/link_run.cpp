@@ -1,6 +1,7 @@
 // A robot over a link for pfnav run --link, pfnav batch --link inproc and pfnav serve --link.
 
 #include <atomic>
+#include <optional>
 #include <thread>
 
 #include "link_setup.hpp"
@@ -13,6 +14,7 @@ namespace pfnav::cli {
 
 struct LinkSession::Parts {
   std::unique_ptr<link::Transport> pc, robot_end;
+  std::optional<supervisor::SimulationSetup> arena;  // the emulator's body refers to its world
   std::unique_ptr<robot::Body> body;
   std::atomic<bool> stop{false};
   std::thread emulator;
@@ -35,7 +37,8 @@ LinkSession::LinkSession(const supervisor::RunOptions& o, const std::string& uri
     p.pc = link::open_transport(uri, link::Role::kPc);
   }
   p.pc = with_faults(std::move(p.pc), setup, o.seed);
-  const auto arena = supervisor::load_setup(o);
+  p.arena = supervisor::load_setup(o);
+  const auto& arena = *p.arena;
   if (p.robot_end) {
     p.body = std::make_unique<robot::Body>(arena.body, arena.world, o.seed);
     p.emulator = std::thread([&p, setup] {
