@@ -26,9 +26,12 @@ endif()
 function(pfnav_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                            -Wno-sign-conversion -Wnon-virtual-dtor)
-  # GCC 12 reports false -Wrestrict/-Warray-bounds on std::string at -O3 (GCC bug 105329).
+  # GCC 12 reports false -Wrestrict/-Wstringop-overflow on std::string at -O3 (GCC bug 105329),
+  # with link-time optimisation at the link too.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(${target} PRIVATE -Wno-restrict)
+    target_link_options(${target} PRIVATE -Wno-restrict -Wno-stringop-overflow
+                        -Wno-stringop-overread)
   endif()
   if(PFNAV_WERROR)
     target_compile_options(${target} PRIVATE -Werror)

@@ -1,5 +1,7 @@
 // pfnav serve: the live monitor — a mission run live, with the dashboard and its API.
 
+#include <sched.h>
+
 #include <atomic>
 #include <iostream>
 #include <memory>
@@ -36,6 +38,11 @@ void add_serve_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0.01, 1000.0))
       ->capture_default_str();
   cmd->add_flag("--start", *start, "start the mission at once (else: the dashboard's start)");
+  auto loop_cpu = std::make_shared<int>(-1);
+  cmd->add_option("--loop-cpu", *loop_cpu,
+                  "run the control loop on this CPU alone and the server on the others "
+                  "(keeps the loop's timing whatever the clients do; docs/monitor.md)")
+      ->check(CLI::Range(0, CPU_SETSIZE - 1));
   auto uri = std::make_shared<std::string>();
   auto link_setup = std::make_shared<LinkSetup>();
   cmd->add_option("--link", *uri,
@@ -45,21 +52,46 @@ void add_serve_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--protocol", link_setup->protocol, "pfnav or rc100 (with --link)")
       ->check(CLI::IsMember({"pfnav", "rc100"}))
       ->capture_default_str();
-  cmd->callback([o, server, speed, start, uri, link_setup, &exit_code] {
+  cmd->callback([o, server, speed, start, loop_cpu, uri, link_setup, &exit_code] {
     link_setup->speed = *speed;  // the emulator runs at the monitor's speed
-    serve_live(*o, *server, *speed, *start, *uri, link_setup.get());
+    serve_live(*o, *server, *speed, *start, *uri, link_setup.get(), *loop_cpu);
     exit_code = kExitOk;
   });
 }
 
+namespace {
+// Every CPU the process may use but `cpu`, for the threads made from now on; InputError when
+// `cpu` is not one of them or is the only one.
+void leave_cpu_to_the_loop(int cpu) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) != 0 || !CPU_ISSET(cpu, &set) || CPU_COUNT(&set) < 2)
+    throw InputError(Diagnostic{
+        "--loop-cpu",
+        {},
+        "option",
+        "CPU " + std::to_string(cpu) + " is not one of at least two this process may use",
+        {}});
+  CPU_CLR(cpu, &set);
+  sched_setaffinity(0, sizeof set, &set);
+}
+}  // namespace
+
 void serve_live(supervisor::RunOptions run, const monitor::ServerOptions& server, double speed,
-                bool start, const std::string& link, const LinkSetup* link_setup) {
+                bool start, const std::string& link, const LinkSetup* link_setup, int loop_cpu) {
+  if (loop_cpu >= 0) leave_cpu_to_the_loop(loop_cpu);
   std::unique_ptr<LinkSession> session;
   if (!link.empty()) {
     session = std::make_unique<LinkSession>(run, link, link_setup ? *link_setup : LinkSetup{});
     run.robot = &session->port();
   }
   monitor::LiveMission mission(run, speed);
+  if (loop_cpu >= 0 && !mission.pin_loop_to_cpu(loop_cpu))
+    throw InputError(Diagnostic{"--loop-cpu",
+                                {},
+                                "option",
+                                "cannot run the control loop on CPU " + std::to_string(loop_cpu),
+                                {}});
   monitor::MonitorServer http(mission, server);
   const int port = http.bind();
   std::cerr << "pfnav: the live monitor at http://" << server.host << ":" << port

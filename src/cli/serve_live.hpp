@@ -10,8 +10,10 @@
 namespace pfnav::cli {
 
 std::string default_assets();  // the built dashboard, web/dist
-// With `link` non-empty the mission drives a robot over that link (LinkSession).
+// With `link` non-empty the mission drives a robot over that link (LinkSession); with
+// `loop_cpu` >= 0 the control loop runs on that CPU alone (InputError when it cannot).
 void serve_live(supervisor::RunOptions run, const monitor::ServerOptions& server, double speed,
-                bool start, const std::string& link = "", const LinkSetup* link_setup = nullptr);
+                bool start, const std::string& link = "", const LinkSetup* link_setup = nullptr,
+                int loop_cpu = -1);
 
 }  // namespace pfnav::cli

@@ -212,5 +212,31 @@ TEST(MonitorApi, EventsStreamEveryCycleAndASlowClientSkips) {
   EXPECT_GT(ids.back() - ids.front() + 1, static_cast<long>(ids.size()));
 }
 
+TEST(LiveMission, ThePublishedStateIsTheLoopsNewestCycleStampedWhenItEnded) {
+  supervisor::RunOptions run;
+  run.world = "config2";
+  LiveMission mission(run, 1000);
+  EXPECT_TRUE(mission.pin_loop_to_cpu(0));
+  EXPECT_FALSE(mission.pin_loop_to_cpu(-1));
+  EXPECT_FALSE(mission.pin_loop_to_cpu(CPU_SETSIZE));
+  const auto first = mission.latest();
+  mission.start();
+  while (mission.loop_stats().cycles < 20)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  mission.pause();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the fan-out thread publishes
+  const auto last = mission.latest();
+  EXPECT_GT(last.sequence, first.sequence);
+  EXPECT_GE(last.at, first.at);
+  EXPECT_LE(last.at, std::chrono::steady_clock::now());
+  // The loop's newest cycle (serialised by the fan-out thread, after the loop went on).
+  const auto summary = json::parse(mission.summary_json());
+  EXPECT_EQ(json::parse(*last.json)["cycle"], summary["cycles"]);
+  const auto stats = mission.loop_stats();
+  EXPECT_GE(stats.cycles, 20u);
+  EXPECT_GT(stats.step_cpu_seconds, 0);
+  EXPECT_GE(stats.late_seconds, 0);
+}
+
 }  // namespace
 }  // namespace pfnav::monitor

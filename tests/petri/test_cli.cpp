@@ -201,6 +201,13 @@ TEST(Cli, BadLinksAreNamedErrors) {
   EXPECT_NE(listen.err.find("/dev/no-such-tty"), std::string::npos) << listen.err;
 }
 
+TEST(Cli, ServeRefusesALoopCpuItCannotHave) {
+  const auto r = run("serve --port 0 --loop-cpu 1000");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--loop-cpu: error: [option] CPU 1000 is not one of"), std::string::npos)
+      << r.err;
+}
+
 TEST(Cli, BatchDoesNotDependOnJobsAndResumesAndShards) {
   const auto one = run("batch --world config1 --runs 12 --jobs 1 --json");
   const auto two = run("batch --world config1 --runs 12 --jobs 2 --json");

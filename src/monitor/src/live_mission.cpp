@@ -1,6 +1,11 @@
 #include "pfnav/monitor/live_mission.hpp"
 
+#include <pthread.h>
+#include <sched.h>
 #include <time.h>
+
+#include <algorithm>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -31,20 +36,24 @@ LiveMission::~LiveMission() {
   quit_.store(true);
   wake_.notify_all();
   thread_.join();
-  {
-    std::lock_guard lock(fan_out_mutex_);
-    fan_out_pending_ = true;
-  }
-  fan_out_.notify_one();
+  notify_readers();
   fan_out_thread_.join();
 }
 
 void LiveMission::fan_out() {
   for (;;) {
+    bool serialize = false;
+    std::chrono::steady_clock::time_point cycle_end;
     {
       std::unique_lock lock(fan_out_mutex_);
       fan_out_.wait(lock, [&] { return fan_out_pending_; });
       fan_out_pending_ = false;
+      serialize = std::exchange(fan_out_serialize_, false);
+      cycle_end = fan_out_cycle_end_;
+    }
+    if (serialize && !quit_.load()) {
+      std::lock_guard lock(run_mutex_);
+      publish_locked(cycle_end);
     }
     published_.notify_all();
     if (quit_.load()) return;
@@ -52,14 +61,30 @@ void LiveMission::fan_out() {
 }
 
 void LiveMission::publish_locked() {
+  publish_locked(std::chrono::steady_clock::now());
+  notify_readers();
+}
+
+void LiveMission::publish_locked(std::chrono::steady_clock::time_point cycle_end) {
   auto json = std::make_shared<const std::string>(run_->state_json());
-  {
-    std::lock_guard lock(publish_mutex_);
-    latest_ = {latest_.sequence + 1, std::move(json)};
-  }
+  std::lock_guard lock(publish_mutex_);
+  latest_ = {latest_.sequence + 1, std::move(json), cycle_end};
+}
+
+void LiveMission::notify_readers() {
   {
     std::lock_guard lock(fan_out_mutex_);
     fan_out_pending_ = true;
+  }
+  fan_out_.notify_one();
+}
+
+void LiveMission::request_publish(std::chrono::steady_clock::time_point cycle_end) {
+  {
+    std::lock_guard lock(fan_out_mutex_);
+    fan_out_pending_ = true;
+    fan_out_serialize_ = true;
+    fan_out_cycle_end_ = cycle_end;
   }
   fan_out_.notify_one();
 }
@@ -69,6 +94,7 @@ void LiveMission::loop() {
   double sim_start = 0;
   auto wall_start = Clock::now();
   bool was_running = false;
+  Clock::time_point due;  // when the next cycle should start
   while (!quit_.load()) {
     if (!running_.load()) {
       std::unique_lock lock(wake_mutex_);
@@ -77,31 +103,34 @@ void LiveMission::loop() {
       continue;
     }
     double sim_now = 0;
+    Clock::time_point cycle_end;
     {
       std::lock_guard lock(run_mutex_);
       if (!was_running) {  // (re)started: pace from here
-        sim_start = run_->result().sim_time_s;
+        sim_start = run_->time_s();
         wall_start = Clock::now();
         was_running = true;
+        due = wall_start;
       }
       const auto t0 = Clock::now();
+      loop_stats_.late_seconds += std::max(0.0, std::chrono::duration<double>(t0 - due).count());
       const double cpu0 = thread_cpu_seconds();
       if (!run_->step()) running_.store(false);
-      publish_locked();
+      cycle_end = Clock::now();
       ++loop_stats_.cycles;
-      loop_stats_.step_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+      loop_stats_.step_seconds += std::chrono::duration<double>(cycle_end - t0).count();
       loop_stats_.step_cpu_seconds += thread_cpu_seconds() - cpu0;
-      sim_now = run_->result().sim_time_s;
+      sim_now = run_->time_s();
     }
+    request_publish(cycle_end);
     // Pace: the simulated time may run `speed` times faster than the wall clock, and at most
     // 200 cycles per second go out (a cycle that takes no simulated time still takes 5 ms).
-    const auto due =
+    const auto paced =
         wall_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
                          (sim_now - sim_start) / std::max(speed_.load(), 1e-3)));
-    const auto earliest = Clock::now() + std::chrono::milliseconds(5);
+    due = std::max(paced, Clock::now() + std::chrono::milliseconds(5));
     std::unique_lock lock(wake_mutex_);
-    wake_.wait_until(lock, std::max(due, earliest),
-                     [&] { return quit_.load() || !running_.load(); });
+    wake_.wait_until(lock, due, [&] { return quit_.load() || !running_.load(); });
   }
 }
 
@@ -138,6 +167,14 @@ bool LiveMission::fire(const std::string& transition) {
   const bool fired = run_->fire(transition);
   if (fired) publish_locked();
   return fired;
+}
+
+bool LiveMission::pin_loop_to_cpu(int cpu) {
+  if (cpu < 0 || cpu >= CPU_SETSIZE) return false;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  return pthread_setaffinity_np(thread_.native_handle(), sizeof set, &set) == 0;
 }
 
 void LiveMission::set_speed(double speed) {

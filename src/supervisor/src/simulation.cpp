@@ -145,7 +145,7 @@ struct MissionRun::Impl {
     supervisor = std::make_unique<Supervisor>(mission, ctx);
     if (!o.log_path.empty()) open_log();
     result.trajectory.push_back({where(), place_id()});
-    state = cycle_json(place_id(), 0);  // cycle 0: the initial marking, the first frame
+    state_place = supervisor->current_place();  // cycle 0: the initial marking, the first frame
   }
 
   std::string place_id() const { return supervisor->net().place(supervisor->current_place()).id; }
@@ -177,12 +177,13 @@ struct MissionRun::Impl {
     log << header_json().dump() << '\n' << std::flush;
   }
 
-  nlohmann::json cycle_json(const std::string& place, std::size_t fired_before) const {
+  // The last cycle as its log line, built only when asked for (a batch never asks).
+  std::string state_json() const {
     const auto& sup = *supervisor;
     nlohmann::json line;
     line["cycle"] = sup.cycles();
     line["time_s"] = robot.time_s();
-    line["place"] = place;
+    line["place"] = sup.net().place(state_place).id;
     if (truth) line["true_pose"] = {body.pose().x, body.pose().y, body.pose().heading};
     line["believed_pose"] = {ctx.x, ctx.y, ctx.heading};
     line["senses"] = nlohmann::json::array();
@@ -192,7 +193,7 @@ struct MissionRun::Impl {
     for (std::size_t p = 0; p < sup.marking().size(); ++p) {
       if (sup.marking()[p] > 0) line["marking"][sup.net().place(p).id] = sup.marking()[p];
     }
-    line["fired"] = sup.fired().size() > fired_before
+    line["fired"] = sup.fired().size() > state_fired_before
                         ? nlohmann::json(sup.net().transition(sup.fired().back()).id)
                         : nlohmann::json();
     line["fis"] = {{"inputs", {vars[Var::kFront], vars[Var::kLeft], vars[Var::kRight]}},
@@ -208,20 +209,19 @@ struct MissionRun::Impl {
     line["commands"] = nlohmann::json::array();
     for (std::size_t k = 0; k < robot.commands().size(); ++k)
       line["commands"].push_back(detail::command_json(robot.commands()[k], robot.outcomes()[k]));
-    return line;
+    return line.dump();
   }
 
   bool step() {
     if (ended) return false;
-    const std::size_t fired_before = supervisor->fired().size();
-    const std::string place = place_id();
+    state_fired_before = supervisor->fired().size();
+    state_place = supervisor->current_place();
     robot.commands().clear();
     robot.outcomes().clear();
     robot.senses().clear();
     ended = !supervisor->cycle();
-    result.trajectory.push_back({where(), place});
-    state = cycle_json(place, fired_before);
-    if (log.is_open()) log << state.dump() << '\n' << std::flush;
+    result.trajectory.push_back({where(), supervisor->net().place(state_place).id});
+    if (log.is_open()) log << state_json() << '\n' << std::flush;
     return !ended;
   }
 
@@ -255,7 +255,9 @@ struct MissionRun::Impl {
   Context ctx;
   std::unique_ptr<Supervisor> supervisor;
   std::ofstream log;
-  nlohmann::json state;  // the last cycle, as its log line
+  // The last cycle: the place whose activity ran and how many transitions had fired before it.
+  std::size_t state_place = 0;
+  std::size_t state_fired_before = 0;
   bool ended = false;
 };
 
@@ -270,6 +272,9 @@ bool MissionRun::finished() const {
 RunResult MissionRun::result() const {
   return impl_->summary();
 }
+double MissionRun::time_s() const {
+  return impl_->robot.time_s();
+}
 const Supervisor& MissionRun::supervisor() const {
   return *impl_->supervisor;
 }
@@ -277,7 +282,7 @@ const world::World& MissionRun::world() const {
   return impl_->setup.world;
 }
 std::string MissionRun::state_json() const {
-  return impl_->state.dump();
+  return impl_->state_json();
 }
 
 bool MissionRun::fire(const std::string& transition_id) {
@@ -287,7 +292,8 @@ bool MissionRun::fire(const std::string& transition_id) {
     const std::size_t fired_before = impl_->supervisor->fired().size();
     if (!impl_->supervisor->fire_by_hand(t)) return false;
     // The state shows the new marking and the transition fired (the same cycle).
-    impl_->state = impl_->cycle_json(impl_->place_id(), fired_before);
+    impl_->state_place = impl_->supervisor->current_place();
+    impl_->state_fired_before = fired_before;
     return true;
   }
   throw InputError(Diagnostic{transition_id, {}, "mission", "the net has no such transition", {}});

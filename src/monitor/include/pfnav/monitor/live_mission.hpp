@@ -5,6 +5,7 @@
 // never hold the control loop up (a reader that falls behind skips cycles).
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -17,8 +18,9 @@
 namespace pfnav::monitor {
 
 struct Published {
-  std::uint64_t sequence = 0;               // 1, 2, ... per published cycle
-  std::shared_ptr<const std::string> json;  // the cycle's state (the run log line's keys)
+  std::uint64_t sequence = 0;                // 1, 2, ... per published cycle
+  std::shared_ptr<const std::string> json;   // the cycle's state (the run log line's keys)
+  std::chrono::steady_clock::time_point at;  // when it was published (latency measurements)
 };
 
 // A world as the monitor API gives it (GET /api/world).
@@ -40,6 +42,9 @@ class LiveMission {
   // false when the transition is not enabled; InputError when the net has no such transition.
   bool fire(const std::string& transition);
   void set_speed(double speed);
+  // Runs the control loop on that CPU only (keeping its caches its own while the server's
+  // threads run on the others); false when the system refuses (e.g. no such CPU).
+  bool pin_loop_to_cpu(int cpu);
   void inject_fault(const std::string& fault);  // InputError for an unknown one
 
   bool running() const { return running_.load(); }
@@ -49,6 +54,7 @@ class LiveMission {
     std::uint64_t cycles = 0;
     double step_seconds = 0;      // wall time
     double step_cpu_seconds = 0;  // the loop thread's CPU time
+    double late_seconds = 0;      // how much later than due the cycles started (the pacing)
   };
   LoopStats loop_stats() const;
   double speed() const { return speed_.load(); }
@@ -65,7 +71,12 @@ class LiveMission {
 
  private:
   void loop();
+  // Publishes the current state now (run_mutex_ held): the controls, whose callers read it next.
   void publish_locked();
+  void publish_locked(std::chrono::steady_clock::time_point cycle_end);
+  // The control loop's publication: the fan-out thread serialises the state, off the loop.
+  void request_publish(std::chrono::steady_clock::time_point cycle_end);
+  void notify_readers();
   void fan_out();
 
   supervisor::RunOptions options_;
@@ -79,11 +90,14 @@ class LiveMission {
   LoopStats loop_stats_;          // guarded by run_mutex_
   std::condition_variable wake_;  // the loop sleeps on it while paused
   std::mutex wake_mutex_;
-  // Waking every reader costs a system call each: a thread of its own does it, so that the
-  // control loop's cost does not grow with the number of readers (it wakes one thread).
+  // Serialising a cycle's state and waking every reader (a system call each) is done by a
+  // thread of its own, so that the control loop's cost is its control work only, whatever
+  // the number of readers (it wakes one thread).
   std::mutex fan_out_mutex_;
   std::condition_variable fan_out_;
-  bool fan_out_pending_ = false;
+  bool fan_out_pending_ = false;    // wake the readers
+  bool fan_out_serialize_ = false;  // and first publish the loop's newest cycle
+  std::chrono::steady_clock::time_point fan_out_cycle_end_;
   std::thread fan_out_thread_;
   std::thread thread_;
 };

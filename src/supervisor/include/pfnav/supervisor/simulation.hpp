@@ -59,7 +59,7 @@ class MissionRun {
   MissionRun(const MissionRun&) = delete;
   MissionRun& operator=(const MissionRun&) = delete;
 
-  // One control cycle (and its log line); false once the mission has ended.
+  // One control cycle (and its log line, with --log); false once the mission has ended.
   bool step();
   bool finished() const;
   // Fires an enabled transition by hand, whatever its guard says; false when it is not
@@ -69,6 +69,7 @@ class MissionRun {
   // link (the body is the robot's).
   void inject_fault(const std::string& fault);
   RunResult result() const;  // so far (outcome "running" until it ends)
+  double time_s() const;     // the robot's clock (cheap: result() copies the whole path)
   const Supervisor& supervisor() const;
   const world::World& world() const;
   // The last cycle as a JSON object with the keys of a log line (docs/cli.md).
