@@ -1,6 +1,6 @@
-# The careful mission (--mission careful): the robust mission, plus an obstacle memory and a
-# corridor scan before each walk to the goal, which avoid most collisions with corners the IR
-# beams miss (docs/supervisor.md, "Collisions"); slower, and worse in tight clutter.
+# The careful mission (--mission careful): the robust mission, plus an obstacle memory, walks in
+# 5 cm steps and corridor scans, which avoid most collisions with corners the IR beams miss
+# (docs/supervisor.md, "Collisions"); slower, and worse in tight clutter.
 # Like the robust mission, it runs the paper's mission on the robust net
 # (supervisor-robust.pnml), which adds a fall (get up, then search again), a lost link (hold
 # still, resume the same activity when it returns) and a low battery (safe stop). Fault guards
@@ -8,20 +8,23 @@
 name: careful
 net: supervisor-robust.pnml
 fis: wall-follower.fll
-# Walks stay clear of the IR hits of the last 6 motions (corners between the beams), and a walk
-# to the goal first scans ±20° of its corridor (docs/supervisor.md, "Collisions").
+# Walks stay 5 cm sideways clear of the IR hits of the last 6 motions (corners between the
+# beams), go as 5 cm walks sensed after each, and scan their corridor first: ±40° before a walk
+# to the goal, ±20° before an exploring one (docs/supervisor.md, "Collisions").
 obstacle_memory_motions: 6
+obstacle_memory_margin_cm: 5
+walk_in_steps: true
 places:
   P1: wait                                   # Robot waiting instruction
   P2: { activity: search, sweep_deg: [0, 40, -40, 80, -80] }   # searching goal (pan sweep)
   P3: turn_to_goal                           # turning
   P4: { activity: focus, tolerance_deg: 6 }  # camera focusing goal
   P5: compute_distance                       # calculating distance (eq. 1)
-  P6: { activity: walk_to_goal, reach_cm: 19, scan_deg: 20 }   # walking towards goal
+  P6: { activity: walk_to_goal, reach_cm: 19, scan_deg: 40 }   # walking towards goal
   P7: knock_down                             # knocking down goal
   P8: done                                   # task done
   P9: { activity: explore, search_every: 4 } # exploring (FIS)
-  P10: { activity: change_direction, turn_deg: 30 }            # changing direction
+  P10: { activity: change_direction, turn_deg: 30, scan_deg: 20 } # changing direction
   P11: get_up                               # Robot fallen, getting up
   P12: safe_stop                            # Robot stopped safely (battery low)
   P13: hold                                 # Link lost while waiting (holding still)

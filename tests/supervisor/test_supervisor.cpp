@@ -222,6 +222,76 @@ TEST(Activities, WalksStayClearOfRememberedCornersAndScanFirst) {
   EXPECT_EQ(g.robot.commands.back().motion, robot::Motion::kWalkLong);
 }
 
+TEST(Activities, WalksInStepsAreShortWalksSensedAfterEachAndStopWhenTheWayCloses) {
+  Harness h;
+  h.ctx.walk_in_steps = true;
+  auto walk = activity("walk_to_goal", {{"reach_cm", {19}}});
+  h.ctx.look();
+  h.ctx.target_distance_cm = 100;
+  walk->step(h.ctx);  // open space: a long walk as six short ones
+  ASSERT_EQ(h.robot.commands.size(), 6u);
+  for (const auto& c : h.robot.commands) EXPECT_EQ(c.motion, robot::Motion::kWalkShort);
+  // The same walk, but after the second step something appears 28 cm ahead (12 cm from the
+  // body's front edge, less than a short walk and the 10 cm margin): it stops there.
+  Harness g;
+  struct Closing final : RobotPort {
+    ScriptedRobot& inner;
+    int walks = 0;
+    explicit Closing(ScriptedRobot& r) : inner(r) {}
+    robot::Outcome execute(const robot::Command& c) override {
+      if (c.motion == robot::Motion::kWalkShort && ++walks == 2) inner.front = 28;
+      return inner.execute(c);
+    }
+    robot::SensorFrame sense() override { return inner.sense(); }
+    double time_s() const override { return inner.time_s(); }
+    bool link_ok() const override { return true; }
+  } closing(g.robot);
+  Context ctx{closing, g.vars, g.nav, g.ir, g.camera, g.ctx.focal_px};
+  ctx.walk_in_steps = true;
+  ctx.look();
+  ctx.target_distance_cm = 100;
+  walk->step(ctx);
+  EXPECT_EQ(closing.walks, 2);
+  EXPECT_EQ(g.vars[Var::kStepDone], 1);
+}
+
+TEST(Activities, NearTheTargetTheFrontBeamDecidesWhenItIsReached) {
+  Harness h;
+  auto walk = activity("walk_to_goal", {{"reach_cm", {19}}});
+  // Eq. 1 says 24 cm (not yet within reach), but the front beam sees the target 6 cm from the
+  // body's edge: a short walk (5 ± 0.75 cm) might touch it; near enough to knock.
+  h.robot.front = h.ctx.edge_cm + 6;
+  h.ctx.look();
+  h.ctx.target_distance_cm = 24;
+  walk->step(h.ctx);
+  EXPECT_EQ(h.vars[Var::kReached], 1);
+  EXPECT_TRUE(h.robot.commands.empty());
+  // 9 cm: one short walk is safe.
+  h.vars.clear_outcomes();
+  h.robot.front = h.ctx.edge_cm + 9;
+  h.ctx.look();
+  h.ctx.target_distance_cm = 27;
+  walk->step(h.ctx);
+  ASSERT_EQ(h.robot.commands.size(), 1u);
+  EXPECT_EQ(h.robot.commands[0].motion, robot::Motion::kWalkShort);
+}
+
+TEST(Activities, ExploringWalksScanTheirCorridorWhenTheMissionSays) {
+  Harness h;
+  auto explore = activity("explore");
+  auto change = activity("change_direction", {{"turn_deg", {30}}, {"scan_deg", {20}}});
+  h.ctx.look();  // all clear: the FIS walks forward, long
+  explore->step(h.ctx);
+  ASSERT_EQ(h.ctx.pending.action, navigation::Action::kForward);
+  change->step(h.ctx);
+  // ±20° in 10° pieces (2 + 4 + 2 turns, back to the heading), then the walk.
+  ASSERT_EQ(h.robot.commands.size(), 9u);
+  EXPECT_EQ(h.robot.commands[0].motion, robot::Motion::kTurnLeft);
+  EXPECT_EQ(h.robot.commands[2].motion, robot::Motion::kTurnRight);
+  EXPECT_NE(h.robot.commands.back().motion, robot::Motion::kTurnLeft);
+  EXPECT_NE(h.robot.commands.back().motion, robot::Motion::kTurnRight);
+}
+
 TEST(Activities, ExploreTurnsAwayFromARememberedObstacleTheFisCannotSee) {
   Harness h;
   h.ctx.memory = navigation::ObstacleMemory(6);
@@ -270,6 +340,18 @@ TEST(Activities, KnockDownRetriesThenGivesUp) {
   EXPECT_STREQ(h.ctx.finished, "knock_failed");
 }
 
+TEST(Activities, KnockDownStepsCloserOnlyWhenTheStepCannotTouchTheTarget) {
+  Harness h;
+  auto knock = activity("knock_down", {{"attempts", {3}}});
+  h.robot.knock_works = false;
+  h.robot.front = h.ctx.edge_cm + 5.5;  // a 5 cm step (σ 0.75 cm) could touch it: no step
+  h.ctx.look();
+  knock->enter(h.ctx);
+  knock->step(h.ctx);
+  ASSERT_EQ(h.robot.commands.size(), 1u);
+  EXPECT_EQ(h.robot.commands[0].motion, robot::Motion::kKnockDown);
+}
+
 TEST(Activities, UnknownActivitiesAndParametersAreErrors) {
   EXPECT_THROW(activity("dance"), InputError);
   try {
@@ -308,6 +390,20 @@ TEST(MissionFile, EveryPlaceAndTransitionMustBeBound) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("m.yaml:4:26: error"), std::string::npos) << e.what();
+  }
+  const auto careful = read_mission_file(resolve_mission("careful"));
+  EXPECT_TRUE(careful.walk_in_steps);
+  EXPECT_EQ(careful.obstacle_memory_margin_cm, 5);
+  const auto paper = read_mission_file(kModels + "mission-paper.yaml");
+  EXPECT_FALSE(paper.walk_in_steps);
+  EXPECT_EQ(paper.obstacle_memory_margin_cm, 3);
+  for (const char* bad : {"walk_in_steps: often\n", "obstacle_memory_margin_cm: -1\n"}) {
+    try {
+      read_mission(head + bad, "m.yaml");
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("m.yaml:4:"), std::string::npos) << e.what();
+    }
   }
 }
 

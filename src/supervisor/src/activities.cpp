@@ -50,15 +50,29 @@ class Params {
 };
 
 // Remembered obstacle points are placed by dead reckoning: keep them this far from the body's
-// side and from its front.
-constexpr double kMemoryLateralMarginM = 0.03, kMemoryAheadMarginCm = 3;
+// front (and sideways by the mission's obstacle_memory_margin_cm).
+constexpr double kMemoryAheadMarginCm = 3;
+// What a walk keeps between the body and the target the front beam sees (a short walk's length
+// varies by 15 %, σ ≈ 0.75 cm): 3σ on the way, 2σ for the knock's last step (an arm reaches
+// 6 cm, so a step must not stop short of that either).
+constexpr double kTargetMarginCm = 2.5, kKnockStepMarginCm = 1.0;
 // The target as seen by eq. 1 and dead reckoning is this uncertain (the front beam sees it too).
 constexpr double kTargetUncertaintyM = 0.12;
+
+constexpr double kShortWalkCm = 5;
+// Within this the front beam may see the target itself (beyond it, anything it sees is in the
+// way).
+constexpr double kTargetNearCm = 45;
+
+// From the body's front edge to what the front beam sees, cm.
+double front_gap_cm(const Context& c) {
+  return c.vars[Var::kFront] - c.edge_cm;
+}
 
 // How far the body can walk before the remembered IR hits (the corridor a walk sweeps).
 navigation::Clearance remembered_clearance(const Context& c) {
   const navigation::Disk target{c.target_x, c.target_y, c.target_seen ? kTargetUncertaintyM : -1.0};
-  return c.memory.clearance({c.x, c.y, c.heading}, c.radius_m, kMemoryLateralMarginM, 10.0,
+  return c.memory.clearance({c.x, c.y, c.heading}, c.radius_m, c.memory_margin_m, 10.0,
                             c.stats.motions, target);
 }
 
@@ -74,6 +88,26 @@ std::optional<Motion> safe_walk(const Context& c, double wanted_cm, double margi
   if (wanted_cm >= 10 && room >= 15) return Motion::kWalkMedium;
   if (room >= 5) return Motion::kWalkShort;
   return std::nullopt;
+}
+
+// A walk of `m`; with the mission's walk_in_steps, as short walks with the IR read after each
+// (the side beams record what the body passes; dead reckoning drifts less between checks): it
+// stops as soon as the next short walk would not be safe or a step bumped.
+robot::Outcome walk(Context& c, Motion m, double margin_cm) {
+  if (!c.walk_in_steps || m == Motion::kWalkShort) return c.command({m, 0});
+  const int pieces = m == Motion::kWalkLong ? 6 : 3;  // 30 and 15 cm in 5 cm walks
+  robot::Outcome total;
+  for (int k = 0; k < pieces; ++k) {
+    if (k > 0 && !safe_walk(c, 5, margin_cm)) break;
+    const auto o = c.command({Motion::kWalkShort, 0});
+    total.duration_s += o.duration_s;
+    total.moved_m += o.moved_m;
+    total.bumped = o.bumped;
+    total.fell = o.fell;
+    total.refused = o.refused;
+    if (o.bumped || o.fell || o.refused) break;
+  }
+  return total;
 }
 
 // Looks left and right of the heading by `deg` and back, the IR streaming into the obstacle
@@ -168,20 +202,29 @@ struct WalkToGoal final : Activity {
     }
     const double left = d - reach_cm;
     const double front = c.vars[Var::kFront];
-    if (front < 45 && front + margin_cm < d) {  // an obstacle before the target
+    if (front < kTargetNearCm && front + margin_cm < d) {  // an obstacle before the target
       c.vars[Var::kBlocked] = 1;
       c.ignore_target_moves = explore_moves;
       c.vars[Var::kStepDone] = 1;
       return;
     }
-    // Near the target the front IR sees the target itself: keep only a small margin then.
-    const double margin = front + 12 >= d ? 0.0 : margin_cm;
+    // Near the target the front IR sees the target itself: keep only a small margin then, and
+    // when even a short walk would come too close, it is near enough to knock (which steps
+    // closer if it must).
+    const bool sees_target = front + 12 >= d;
+    if (sees_target && front_gap_cm(c) < kShortWalkCm + kTargetMarginCm) {
+      c.vars[Var::kReached] = 1;
+      return;
+    }
+    const double margin = sees_target ? kTargetMarginCm : margin_cm;
     auto m = safe_walk(c, left, margin);
     if (m && *m != Motion::kWalkShort) {
       scan_corridor(c, scan_deg);
       m = safe_walk(c, left, margin);
     }
-    if (!m || c.command({*m, 0}).bumped) {  // blocked, or hit something the beams missed
+    // What shows up ahead on the way is an obstacle unless the target is near.
+    const double on_the_way = d > kTargetNearCm ? margin_cm : margin;
+    if (!m || walk(c, *m, on_the_way).bumped) {  // blocked, or hit what the beams missed
       c.vars[Var::kBlocked] = 1;
       c.ignore_target_moves = explore_moves;
     }
@@ -203,7 +246,7 @@ struct KnockDown final : Activity {
       c.finished = "knock_failed";
       return;
     }
-    c.command({Motion::kWalkShort, 0});
+    if (front_gap_cm(c) >= kShortWalkCm + kKnockStepMarginCm) c.command({Motion::kWalkShort, 0});
   }
 };
 
@@ -239,8 +282,9 @@ struct Explore final : Activity {
 // P10: carry out the FIS's action: turn (or turn around), then walk its length unless
 // something is right ahead.
 struct ChangeDirection final : Activity {
-  double turn_deg, stop_cm;
-  ChangeDirection(double t, double s) : turn_deg(t), stop_cm(s) {}  // s: margin ahead
+  double turn_deg, stop_cm, scan_deg;
+  ChangeDirection(double t, double s, double scan)
+      : turn_deg(t), stop_cm(s), scan_deg(scan) {}  // s: margin ahead
   void step(Context& c) override {
     switch (c.pending.action) {
       case navigation::Action::kTurnLeft:
@@ -256,6 +300,10 @@ struct ChangeDirection final : Activity {
         break;
     }
     auto m = safe_walk(c, c.pending.walk_cm, stop_cm);
+    if (m && *m != Motion::kWalkShort && scan_deg > 0) {
+      scan_corridor(c, scan_deg);
+      m = safe_walk(c, c.pending.walk_cm, stop_cm);
+    }
     if (!m && c.pending.action == navigation::Action::kForward) {
       // The FIS sees the way clear but something remembered is in the corridor: turn away from
       // it, and walk if the way is clear then.
@@ -263,7 +311,7 @@ struct ChangeDirection final : Activity {
       c.command({side > 0 ? Motion::kTurnRight : Motion::kTurnLeft, turn_deg});
       m = safe_walk(c, c.pending.walk_cm, stop_cm);
     }
-    if (m && c.command({*m, 0}).bumped) bump_reflex(c, 60);
+    if (m && walk(c, *m, stop_cm).bumped) bump_reflex(c, 60);
     ++c.moves_since_search;
     if (c.ignore_target_moves > 0) --c.ignore_target_moves;
     c.vars[Var::kDirectionDone] = 1;
@@ -334,8 +382,9 @@ std::unique_ptr<Activity> make_activity(const ActivityBinding& b, const std::str
                                      static_cast<int>(p.get("loop_visits", 4)));
   }
   if (a == "change_direction") {
-    const auto p = with({"turn_deg", "stop_cm"});
-    return std::make_unique<ChangeDirection>(p.get("turn_deg", 30), p.get("stop_cm", 15));
+    const auto p = with({"turn_deg", "stop_cm", "scan_deg"});
+    return std::make_unique<ChangeDirection>(p.get("turn_deg", 30), p.get("stop_cm", 15),
+                                             p.get("scan_deg", 0));
   }
   if (a == "get_up") {
     with({});

@@ -50,6 +50,16 @@ class MissionReader {
         if (!(motions >= 0 && motions <= 1000) || motions != std::floor(motions))
           fail(v, "'obstacle_memory_motions' is a whole number of motions from 0 to 1000");
         m.obstacle_memory_motions = static_cast<int>(motions);
+      } else if (key == "obstacle_memory_margin_cm") {
+        m.obstacle_memory_margin_cm = number(v, key);
+        if (!(m.obstacle_memory_margin_cm >= 0 && m.obstacle_memory_margin_cm <= 50))
+          fail(v, "'obstacle_memory_margin_cm' is a distance from 0 to 50 cm");
+      } else if (key == "walk_in_steps") {
+        try {
+          m.walk_in_steps = v.as<bool>();
+        } catch (const YAML::Exception&) {
+          fail(v, "'walk_in_steps' is true or false");
+        }
       } else if (key == "places")
         places(v, m);
       else if (key == "transitions")
@@ -57,7 +67,8 @@ class MissionReader {
       else
         fail(kv.first, "unknown key '" + key +
                            "' (expected name, description, net, fis, places, transitions, "
-                           "time_limit_s, cycle_limit, obstacle_memory_motions)");
+                           "time_limit_s, cycle_limit, obstacle_memory_motions, "
+                           "obstacle_memory_margin_cm, walk_in_steps)");
     }
     for (const char* key : {"net", "places", "transitions"}) {
       if (!root[key]) fail(root, std::string("missing '") + key + "'");

@@ -59,6 +59,8 @@ struct Context {
   LoopDetector loops;
   // IR hits of the last motions, in the dead-reckoned frame (off unless the mission asks).
   navigation::ObstacleMemory memory{0};
+  double memory_margin_m = 0.03;      // walks keep this far sideways from remembered points
+  bool walk_in_steps = false;         // walks as short walks, sensed after each (the mission says)
   double target_x = 0, target_y = 0;  // where the target was last seen (dead-reckoned frame)
   int loops_broken = 0;
   // Dead reckoning from the commanded motions (the supervisor does not know the true pose).

@@ -34,6 +34,11 @@ struct MissionFile {
   // How many motions the IR hits are remembered to keep walks clear of corners the beams miss
   // (0: not at all, as in the paper).
   int obstacle_memory_motions = 0;
+  // How far walks keep sideways from remembered points (dead reckoning drifts), cm.
+  double obstacle_memory_margin_cm = 3;
+  // Walks go as short walks with the IR read after each (stopping when the way closes), as
+  // turns go in pieces of 10°; off: a walk is one motion, as in the paper.
+  bool walk_in_steps = false;
   int cycle_limit = 20000;
 };
 
