@@ -222,6 +222,26 @@ TEST(Activities, WalksStayClearOfRememberedCornersAndScanFirst) {
   EXPECT_EQ(g.robot.commands.back().motion, robot::Motion::kWalkLong);
 }
 
+TEST(Activities, AWalkToTheGoalStepsRoundARememberedCorner) {
+  Harness h;
+  h.ctx.memory = navigation::ObstacleMemory(6);
+  auto walk = activity("walk_to_goal", {{"reach_cm", {19}}});
+  h.ctx.look();
+  h.ctx.target_distance_cm = 100;
+  // A corner just ahead on the left, in the body's way: not even a short walk passes it. The
+  // walk turns 20° right (in two sensed pieces), walks on, and is not blocked.
+  h.ctx.memory.record(0.15, 0.10, h.ctx.stats.motions);
+  walk->step(h.ctx);
+  ASSERT_GE(h.robot.commands.size(), 3u);
+  EXPECT_EQ(h.robot.commands[0].motion, robot::Motion::kTurnRight);
+  EXPECT_EQ(h.robot.commands[1].motion, robot::Motion::kTurnRight);
+  EXPECT_NEAR(h.robot.commands[0].angle_deg + h.robot.commands[1].angle_deg, 20, 1e-9);
+  EXPECT_NE(h.robot.commands.back().motion, robot::Motion::kTurnRight);
+  EXPECT_EQ(h.vars[Var::kStepDone], 1);
+  EXPECT_EQ(h.vars[Var::kBlocked], 0);
+  EXPECT_EQ(h.ctx.ignore_target_moves, 0);
+}
+
 TEST(Activities, WalksInStepsAreShortWalksSensedAfterEachAndStopWhenTheWayCloses) {
   Harness h;
   h.ctx.walk_in_steps = true;

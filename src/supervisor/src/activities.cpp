@@ -60,6 +60,8 @@ constexpr double kTargetMarginCm = 2.5, kKnockStepMarginCm = 1.0;
 constexpr double kTargetUncertaintyM = 0.12;
 
 constexpr double kShortWalkCm = 5;
+// A walk to the goal that a remembered point stops turns this far away from it and walks on.
+constexpr double kDeflectDeg = 20;
 // Within this the front beam may see the target itself (beyond it, anything it sees is in the
 // way).
 constexpr double kTargetNearCm = 45;
@@ -224,6 +226,20 @@ struct WalkToGoal final : Activity {
     }
     // What shows up ahead on the way is an obstacle unless the target is near.
     const double on_the_way = d > kTargetNearCm ? margin_cm : margin;
+    if (!m) {
+      // Something remembered beside the way (a corner the beams saw while scanning): step
+      // round it, and aim at the target again next time.
+      const int side = remembered_clearance(c).side;
+      if (side != 0) {
+        c.command({side > 0 ? Motion::kTurnRight : Motion::kTurnLeft, kDeflectDeg});
+        m = safe_walk(c, 15, margin_cm);
+        if (m && !walk(c, *m, margin_cm).bumped) {
+          c.vars[Var::kStepDone] = 1;
+          return;
+        }
+        m.reset();
+      }
+    }
     if (!m || walk(c, *m, on_the_way).bumped) {  // blocked, or hit what the beams missed
       c.vars[Var::kBlocked] = 1;
       c.ignore_target_moves = explore_moves;
