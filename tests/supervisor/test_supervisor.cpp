@@ -413,11 +413,14 @@ TEST(MissionFile, EveryPlaceAndTransitionMustBeBound) {
   }
   const auto careful = read_mission_file(resolve_mission("careful"));
   EXPECT_TRUE(careful.walk_in_steps);
+  EXPECT_TRUE(careful.loops_to_least_visited);
   EXPECT_EQ(careful.obstacle_memory_margin_cm, 5);
   const auto paper = read_mission_file(kModels + "mission-paper.yaml");
   EXPECT_FALSE(paper.walk_in_steps);
+  EXPECT_FALSE(paper.loops_to_least_visited);
   EXPECT_EQ(paper.obstacle_memory_margin_cm, 3);
-  for (const char* bad : {"walk_in_steps: often\n", "obstacle_memory_margin_cm: -1\n"}) {
+  for (const char* bad :
+       {"walk_in_steps: often\n", "obstacle_memory_margin_cm: -1\n", "loop_break: spin\n"}) {
     try {
       read_mission(head + bad, "m.yaml");
       ADD_FAILURE() << bad;
@@ -557,6 +560,23 @@ TEST(Replay, ALoggedRunReplaysWithTheSameDecisionsAndATamperedOneNamesTheCycle) 
   EXPECT_EQ(bad.mismatch.rfind("cycle ", 0), 0u) << bad.mismatch;
   std::ofstream(log + ".junk") << "{\"pfnav_log\": 1, \"mission\": \"nope\"}\nnot json\n";
   EXPECT_THROW(replay_log(log + ".junk"), InputError);
+}
+
+TEST(Replay, TheCarefulMissionReplaysToo) {
+  // Its memory, walks in steps and loop breaking come from the mission file in replay as well.
+  const std::string log =
+      ::testing::TempDir() + "/careful_" + std::to_string(::getpid()) + ".jsonl";
+  RunOptions o;
+  o.mission = "careful";
+  o.world = "config2";
+  o.seed = 2;
+  o.log_path = log;
+  const auto r = run_mission(o);
+  EXPECT_GT(r.loops_broken, 0);
+  const auto replayed = replay_log(log);
+  EXPECT_TRUE(replayed.matches) << replayed.mismatch;
+  EXPECT_EQ(replayed.cycles, r.cycles);
+  EXPECT_EQ(replayed.outcome, r.outcome);
 }
 
 TEST(MissionRun, StepsACycleAtATimeAndFiresByHand) {

@@ -53,8 +53,8 @@ class Params {
 // front (and sideways by the mission's obstacle_memory_margin_cm).
 constexpr double kMemoryAheadMarginCm = 3;
 // What a walk keeps between the body and the target the front beam sees (a short walk's length
-// varies by 15 %, σ ≈ 0.75 cm): 3σ on the way, 2σ for the knock's last step (an arm reaches
-// 6 cm, so a step must not stop short of that either).
+// varies by 15 %, σ ≈ 0.75 cm): over 3σ on the way; about 1.3σ for the knock's last step, which
+// must not stop short of the arm's 6 cm reach either.
 constexpr double kTargetMarginCm = 2.5, kKnockStepMarginCm = 1.0;
 // The target as seen by eq. 1 and dead reckoning is this uncertain (the front beam sees it too).
 constexpr double kTargetUncertaintyM = 0.12;
@@ -274,6 +274,30 @@ struct Done final : Activity {
   }
 };
 
+// A loop is left towards where the exploration has been least: of the eight directions, the one
+// whose cell half a metre away has the fewest visits (among equals the smallest turn, forward
+// first; turning round last).
+void leave_towards_the_least_visited(Context& c) {
+  constexpr double kLook = 0.5, kPi = 3.14159265358979323846;
+  int best_k = 4, best = 1 << 30;
+  for (const int k : {0, 1, -1, 2, -2, 3, -3, 4}) {
+    const double a = c.heading + k * kPi / 4;
+    const int n = c.loops.visits(c.x + kLook * std::cos(a), c.y + kLook * std::sin(a));
+    if (n < best) {
+      best = n;
+      best_k = k;
+    }
+  }
+  if (best_k == 0) {
+    c.pending.action = navigation::Action::kForward;
+  } else if (best_k == 4) {
+    c.pending.action = navigation::Action::kTurnAround;
+  } else {
+    c.pending.action = best_k > 0 ? navigation::Action::kTurnLeft : navigation::Action::kTurnRight;
+    c.pending_turn_deg = 45.0 * std::abs(best_k);
+  }
+}
+
 // P9: ask the FIS what to do (or, every few moves, ask for a new search); a loop (the same
 // dead-reckoned cell visited again and again) is broken by turning around on the other wall.
 struct Explore final : Activity {
@@ -286,8 +310,12 @@ struct Explore final : Activity {
       return;
     }
     c.pending = c.navigator.decide({c.vars[Var::kFront], c.vars[Var::kLeft], c.vars[Var::kRight]});
+    c.pending_turn_deg = 0;
     if (c.loops.visit(c.x, c.y, loop_visits)) {
-      c.pending.action = navigation::Action::kTurnAround;
+      if (c.loops_to_least_visited)
+        leave_towards_the_least_visited(c);
+      else
+        c.pending.action = navigation::Action::kTurnAround;
       c.navigator.forget_last_turn();
       ++c.loops_broken;
     }
@@ -304,10 +332,10 @@ struct ChangeDirection final : Activity {
   void step(Context& c) override {
     switch (c.pending.action) {
       case navigation::Action::kTurnLeft:
-        c.command({Motion::kTurnLeft, turn_deg});
+        c.command({Motion::kTurnLeft, c.pending_turn_deg > 0 ? c.pending_turn_deg : turn_deg});
         break;
       case navigation::Action::kTurnRight:
-        c.command({Motion::kTurnRight, turn_deg});
+        c.command({Motion::kTurnRight, c.pending_turn_deg > 0 ? c.pending_turn_deg : turn_deg});
         break;
       case navigation::Action::kTurnAround:
         c.command({Motion::kTurnAround, 180});

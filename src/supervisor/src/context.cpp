@@ -13,12 +13,22 @@ constexpr double kRememberBelowCm = 90;
 constexpr double kSweepStepDeg = 10;
 }  // namespace
 
-bool LoopDetector::visit(double x, double y, int limit) {
+namespace {
+std::size_t loop_cell(double x, double y) {
   const auto cell = [](double v) {
-    const int c = static_cast<int>(std::floor(v / kCell)) + kSide / 2;
-    return std::clamp(c, 0, kSide - 1);
+    const int c = static_cast<int>(std::floor(v / LoopDetector::kCell)) + LoopDetector::kSide / 2;
+    return std::clamp(c, 0, LoopDetector::kSide - 1);
   };
-  auto& n = counts_[static_cast<std::size_t>(cell(y) * kSide + cell(x))];
+  return static_cast<std::size_t>(cell(y) * LoopDetector::kSide + cell(x));
+}
+}  // namespace
+
+int LoopDetector::visits(double x, double y) const {
+  return counts_[loop_cell(x, y)];
+}
+
+bool LoopDetector::visit(double x, double y, int limit) {
+  auto& n = counts_[loop_cell(x, y)];
   if (++n < limit) return false;
   n = 0;
   return true;
@@ -29,6 +39,13 @@ void Context::set_body(const robot::BodyParams& body) {
   ir_offset_m = body.ir.mount_offset_m;
   ir_deg = {body.ir.front_deg, body.ir.left_deg, body.ir.right_deg};
   edge_cm = 100 * (radius_m - ir_offset_m);
+}
+
+void Context::set_mission(const MissionFile& mission) {
+  memory = navigation::ObstacleMemory(mission.obstacle_memory_motions);
+  memory_margin_m = mission.obstacle_memory_margin_cm / 100;
+  walk_in_steps = mission.walk_in_steps;
+  loops_to_least_visited = mission.loops_to_least_visited;
 }
 
 void Context::perceive(const robot::SensorFrame& f) {

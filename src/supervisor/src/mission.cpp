@@ -60,6 +60,11 @@ class MissionReader {
         } catch (const YAML::Exception&) {
           fail(v, "'walk_in_steps' is true or false");
         }
+      } else if (key == "loop_break") {
+        const auto how = v.IsScalar() ? v.as<std::string>() : std::string();
+        if (how != "turn_around" && how != "least_visited")
+          fail(v, "'loop_break' is turn_around or least_visited");
+        m.loops_to_least_visited = how == "least_visited";
       } else if (key == "places")
         places(v, m);
       else if (key == "transitions")
@@ -68,7 +73,7 @@ class MissionReader {
         fail(kv.first, "unknown key '" + key +
                            "' (expected name, description, net, fis, places, transitions, "
                            "time_limit_s, cycle_limit, obstacle_memory_motions, "
-                           "obstacle_memory_margin_cm, walk_in_steps)");
+                           "obstacle_memory_margin_cm, walk_in_steps, loop_break)");
     }
     for (const char* key : {"net", "places", "transitions"}) {
       if (!root[key]) fail(root, std::string("missing '") + key + "'");

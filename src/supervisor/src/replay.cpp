@@ -100,7 +100,7 @@ ReplayResult replay_log(const std::string& path) {
     const robot::Camera camera(params.camera);
     Context ctx(robot, vars, navigator, ir, params.camera, camera.focal_px());
     ctx.set_body(params);
-    ctx.memory = navigation::ObstacleMemory(mission.obstacle_memory_motions);
+    ctx.set_mission(mission);
     for (const auto& f : head.at("senses")) robot.frames.push_back(detail::frame_from_json(f));
     Supervisor sup(mission, ctx);
     result.mission = mission.name;

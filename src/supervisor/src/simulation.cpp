@@ -141,9 +141,7 @@ struct MissionRun::Impl {
     result.world = setup.world.name();
     result.seed = o.seed;
     ctx.set_body(setup.body);
-    ctx.memory = navigation::ObstacleMemory(mission.obstacle_memory_motions);
-    ctx.memory_margin_m = mission.obstacle_memory_margin_cm / 100;
-    ctx.walk_in_steps = mission.walk_in_steps;
+    ctx.set_mission(mission);
     supervisor = std::make_unique<Supervisor>(mission, ctx);
     if (!o.log_path.empty()) open_log();
     result.trajectory.push_back({where(), place_id()});

@@ -11,6 +11,7 @@
 #include "pfnav/navigation/wall_follower.hpp"
 #include "pfnav/perception/ir_calibration.hpp"
 #include "pfnav/robot/body_params.hpp"
+#include "pfnav/supervisor/mission.hpp"
 #include "pfnav/supervisor/robot_port.hpp"
 #include "pfnav/supervisor/variables.hpp"
 
@@ -24,6 +25,8 @@ class LoopDetector {
   static constexpr double kCell = 0.25;  // m
   // Counts a visit; true when this cell has now been visited `limit` times (then forgotten).
   bool visit(double x, double y, int limit);
+  // How often the cell at (x, y) was visited since it last made a loop.
+  int visits(double x, double y) const;
 
  private:
   std::array<std::uint8_t, kSide * kSide> counts_{};
@@ -54,14 +57,16 @@ struct Context {
   double pan_deg = 0;
   // Exploration state.
   navigation::Decision pending;
+  double pending_turn_deg = 0;  // a turn of this size instead of the activity's (0: its own)
   int moves_since_search = 0;
   int ignore_target_moves = 0;  // after a blocked approach, explore before looking again
   LoopDetector loops;
   // IR hits of the last motions, in the dead-reckoned frame (off unless the mission asks).
   navigation::ObstacleMemory memory{0};
-  double memory_margin_m = 0.03;      // walks keep this far sideways from remembered points
-  bool walk_in_steps = false;         // walks as short walks, sensed after each (the mission says)
-  double target_x = 0, target_y = 0;  // where the target was last seen (dead-reckoned frame)
+  double memory_margin_m = 0.03;  // walks keep this far sideways from remembered points
+  bool walk_in_steps = false;     // walks as short walks, sensed after each (the mission says)
+  bool loops_to_least_visited = false;  // a loop is left towards the least visited cell
+  double target_x = 0, target_y = 0;    // where the target was last seen (dead-reckoned frame)
   int loops_broken = 0;
   // Dead reckoning from the commanded motions (the supervisor does not know the true pose).
   double x = 0, y = 0, heading = 0;
@@ -72,6 +77,8 @@ struct Context {
 
   // The body's footprint and IR mounts.
   void set_body(const robot::BodyParams& body);
+  // What the mission says about navigating: the obstacle memory, walks in steps, loops.
+  void set_mission(const MissionFile& mission);
   // Executes a motion, counts it, integrates it, and senses afterwards.
   robot::Outcome command(const robot::Command& c);
   // A fresh frame without moving.

@@ -39,6 +39,9 @@ struct MissionFile {
   // Walks go as short walks with the IR read after each (stopping when the way closes), as
   // turns go in pieces of 10°; off: a walk is one motion, as in the paper.
   bool walk_in_steps = false;
+  // How an exploration loop is broken: turn around ("turn_around", the default), or head for
+  // where the exploration has been least ("least_visited").
+  bool loops_to_least_visited = false;
   int cycle_limit = 20000;
 };
 
