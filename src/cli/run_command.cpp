@@ -39,7 +39,6 @@ void add_run_command(CLI::App& app, int& exit_code) {
     if (*ui) {
       monitor::ServerOptions server;
       server.port = *ui_port;
-      server.assets = default_assets();
       serve_live(*o, server, link_setup->speed, true, *uri, link_setup.get());
       exit_code = kExitOk;
       return;

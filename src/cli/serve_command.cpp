@@ -13,16 +13,11 @@
 
 namespace pfnav::cli {
 
-std::string default_assets() {
-  return std::string(PFNAV_SOURCE_DIR) + "/web/dist";
-}
-
 void add_serve_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<supervisor::RunOptions>();
   auto server = std::make_shared<monitor::ServerOptions>();
   auto speed = std::make_shared<double>(1.0);
   auto start = std::make_shared<bool>(false);
-  server->assets = default_assets();
   auto* cmd = app.add_subcommand(
       "serve", "The live monitor: a mission run live, its dashboard and API (docs/monitor.md).");
   cmd->add_option("--port", server->port, "TCP port (0: any free one, printed)")
@@ -31,8 +26,8 @@ void add_serve_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--host", server->host, "address to bind (not 127.0.0.1: needs --token)")
       ->capture_default_str();
   cmd->add_option("--token", server->token, "a secret the controls must send as a bearer token");
-  cmd->add_option("--assets", server->assets, "the built dashboard to serve at /")
-      ->capture_default_str();
+  cmd->add_option("--assets", server->assets,
+                  "a directory to serve at / instead of the dashboard built in (e.g. web/dist)");
   add_mission_options(*cmd, *o);
   cmd->add_option("--speed", *speed, "simulated seconds per wall second")
       ->check(CLI::Range(0.01, 1000.0))

@@ -9,7 +9,6 @@
 
 namespace pfnav::cli {
 
-std::string default_assets();  // the built dashboard, web/dist
 // With `link` non-empty the mission drives a robot over that link (LinkSession); with
 // `loop_cpu` >= 0 the control loop runs on that CPU alone (InputError when it cannot).
 void serve_live(supervisor::RunOptions run, const monitor::ServerOptions& server, double speed,

@@ -4,12 +4,15 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/link/emulator.hpp"
 #include "pfnav/link/linked_robot.hpp"
+#include "pfnav/monitor/embedded_assets.hpp"
 #include "pfnav/monitor/server.hpp"
 #include "pfnav/robot/body.hpp"
 
@@ -127,7 +130,6 @@ TEST(MonitorApi, BadRequestsGetA4xxWithAReason) {
   const auto missing = c.Get("/api/nothing");
   EXPECT_EQ(missing->status, 404);
   EXPECT_NE(missing->body.find("no such resource"), std::string::npos);
-  EXPECT_EQ(c.Get("/")->status, 404);  // no dashboard built in the test's assets
   EXPECT_EQ(c.Post("/api/control", std::string(100 * 1024, 'x'), "application/json")->status,
             413);  // too large
   // Still serving after all that.
@@ -210,6 +212,47 @@ TEST(MonitorApi, EventsStreamEveryCycleAndASlowClientSkips) {
   const auto published = json::parse(c.Get("/api/state")->body)["sequence"].get<long>();
   EXPECT_GT(published, ids.back());
   EXPECT_GT(ids.back() - ids.front() + 1, static_cast<long>(ids.size()));
+}
+
+TEST(MonitorApi, TheDashboardIsServedFromTheBinary) {
+  Served s;  // no assets directory: the dashboard compiled in
+  auto c = s.client();
+  const auto index = c.Get("/");
+  ASSERT_TRUE(index);
+  if (embedded_assets().empty()) {  // built before the dashboard was (`npm run build`)
+    EXPECT_EQ(index->status, 404);
+    EXPECT_NE(index->body.find("not built"), std::string::npos) << index->body;
+    return;
+  }
+  EXPECT_EQ(index->status, 200);
+  EXPECT_EQ(index->get_header_value("Content-Type"), "text/html; charset=utf-8");
+  EXPECT_NE(index->body.find("<div"), std::string::npos);
+  for (const auto& asset : embedded_assets()) {
+    const auto r = c.Get(asset.path);
+    ASSERT_TRUE(r) << asset.path;
+    EXPECT_EQ(r->status, 200) << asset.path;
+    EXPECT_EQ(r->get_header_value("Content-Type"), asset.mime) << asset.path;
+    EXPECT_EQ(r->body, std::string(reinterpret_cast<const char*>(asset.data), asset.size));
+    // The page refers to its scripts and styles by these paths.
+    if (std::string_view(asset.path).starts_with("/assets/")) {
+      EXPECT_NE(index->body.find(asset.path), std::string::npos) << asset.path;
+    }
+  }
+  EXPECT_EQ(c.Get("/assets/no-such-file.js")->status,
+            404);  // Another directory instead (a fresh `npm run build`); one that does not exist
+                   // is an error.
+  const auto dir = ::testing::TempDir() + "/assets_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/index.html") << "<p>mine</p>";
+  ServerOptions mine;
+  mine.assets = dir;
+  Served t(mine);
+  EXPECT_EQ(t.client().Get("/")->body, "<p>mine</p>");
+  ServerOptions missing;
+  missing.assets = dir + "/nope";
+  supervisor::RunOptions run;
+  LiveMission mission(run, 1);
+  EXPECT_THROW(MonitorServer(mission, missing), InputError);
 }
 
 TEST(LiveMission, ThePublishedStateIsTheLoopsNewestCycleStampedWhenItEnded) {

@@ -7,11 +7,22 @@
 #include <optional>
 
 #include "pfnav/common/diagnostic.hpp"
+#include "pfnav/monitor/embedded_assets.hpp"
 #include "pfnav/world/world.hpp"
 
 namespace pfnav::monitor {
 
 namespace {
+
+// httplib routes are regular expressions: a path matched as it is written.
+std::string literal_pattern(std::string_view path) {
+  std::string pattern;
+  for (const char ch : path) {
+    if (std::string_view(R"(\^$.|?*+()[]{})").find(ch) != std::string_view::npos) pattern += '\\';
+    pattern += ch;
+  }
+  return pattern;
+}
 
 constexpr int kWorkerThreads = 32;  // each event stream holds one: 10 dashboards and room
 constexpr int kSendBufferBytes = 16 * 1024;
@@ -36,6 +47,8 @@ MonitorServer::MonitorServer(LiveMission& mission, ServerOptions options)
                                 "binding an address other than 127.0.0.1 needs --token (the "
                                 "controls move a robot)",
                                 {}});
+  if (!o_.assets.empty() && !std::filesystem::is_directory(o_.assets))
+    throw InputError(Diagnostic{o_.assets, {}, "monitor", "--assets: no such directory", {}});
   http_->new_task_queue = [] { return new httplib::ThreadPool(kWorkerThreads); };
   http_->set_payload_max_length(64 * 1024);
   // A small send buffer bounds how far a slow client lags: its stream blocks after a few
@@ -174,8 +187,16 @@ void MonitorServer::routes() {
     res.set_content(nlohmann::json{{"ok", true}, {"running", mission_.running()}}.dump(),
                     "application/json");
   });
-  if (!o_.assets.empty() && std::filesystem::is_directory(o_.assets)) {
+  if (!o_.assets.empty()) {
     s.set_mount_point("/", o_.assets);
+  } else if (!embedded_assets().empty()) {
+    for (const auto& asset : embedded_assets()) {
+      const auto serve = [&asset](const httplib::Request&, httplib::Response& res) {
+        res.set_content(reinterpret_cast<const char*>(asset.data), asset.size, asset.mime);
+      };
+      s.Get(literal_pattern(asset.path), serve);
+      if (std::string_view(asset.path) == "/index.html") s.Get("/", serve);
+    }
   } else {
     s.Get("/", [](const httplib::Request&, httplib::Response& res) {
       reply_error(res, 404,

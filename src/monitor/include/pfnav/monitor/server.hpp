@@ -28,12 +28,15 @@ struct ServerOptions {
   std::string host = "127.0.0.1";
   int port = 8080;  // 0: any free port
   std::string token;
-  std::string assets;  // the built dashboard (web/dist), served at /
+  // A directory to serve at / (e.g. web/dist after `npm run build`) instead of the dashboard
+  // compiled into the binary; empty: the compiled-in one.
+  std::string assets;
 };
 
 class MonitorServer {
  public:
-  // InputError when the host is not a loopback address and there is no token.
+  // InputError when the host is not a loopback address and there is no token, or the assets
+  // directory does not exist.
   MonitorServer(LiveMission& mission, ServerOptions options);
   ~MonitorServer();
   MonitorServer(const MonitorServer&) = delete;
