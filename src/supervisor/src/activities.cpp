@@ -299,7 +299,8 @@ void leave_towards_the_least_visited(Context& c) {
 }
 
 // P9: ask the FIS what to do (or, every few moves, ask for a new search); a loop (the same
-// dead-reckoned cell visited again and again) is broken by turning around on the other wall.
+// dead-reckoned cell visited again and again) is broken by turning around on the other wall, or
+// (loop_break: least_visited) towards the least visited direction.
 struct Explore final : Activity {
   int search_every, loop_visits;
   Explore(int s, int l) : search_every(s), loop_visits(l) {}
