@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <set>
 
@@ -102,11 +103,7 @@ robot::Outcome walk(Context& c, Motion m, double margin_cm) {
   for (int k = 0; k < pieces; ++k) {
     if (k > 0 && !safe_walk(c, 5, margin_cm)) break;
     const auto o = c.command({Motion::kWalkShort, 0});
-    total.duration_s += o.duration_s;
-    total.moved_m += o.moved_m;
-    total.bumped = o.bumped;
-    total.fell = o.fell;
-    total.refused = o.refused;
+    total.add(o);
     if (o.bumped || o.fell || o.refused) break;
   }
   return total;
@@ -120,6 +117,11 @@ void scan_corridor(Context& c, double deg) {
   c.command({Motion::kTurnLeft, deg});
   c.command({Motion::kTurnRight, 2 * deg});
   c.command({Motion::kTurnLeft, deg});
+}
+
+// Turns `deg` away from the side the obstacle memory says limits the walk (+1: left).
+void turn_away_from(Context& c, int side, double deg) {
+  c.command({side > 0 ? Motion::kTurnRight : Motion::kTurnLeft, deg});
 }
 
 // After a bump the beams may not see what was hit (a corner between them): turn towards the
@@ -231,7 +233,7 @@ struct WalkToGoal final : Activity {
       // round it, and aim at the target again next time.
       const int side = remembered_clearance(c).side;
       if (side != 0) {
-        c.command({side > 0 ? Motion::kTurnRight : Motion::kTurnLeft, kDeflectDeg});
+        turn_away_from(c, side, kDeflectDeg);
         m = safe_walk(c, 15, margin_cm);
         if (m && !walk(c, *m, margin_cm).bumped) {
           c.vars[Var::kStepDone] = 1;
@@ -278,10 +280,10 @@ struct Done final : Activity {
 // whose cell half a metre away has the fewest visits (among equals the smallest turn, forward
 // first; turning round last).
 void leave_towards_the_least_visited(Context& c) {
-  constexpr double kLook = 0.5, kPi = 3.14159265358979323846;
+  constexpr double kLook = 0.5;
   int best_k = 4, best = 1 << 30;
   for (const int k : {0, 1, -1, 2, -2, 3, -3, 4}) {
-    const double a = c.heading + k * kPi / 4;
+    const double a = c.heading + k * std::numbers::pi / 4;
     const int n = c.loops.visits(c.x + kLook * std::cos(a), c.y + kLook * std::sin(a));
     if (n < best) {
       best = n;
@@ -352,8 +354,7 @@ struct ChangeDirection final : Activity {
     if (!m && c.pending.action == navigation::Action::kForward) {
       // The FIS sees the way clear but something remembered is in the corridor: turn away from
       // it, and walk if the way is clear then.
-      const int side = remembered_clearance(c).side;
-      c.command({side > 0 ? Motion::kTurnRight : Motion::kTurnLeft, turn_deg});
+      turn_away_from(c, remembered_clearance(c).side, turn_deg);
       m = safe_walk(c, c.pending.walk_cm, stop_cm);
     }
     if (m && walk(c, *m, stop_cm).bumped) bump_reflex(c, 60);

@@ -11,9 +11,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kRememberBelowCm = 90;
 constexpr double kSweepStepDeg = 10;
-}  // namespace
 
-namespace {
 std::size_t loop_cell(double x, double y) {
   const auto cell = [](double v) {
     const int c = static_cast<int>(std::floor(v / LoopDetector::kCell)) + LoopDetector::kSide / 2;
@@ -95,9 +93,7 @@ robot::Outcome Context::command(const robot::Command& c) {
   robot::Outcome total;
   for (int k = 0; k < pieces; ++k) {
     const auto o = execute({c.motion, angle / pieces}, k == 0);
-    total.duration_s += o.duration_s;
-    total.fell = total.fell || o.fell;
-    total.refused = o.refused;
+    total.add(o);
     if (o.fell || o.refused) break;
   }
   return total;

@@ -36,6 +36,18 @@ struct Outcome {
   bool fell = false, bumped = false, slipped = false;
   bool knocked_down = false;  // the target fell
   bool refused = false;       // nothing happened: lying on the floor (get up first)
+
+  // A motion done in pieces (a turn in 10° steps, a walk in short walks): the sum of them.
+  void add(const Outcome& piece) {
+    duration_s += piece.duration_s;
+    moved_m += piece.moved_m;
+    steps += piece.steps;
+    fell = fell || piece.fell;
+    bumped = bumped || piece.bumped;
+    slipped = slipped || piece.slipped;
+    knocked_down = knocked_down || piece.knocked_down;
+    refused = refused || piece.refused;
+  }
 };
 
 struct SensorFrame {
