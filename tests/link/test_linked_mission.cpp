@@ -29,11 +29,12 @@ struct LinkedRun {
   EmulatorStats robot;
 };
 
-// A mission from `pc` to an emulator serving `robot_end` on a thread (world config1).
+// A mission from `pc` to an emulator serving `robot_end` on a thread.
 LinkedRun run_over(Transport& pc, Transport& robot_end, std::uint64_t seed,
-                   const std::string& mission = "robust") {
+                   const std::string& mission = "robust", const std::string& world = "config1") {
   supervisor::RunOptions o;
   o.mission = mission;
+  o.world = world;
   o.seed = seed;
   const auto setup = supervisor::load_setup(o);
   robot::Body body(setup.body, setup.world, seed);
@@ -103,12 +104,14 @@ TEST(LinkedMission, SurvivesEveryFaultKindInBothDirections) {
 
 TEST(LinkedMission, ShortOutagesAreRiddenThroughLongOnesGoThroughTheHoldPlaces) {
   auto [a, b] = make_inproc_pair();
-  // Outages of 12 s (robot time) every 40 s on average, in both directions: longer than the
-  // PC waits for a command (8 s), so the supervisor sees the link lost.
+  // Outages of 12 s (robot time) every 20 s on average, in both directions: longer than the
+  // PC waits for a command (8 s), so the supervisor sees the link lost. Where the outages fall
+  // depends on the threads' timing, and so does the path: the open arena, where every path
+  // succeeds, keeps the outcome the link's alone.
   const auto outages =
-      parse_link_faults("name: outages\noutage: { every_s: 40, duration_s: 12 }\n", "test");
+      parse_link_faults("name: outages\noutage: { every_s: 20, duration_s: 12 }\n", "test");
   FaultyTransport pc(std::move(a), outages, 21, kSpeed), robot(std::move(b), outages, 22, kSpeed);
-  const auto run = run_over(pc, robot, 5);
+  const auto run = run_over(pc, robot, 5, "robust", "empty");
   EXPECT_TRUE(run.result.success) << run.result.outcome;
   EXPECT_GT(run.pc.link_losses, 0u);
   EXPECT_GT(run.pc.given_up, 0u);

@@ -33,6 +33,8 @@ class ScriptedRobot final : public RobotPort {
   bool fallen = false, link = true;
   bool fall_on_next_walk = false;
   bool knock_works = true;
+  bool answer_lost = false;        // knocks are refused (the link gave up on the answer)
+  bool answer_lost_knocks = true;  // and yet the robot knocked the target down
   std::vector<robot::Command> commands;
 
   robot::Outcome execute(const robot::Command& c) override {
@@ -55,6 +57,14 @@ class ScriptedRobot final : public RobotPort {
     }
     if (walk) o.moved_m = 0.1;
     if (walk && !fallen && pixels > 0) pixels = 4000;  // now close: eq. 1 gives 17.7 cm
+    if (c.motion == robot::Motion::kKnockDown && answer_lost) {
+      if (answer_lost_knocks) {
+        pixels = 0;
+        front = 120;
+      }
+      o.refused = true;
+      return o;
+    }
     if (c.motion == robot::Motion::kKnockDown && knock_works) o.knocked_down = true;
     return o;
   }
@@ -364,12 +374,77 @@ TEST(Activities, KnockDownStepsCloserOnlyWhenTheStepCannotTouchTheTarget) {
   Harness h;
   auto knock = activity("knock_down", {{"attempts", {3}}});
   h.robot.knock_works = false;
+  h.ctx.knock_reach_cm = 4;             // a short arm: the miss says the gap is beyond 4 cm
   h.robot.front = h.ctx.edge_cm + 5.5;  // a 5 cm step (σ 0.75 cm) could touch it: no step
   h.ctx.look();
   knock->enter(h.ctx);
   knock->step(h.ctx);
   ASSERT_EQ(h.robot.commands.size(), 1u);
   EXPECT_EQ(h.robot.commands[0].motion, robot::Motion::kKnockDown);
+}
+
+TEST(Activities, AKnockThatMissedProvesTheTargetBeyondTheArmsReach) {
+  Harness h;
+  auto knock = activity("knock_down", {{"attempts", {3}}});
+  h.robot.knock_works = false;
+  h.ctx.knock_reach_cm = 6;
+  h.robot.front = h.ctx.edge_cm + 5.5;  // the beam reads it within reach: it is not (noise)
+  knock->enter(h.ctx);
+  knock->step(h.ctx);
+  ASSERT_EQ(h.robot.commands.size(), 2u);
+  EXPECT_EQ(h.robot.commands[1].motion, robot::Motion::kWalkShort);
+}
+
+TEST(Activities, AKnockThatMissedATargetOffTheAxisTurnsToItFirst) {
+  Harness h;
+  auto knock = activity("knock_down", {{"attempts", {3}}});
+  h.robot.knock_works = false;
+  h.robot.pixels = 4000;
+  h.robot.cx = 30;  // well left of the image's centre (80)
+  knock->enter(h.ctx);
+  knock->step(h.ctx);
+  ASSERT_GE(h.robot.commands.size(), 2u);
+  double turned = 0;  // in 10° pieces (the IR senses between them), and no step
+  for (std::size_t i = 1; i < h.robot.commands.size(); ++i) {
+    EXPECT_EQ(h.robot.commands[i].motion, robot::Motion::kTurnLeft);
+    turned += h.robot.commands[i].angle_deg;
+  }
+  EXPECT_GT(turned, 15);
+  EXPECT_NEAR(turned, h.ctx.target_bearing_deg, 1e-9);
+}
+
+TEST(Activities, AKnockWhoseAnswerTheLinkLostIsNoAttemptAndIsCheckedWhenItIsBack) {
+  Harness h;
+  auto knock = activity("knock_down", {{"attempts", {1}}});
+  h.robot.knock_works = false;
+  h.robot.pixels = 4000;
+  h.robot.front = h.ctx.edge_cm + 5;
+  h.robot.answer_lost = true;  // the robot knocks it down, the PC never hears so
+  knock->enter(h.ctx);
+  knock->step(h.ctx);
+  EXPECT_EQ(h.ctx.finished, nullptr);  // one attempt, but that one did not count
+  EXPECT_EQ(h.vars[Var::kKnockedDown], 0);
+  h.robot.answer_lost = false;
+  knock->enter(h.ctx);  // back from the hold places
+  knock->step(h.ctx);
+  EXPECT_EQ(h.vars[Var::kKnockedDown], 1);  // neither the camera nor the beam sees it
+  EXPECT_EQ(h.robot.commands.size(), 1u);   // and it was not knocked at again
+}
+
+TEST(Activities, AKnockWhoseAnswerWasLostTriesAgainWhenTheTargetStillStands) {
+  Harness h;
+  auto knock = activity("knock_down", {{"attempts", {2}}});
+  h.robot.pixels = 4000;
+  h.robot.front = h.ctx.edge_cm + 5;
+  h.robot.answer_lost = true;
+  h.robot.answer_lost_knocks = false;  // lost before it reached the robot
+  knock->enter(h.ctx);
+  knock->step(h.ctx);
+  h.robot.answer_lost = false;
+  knock->enter(h.ctx);
+  knock->step(h.ctx);
+  EXPECT_EQ(h.vars[Var::kKnockedDown], 1);
+  EXPECT_EQ(h.robot.commands.size(), 2u);
 }
 
 TEST(Activities, UnknownActivitiesAndParametersAreErrors) {

@@ -61,6 +61,11 @@ constexpr double kTargetMarginCm = 2.5, kKnockStepMarginCm = 1.0;
 constexpr double kTargetUncertaintyM = 0.12;
 
 constexpr double kShortWalkCm = 5;
+// A knock that missed turns to the target first when it is further off the axis than this (the
+// swing reaches 35° either side).
+constexpr double kKnockAimDeg = 15;
+// Knocking starts with the target within 7.5 cm of the body: nothing within this is not it.
+constexpr double kTargetGoneGapCm = 20;
 // A walk to the goal that a remembered point stops turns this far away from it and walks on.
 constexpr double kDeflectDeg = 20;
 // Within this the front beam may see the target itself (beyond it, anything it sees is in the
@@ -251,20 +256,45 @@ struct WalkToGoal final : Activity {
 };
 
 // P7: knock the target down; if it still stands, step closer and try again.
+// A knock whose answer the link lost may have been done: when the link is back, the target is
+// down if neither the camera nor the front beam finds it where it stood.
 struct KnockDown final : Activity {
   int attempts, left = 0;
+  bool unanswered = false;  // kept across the hold places' round trip
   explicit KnockDown(int a) : attempts(a) {}
   void enter(Context&) override { left = attempts; }
   void step(Context& c) override {
-    if (c.command({Motion::kKnockDown, 0}).knocked_down) {
+    if (unanswered) {
+      unanswered = false;
+      c.look();
+      if (c.vars[Var::kTargetVisible] == 0 && front_gap_cm(c) > kTargetGoneGapCm) {
+        c.vars[Var::kKnockedDown] = 1;
+        return;
+      }
+    }
+    const auto o = c.command({Motion::kKnockDown, 0});
+    if (o.knocked_down) {
       c.vars[Var::kKnockedDown] = 1;
+      return;
+    }
+    if (o.refused) {  // the link is down: not an attempt, and perhaps done
+      unanswered = true;
       return;
     }
     if (--left <= 0) {
       c.finished = "knock_failed";
       return;
     }
-    if (front_gap_cm(c) >= kShortWalkCm + kKnockStepMarginCm) c.command({Motion::kWalkShort, 0});
+    c.look();
+    const double b = c.target_bearing_deg;
+    if (c.vars[Var::kTargetVisible] != 0 && std::fabs(b) > kKnockAimDeg) {
+      c.command({b > 0 ? Motion::kTurnLeft : Motion::kTurnRight, std::fabs(b)});
+      return;
+    }
+    // Facing the target, a knock that missed proves the gap is beyond the swing's reach, however
+    // short the front beam reads it (its noise near 20 cm is a few millimetres).
+    const double gap = std::max(front_gap_cm(c), c.knock_reach_cm);
+    if (gap >= kShortWalkCm + kKnockStepMarginCm) c.command({Motion::kWalkShort, 0});
   }
 };
 

@@ -37,6 +37,7 @@ void Context::set_body(const robot::BodyParams& body) {
   ir_offset_m = body.ir.mount_offset_m;
   ir_deg = {body.ir.front_deg, body.ir.left_deg, body.ir.right_deg};
   edge_cm = 100 * (radius_m - ir_offset_m);
+  knock_reach_cm = 100 * body.motion.knock_reach_m;
 }
 
 void Context::set_mission(const MissionFile& mission) {

@@ -49,6 +49,7 @@ struct Context {
   double focal_px = 0;
   double edge_cm = 16;  // from an IR sensor to the body's edge along its beam
   double radius_m = 0.10, ir_offset_m = -0.06;  // the footprint; the IR mounts (body_params)
+  double knock_reach_cm = 6;  // how far beyond the footprint the knock's swing reaches
   std::array<double, 3> ir_deg{0, 90, -90};     // the front, left and right beams
 
   // The last sighting of the target (bearing relative to the body, deg; distance, cm).
