@@ -14,6 +14,7 @@
 #include "pfnav/link/rc100_link.hpp"
 #include "pfnav/link/wire.hpp"
 #include "pfnav/robot/body.hpp"
+#include "pfnav/supervisor/replay.hpp"
 #include "pfnav/supervisor/simulation.hpp"
 
 namespace pfnav::link {
@@ -31,10 +32,12 @@ struct LinkedRun {
 
 // A mission from `pc` to an emulator serving `robot_end` on a thread.
 LinkedRun run_over(Transport& pc, Transport& robot_end, std::uint64_t seed,
-                   const std::string& mission = "robust", const std::string& world = "config1") {
+                   const std::string& mission = "robust", const std::string& world = "config1",
+                   const std::string& log = "") {
   supervisor::RunOptions o;
   o.mission = mission;
   o.world = world;
+  o.log_path = log;
   o.seed = seed;
   const auto setup = supervisor::load_setup(o);
   robot::Body body(setup.body, setup.world, seed);
@@ -111,7 +114,8 @@ TEST(LinkedMission, ShortOutagesAreRiddenThroughLongOnesGoThroughTheHoldPlaces) 
   const auto outages =
       parse_link_faults("name: outages\noutage: { every_s: 20, duration_s: 12 }\n", "test");
   FaultyTransport pc(std::move(a), outages, 21, kSpeed), robot(std::move(b), outages, 22, kSpeed);
-  const auto run = run_over(pc, robot, 5, "robust", "empty");
+  const auto log = ::testing::TempDir() + "/outages.log";
+  const auto run = run_over(pc, robot, 5, "robust", "empty", log);
   EXPECT_TRUE(run.result.success) << run.result.outcome;
   EXPECT_GT(run.pc.link_losses, 0u);
   EXPECT_GT(run.pc.given_up, 0u);
@@ -125,6 +129,9 @@ TEST(LinkedMission, ShortOutagesAreRiddenThroughLongOnesGoThroughTheHoldPlaces) 
   }
   EXPECT_GT(lost, 0);
   EXPECT_EQ(lost, back);
+  // The log keeps whether the link was up with each frame: its replay holds where the run did.
+  const auto replay = supervisor::replay_log(log);
+  EXPECT_TRUE(replay.matches) << replay.mismatch;
 }
 
 TEST(Rc100Mission, TheStockRobotisPacketsCarryAWholeMissionOverASerialLine) {

@@ -4,9 +4,13 @@
 
 namespace pfnav::supervisor::detail {
 
-nlohmann::json frame_json(const robot::SensorFrame& f) {
-  nlohmann::json j = {
-      {"time_s", f.time_s}, {"ir_adc", f.ir_adc}, {"pan_deg", f.pan_deg}, {"fallen", f.fallen}};
+nlohmann::json frame_json(const Sensed& s) {
+  const auto& f = s.frame;
+  nlohmann::json j = {{"time_s", f.time_s},
+                      {"ir_adc", f.ir_adc},
+                      {"pan_deg", f.pan_deg},
+                      {"fallen", f.fallen},
+                      {"link_ok", s.link_ok}};
   j["regions"] = nlohmann::json::array();
   for (int i = 0; i < f.camera.count; ++i) {
     const auto& r = f.camera.regions[static_cast<std::size_t>(i)];
@@ -19,8 +23,10 @@ nlohmann::json frame_json(const robot::SensorFrame& f) {
   return j;
 }
 
-robot::SensorFrame frame_from_json(const nlohmann::json& j) {
-  robot::SensorFrame f;
+Sensed frame_from_json(const nlohmann::json& j) {
+  Sensed s;
+  s.link_ok = j.value("link_ok", true);
+  auto& f = s.frame;
   f.time_s = j.at("time_s").get<double>();
   f.ir_adc = j.at("ir_adc").get<std::array<std::uint16_t, 3>>();
   f.pan_deg = j.at("pan_deg").get<double>();
@@ -39,7 +45,7 @@ robot::SensorFrame frame_from_json(const nlohmann::json& j) {
     out.min_y = box[2];
     out.max_y = box[3];
   }
-  return f;
+  return s;
 }
 
 nlohmann::json command_json(const robot::Command& c, const robot::Outcome& o) {

@@ -8,8 +8,14 @@
 
 namespace pfnav::supervisor::detail {
 
-nlohmann::json frame_json(const robot::SensorFrame& f);
-robot::SensorFrame frame_from_json(const nlohmann::json& j);
+// A frame as the supervisor sensed it, with whether the link was up then (a simulated body's
+// always is): the "link_ok" guard variable comes from it.
+struct Sensed {
+  robot::SensorFrame frame;
+  bool link_ok = true;
+};
+nlohmann::json frame_json(const Sensed& s);
+Sensed frame_from_json(const nlohmann::json& j);  // a log without "link_ok": up
 nlohmann::json command_json(const robot::Command& c, const robot::Outcome& o);
 robot::Command command_from_json(const nlohmann::json& j);
 robot::Outcome outcome_from_json(const nlohmann::json& j);

@@ -17,7 +17,7 @@ namespace {
 // A robot that answers from the log and notes the first command that differs from it.
 class LoggedRobot final : public RobotPort {
  public:
-  std::deque<robot::SensorFrame> frames;
+  std::deque<detail::Sensed> frames;
   std::deque<std::pair<robot::Command, robot::Outcome>> commands;
   std::string problem;
 
@@ -38,12 +38,14 @@ class LoggedRobot final : public RobotPort {
       note("the supervisor sensed more often than the log did");
       return {};
     }
-    auto f = frames.front();
+    const auto s = frames.front();
     frames.pop_front();
-    time_ = f.time_s;
-    return f;
+    time_ = s.frame.time_s;
+    link_ok_ = s.link_ok;
+    return s.frame;
   }
   double time_s() const override { return time_; }
+  bool link_ok() const override { return link_ok_; }
 
  private:
   static std::string describe(const robot::Command& c) {
@@ -55,6 +57,7 @@ class LoggedRobot final : public RobotPort {
     if (problem.empty()) problem = m;
   }
   double time_ = 0;
+  bool link_ok_ = true;
 };
 
 std::string models_path(const char* file) {

@@ -39,20 +39,22 @@ class RecordingRobot final : public RobotPort {
     return o;
   }
   robot::SensorFrame sense() override {
-    senses_.push_back(inner_.sense());
-    return senses_.back();
+    // The link's state as of this frame is what the supervisor gets (and the log keeps): asked
+    // again later it could have changed, and a replay would not see the same.
+    senses_.push_back({inner_.sense(), inner_.link_ok()});
+    return senses_.back().frame;
   }
   double time_s() const override { return inner_.time_s(); }
-  bool link_ok() const override { return inner_.link_ok(); }
+  bool link_ok() const override { return senses_.empty() || senses_.back().link_ok; }
   std::vector<std::pair<std::string, double>> link_statistics() const override {
     return inner_.link_statistics();
   }
   std::vector<robot::Command>& commands() { return commands_; }
   std::vector<robot::Outcome>& outcomes() { return outcomes_; }
-  std::vector<robot::SensorFrame>& senses() { return senses_; }
+  std::vector<detail::Sensed>& senses() { return senses_; }
   const std::vector<robot::Command>& commands() const { return commands_; }
   const std::vector<robot::Outcome>& outcomes() const { return outcomes_; }
-  const std::vector<robot::SensorFrame>& senses() const { return senses_; }
+  const std::vector<detail::Sensed>& senses() const { return senses_; }
 
  private:
   RobotPort& inner_;
@@ -60,7 +62,7 @@ class RecordingRobot final : public RobotPort {
   RunResult& result_;
   std::vector<robot::Command> commands_;
   std::vector<robot::Outcome> outcomes_;
-  std::vector<robot::SensorFrame> senses_;
+  std::vector<detail::Sensed> senses_;
 };
 
 std::string models_path(const char* file) {
