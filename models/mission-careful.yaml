@@ -26,7 +26,7 @@ places:
   P7: knock_down                             # knocking down goal
   P8: done                                   # task done
   P9: { activity: explore, search_every: 4 } # exploring (FIS)
-  P10: { activity: change_direction, turn_deg: 30, scan_deg: 20 } # changing direction
+  P10: { activity: change_direction, turn_deg: 30, scan_deg: 20, same_way_after: 2 }  # changing direction
   P11: get_up                               # Robot fallen, getting up
   P12: safe_stop                            # Robot stopped safely (battery low)
   P13: hold                                 # Link lost while waiting (holding still)

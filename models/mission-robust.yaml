@@ -5,6 +5,11 @@
 name: robust
 net: supervisor-robust.pnml
 fis: wall-follower.fll
+# Walks stay clear of the IR hits of the last 6 motions (corners the beams saw while turning,
+# now between them: docs/supervisor.md, "Collisions"), and an exploration loop is left towards
+# the least visited of eight directions a walk can take, not by turning round.
+obstacle_memory_motions: 6
+loop_break: least_visited
 places:
   P1: wait                                   # Robot waiting instruction
   P2: { activity: search, sweep_deg: [0, 40, -40, 80, -80] }   # searching goal (pan sweep)

@@ -337,6 +337,63 @@ TEST(Activities, ExploreTurnsAwayFromARememberedObstacleTheFisCannotSee) {
   for (const auto& c : h.robot.commands) EXPECT_EQ(c.motion, robot::Motion::kTurnLeft);
 }
 
+TEST(Activities, ChangeDirectionKeepsTurningTheSameWayUntilItCanWalk) {
+  Harness h;
+  auto change = activity("change_direction", {{"turn_deg", {30}}, {"same_way_after", {1}}});
+  h.robot.front = h.ctx.edge_cm + 8;  // no walk, whichever way it faces (a scripted corner)
+  h.ctx.look();
+  h.ctx.pending = {navigation::Action::kTurnLeft, 15};
+  change->step(h.ctx);
+  EXPECT_EQ(h.ctx.unwalked_turn, 1);
+  h.robot.commands.clear();
+  h.ctx.pending = {navigation::Action::kTurnRight, 15};  // the FIS would undo the turn
+  change->step(h.ctx);
+  ASSERT_FALSE(h.robot.commands.empty());
+  for (const auto& c : h.robot.commands) EXPECT_EQ(c.motion, robot::Motion::kTurnLeft);
+  EXPECT_EQ(h.ctx.unwalked_changes, 2);
+  h.robot.front = 120;  // clear at last: it walks, and the FIS has its say again
+  h.ctx.look();
+  h.robot.commands.clear();
+  change->step(h.ctx);
+  EXPECT_EQ(h.ctx.unwalked_turn, 0);
+  EXPECT_EQ(h.ctx.unwalked_changes, 0);
+  h.robot.commands.clear();
+  h.robot.front = h.ctx.edge_cm + 8;
+  h.ctx.look();
+  change->step(h.ctx);
+  ASSERT_FALSE(h.robot.commands.empty());
+  EXPECT_EQ(h.robot.commands[0].motion, robot::Motion::kTurnRight);
+}
+
+TEST(Activities, WithoutSameWayAfterTheFisTurnsAsItLikes) {
+  Harness h;
+  auto change = activity("change_direction", {{"turn_deg", {30}}});
+  h.robot.front = h.ctx.edge_cm + 8;
+  h.ctx.look();
+  h.ctx.pending = {navigation::Action::kTurnLeft, 15};
+  change->step(h.ctx);
+  h.robot.commands.clear();
+  h.ctx.pending = {navigation::Action::kTurnRight, 15};
+  change->step(h.ctx);
+  ASSERT_FALSE(h.robot.commands.empty());
+  EXPECT_EQ(h.robot.commands[0].motion, robot::Motion::kTurnRight);
+}
+
+TEST(Activities, ALoopIsLeftOnlyWhereAWalkCanGo) {
+  Harness h;
+  h.ctx.memory = navigation::ObstacleMemory(6);
+  h.ctx.loops_to_least_visited = true;
+  auto explore = activity("explore", {{"loop_visits", {1}}});  // every cell is a loop at once
+  h.ctx.look();                                                // all clear to the beams
+  // A corner between the beams, just ahead and to the left: forward and 45° left are out.
+  h.ctx.memory.record(0.12, 0.08, h.ctx.stats.motions);
+  explore->step(h.ctx);
+  EXPECT_EQ(h.ctx.loops_broken, 1);
+  // Nothing is visited yet, so the smallest turn a walk can take wins: 45° right.
+  EXPECT_EQ(h.ctx.pending.action, navigation::Action::kTurnRight);
+  EXPECT_DOUBLE_EQ(h.ctx.pending_turn_deg, 45);
+}
+
 TEST(Activities, ExploreAsksTheFisAndEverySoOftenForASearch) {
   Harness h;
   auto explore = activity("explore", {{"search_every", {2}}});

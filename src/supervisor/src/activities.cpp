@@ -53,6 +53,8 @@ class Params {
 // Remembered obstacle points are placed by dead reckoning: keep them this far from the body's
 // front (and sideways by the mission's obstacle_memory_margin_cm).
 constexpr double kMemoryAheadMarginCm = 3;
+// After this many changes of direction without a walk, the sideways margin is gone.
+constexpr double kMarginRelaxChanges = 4;
 // What a walk keeps between the body and the target the front beam sees (a short walk's length
 // varies by 15 %, σ ≈ 0.75 cm): over 3σ on the way; about 1.3σ for the knock's last step, which
 // must not stop short of the arm's 6 cm reach either.
@@ -78,10 +80,16 @@ double front_gap_cm(const Context& c) {
 }
 
 // How far the body can walk before the remembered IR hits (the corridor a walk sweeps).
-navigation::Clearance remembered_clearance(const Context& c) {
+// The sideways margin shrinks as changes of direction keep finding no walk: in a tight spot the
+// margin that keeps dead-reckoning errors off the corners is what holds the body there.
+navigation::Clearance remembered_clearance(const Context& c, double heading) {
   const navigation::Disk target{c.target_x, c.target_y, c.target_seen ? kTargetUncertaintyM : -1.0};
-  return c.memory.clearance({c.x, c.y, c.heading}, c.radius_m, c.memory_margin_m, 10.0,
+  const double relax = std::clamp(1 - c.unwalked_changes / kMarginRelaxChanges, 0.0, 1.0);
+  return c.memory.clearance({c.x, c.y, heading}, c.radius_m, relax * c.memory_margin_m, 10.0,
                             c.stats.motions, target);
+}
+navigation::Clearance remembered_clearance(const Context& c) {
+  return remembered_clearance(c, c.heading);
 }
 
 // The longest walk (of at most `wanted` cm) that keeps `margin_cm` between the body and what
@@ -308,13 +316,18 @@ struct Done final : Activity {
 
 // A loop is left towards where the exploration has been least: of the eight directions, the one
 // whose cell half a metre away has the fewest visits (among equals the smallest turn, forward
-// first; turning round last).
+// first; turning round last) — of those a walk can take: where nothing remembered (or, ahead,
+// seen) is within a short walk and its margin. A loop break that only turns is no break.
 void leave_towards_the_least_visited(Context& c) {
   constexpr double kLook = 0.5;
+  constexpr int kBlocked = 1 << 20;  // a direction no walk can take comes after every other
   int best_k = 4, best = 1 << 30;
   for (const int k : {0, 1, -1, 2, -2, 3, -3, 4}) {
     const double a = c.heading + k * std::numbers::pi / 4;
-    const int n = c.loops.visits(c.x + kLook * std::cos(a), c.y + kLook * std::sin(a));
+    double room_cm = 100 * remembered_clearance(c, a).travel_m - kMemoryAheadMarginCm;
+    if (k == 0) room_cm = std::min(room_cm, front_gap_cm(c) - kTargetMarginCm);
+    const int n = c.loops.visits(c.x + kLook * std::cos(a), c.y + kLook * std::sin(a)) +
+                  (room_cm < kShortWalkCm ? kBlocked : 0);
     if (n < best) {
       best = n;
       best_k = k;
@@ -357,18 +370,32 @@ struct Explore final : Activity {
 };
 
 // P10: carry out the FIS's action: turn (or turn around), then walk its length unless
-// something is right ahead.
+// something is right ahead. With `same_way_until_walk`, a turn that found no walk is continued
+// the same way at the next change of direction, whatever the FIS says, until a walk is made:
+// in a corner the FIS may otherwise turn left, then right, then left, on the spot for ever.
 struct ChangeDirection final : Activity {
   double turn_deg, stop_cm, scan_deg;
-  ChangeDirection(double t, double s, double scan)
-      : turn_deg(t), stop_cm(s), scan_deg(scan) {}  // s: margin ahead
+  int same_way_after;
+  ChangeDirection(double t, double s, double scan, int same_way)
+      : turn_deg(t), stop_cm(s), scan_deg(scan), same_way_after(same_way) {}  // s: margin
   void step(Context& c) override {
-    switch (c.pending.action) {
+    const bool keep_way =
+        same_way_after > 0 && c.unwalked_changes >= same_way_after && c.unwalked_turn != 0;
+    auto action = c.pending.action;
+    const bool fis_turn =
+        action == navigation::Action::kTurnLeft || action == navigation::Action::kTurnRight;
+    if (keep_way && fis_turn && c.pending_turn_deg == 0)
+      action = c.unwalked_turn > 0 ? navigation::Action::kTurnLeft : navigation::Action::kTurnRight;
+    int turned = 0;
+    const double deg = c.pending_turn_deg > 0 ? c.pending_turn_deg : turn_deg;
+    switch (action) {
       case navigation::Action::kTurnLeft:
-        c.command({Motion::kTurnLeft, c.pending_turn_deg > 0 ? c.pending_turn_deg : turn_deg});
+        c.command({Motion::kTurnLeft, deg});
+        turned = 1;
         break;
       case navigation::Action::kTurnRight:
-        c.command({Motion::kTurnRight, c.pending_turn_deg > 0 ? c.pending_turn_deg : turn_deg});
+        c.command({Motion::kTurnRight, deg});
+        turned = -1;
         break;
       case navigation::Action::kTurnAround:
         c.command({Motion::kTurnAround, 180});
@@ -381,13 +408,21 @@ struct ChangeDirection final : Activity {
       scan_corridor(c, scan_deg);
       m = safe_walk(c, c.pending.walk_cm, stop_cm);
     }
-    if (!m && c.pending.action == navigation::Action::kForward) {
+    if (!m && action == navigation::Action::kForward) {
       // The FIS sees the way clear but something remembered is in the corridor: turn away from
       // it, and walk if the way is clear then.
-      turn_away_from(c, remembered_clearance(c).side, turn_deg);
+      const int side = keep_way ? -c.unwalked_turn : remembered_clearance(c).side;
+      turn_away_from(c, side, turn_deg);
+      turned = side > 0 ? -1 : 1;
       m = safe_walk(c, c.pending.walk_cm, stop_cm);
     }
     if (m && walk(c, *m, stop_cm).bumped) bump_reflex(c, 60);
+    if (m) {
+      c.unwalked_turn = 0;
+    } else {
+      ++c.unwalked_changes;
+      if (turned != 0) c.unwalked_turn = turned;
+    }
     ++c.moves_since_search;
     if (c.ignore_target_moves > 0) --c.ignore_target_moves;
     c.vars[Var::kDirectionDone] = 1;
@@ -458,9 +493,10 @@ std::unique_ptr<Activity> make_activity(const ActivityBinding& b, const std::str
                                      static_cast<int>(p.get("loop_visits", 4)));
   }
   if (a == "change_direction") {
-    const auto p = with({"turn_deg", "stop_cm", "scan_deg"});
+    const auto p = with({"turn_deg", "stop_cm", "scan_deg", "same_way_after"});
     return std::make_unique<ChangeDirection>(p.get("turn_deg", 30), p.get("stop_cm", 15),
-                                             p.get("scan_deg", 0));
+                                             p.get("scan_deg", 0),
+                                             static_cast<int>(p.get("same_way_after", 0)));
   }
   if (a == "get_up") {
     with({});

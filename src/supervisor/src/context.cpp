@@ -119,6 +119,8 @@ robot::Outcome Context::execute(const robot::Command& c, bool counts_as_motion) 
       if (o.moved_m > 0) {  // the robot reports how far its steps went (odometry)
         x += o.moved_m * std::cos(heading);
         y += o.moved_m * std::sin(heading);
+        unwalked_turn = 0;
+        unwalked_changes = 0;
       }
   }
   if (o.bumped) {

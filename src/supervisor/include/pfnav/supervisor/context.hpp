@@ -50,7 +50,7 @@ struct Context {
   double edge_cm = 16;  // from an IR sensor to the body's edge along its beam
   double radius_m = 0.10, ir_offset_m = -0.06;  // the footprint; the IR mounts (body_params)
   double knock_reach_cm = 6;  // how far beyond the footprint the knock's swing reaches
-  std::array<double, 3> ir_deg{0, 90, -90};     // the front, left and right beams
+  std::array<double, 3> ir_deg{0, 90, -90};  // the front, left and right beams
 
   // The last sighting of the target (bearing relative to the body, deg; distance, cm).
   double target_bearing_deg = 0, target_distance_cm = 0;
@@ -59,6 +59,9 @@ struct Context {
   // Exploration state.
   navigation::Decision pending;
   double pending_turn_deg = 0;  // a turn of this size instead of the activity's (0: its own)
+  // Changes of direction in a row that found no walk, and which way the last one turned (+1
+  // left, -1 right).
+  int unwalked_changes = 0, unwalked_turn = 0;
   int moves_since_search = 0;
   int ignore_target_moves = 0;  // after a blocked approach, explore before looking again
   LoopDetector loops;
