@@ -252,6 +252,20 @@ TEST(Activities, AWalkToTheGoalStepsRoundARememberedCorner) {
   EXPECT_EQ(h.ctx.ignore_target_moves, 0);
 }
 
+TEST(Activities, NearTheTargetWhatStopsTheWalkIsTheTargetNotACornerToStepRound) {
+  Harness h;
+  h.ctx.memory = navigation::ObstacleMemory(6);
+  auto walk = activity("walk_to_goal", {{"reach_cm", {19}}});
+  h.robot.front = h.ctx.edge_cm + 8;  // the beam sees the target 8 cm from the body's edge
+  h.ctx.look();
+  h.ctx.target_distance_cm = 22;  // 3 cm beyond reach by eq. 1: less than a short walk left
+  h.ctx.memory.record(0.15, 0.10, h.ctx.stats.motions);  // its hits, a little to the left
+  walk->step(h.ctx);
+  EXPECT_TRUE(h.robot.commands.empty());  // no 20° turn and a walk past it, out of sight
+  EXPECT_EQ(h.vars[Var::kReached], 1);
+  EXPECT_EQ(h.vars[Var::kBlocked], 0);
+}
+
 TEST(Activities, WalksInStepsAreShortWalksSensedAfterEachAndStopWhenTheWayCloses) {
   Harness h;
   h.ctx.walk_in_steps = true;

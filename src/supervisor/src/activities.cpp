@@ -241,6 +241,13 @@ struct WalkToGoal final : Activity {
     }
     // What shows up ahead on the way is an obstacle unless the target is near.
     const double on_the_way = d > kTargetNearCm ? margin_cm : margin;
+    if (!m && sees_target && left < kShortWalkCm) {
+      // Less than a short walk left, and the beam sees the target: what stops the walk is the
+      // target itself (a walk turned 20° away would pass it out of the beam's sight). Near
+      // enough; the knock steps closer if it must.
+      c.vars[Var::kReached] = 1;
+      return;
+    }
     if (!m) {
       // Something remembered beside the way (a corner the beams saw while scanning): step
       // round it, and aim at the target again next time.
