@@ -1,6 +1,6 @@
-# The careful mission (--mission careful): the robust mission, plus an obstacle memory, walks in
-# 5 cm steps and corridor scans, which avoid most collisions with corners the IR beams miss
-# (docs/supervisor.md, "Collisions"), and loops left towards the least visited places; slower.
+# The careful mission (--mission careful): the robust mission, plus a wider obstacle margin, walks
+# in 5 cm steps and corridor scans, which avoid most collisions with corners the IR beams miss
+# (docs/supervisor.md, "Collisions"), and turns kept one way when they find no walks; slower.
 # Like the robust mission, it runs the paper's mission on the robust net
 # (supervisor-robust.pnml), which adds a fall (get up, then search again), a lost link (hold
 # still, resume the same activity when it returns) and a low battery (safe stop). Fault guards
@@ -14,7 +14,7 @@ fis: wall-follower.fll
 obstacle_memory_motions: 6
 obstacle_memory_margin_cm: 5
 walk_in_steps: true
-# An exploration loop is left towards the least visited of eight directions, not by turning round.
+# An exploration loop is left towards the least visited of eight directions a walk can take.
 loop_break: least_visited
 places:
   P1: wait                                   # Robot waiting instruction
