@@ -66,7 +66,8 @@ constexpr double kShortWalkCm = 5;
 // A knock that missed turns to the target first when it is further off the axis than this (the
 // swing reaches 35° either side).
 constexpr double kKnockAimDeg = 15;
-// Knocking starts with the target within 7.5 cm of the body: nothing within this is not it.
+// Knocking starts with the target within 7.5 cm of the body: once the front beam sees nothing
+// within this, the target is no longer standing there.
 constexpr double kTargetGoneGapCm = 20;
 // A walk to the goal that a remembered point stops turns this far away from it and walks on.
 constexpr double kDeflectDeg = 20;
@@ -377,9 +378,9 @@ struct Explore final : Activity {
 };
 
 // P10: carry out the FIS's action: turn (or turn around), then walk its length unless
-// something is right ahead. With `same_way_until_walk`, a turn that found no walk is continued
-// the same way at the next change of direction, whatever the FIS says, until a walk is made:
-// in a corner the FIS may otherwise turn left, then right, then left, on the spot for ever.
+// something is right ahead. With `same_way_after: N`, after N changes in a row that found no
+// walk, a turn goes the way the last one went, whatever the FIS says, until a walk is made: in
+// a corner the FIS may otherwise turn left, then right, then left, on the spot for ever.
 struct ChangeDirection final : Activity {
   double turn_deg, stop_cm, scan_deg;
   int same_way_after;
