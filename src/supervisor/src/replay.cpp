@@ -6,8 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "log_format.hpp"
-#include "pfnav/fuzzy/fll.hpp"
-#include "pfnav/perception/ir_calibration.hpp"
+#include "pfnav/supervisor/mission_models.hpp"
 #include "pfnav/supervisor/supervisor.hpp"
 
 namespace pfnav::supervisor {
@@ -60,10 +59,6 @@ class LoggedRobot final : public RobotPort {
   bool link_ok_ = true;
 };
 
-std::string models_path(const char* file) {
-  return std::string(PFNAV_SOURCE_DIR) + "/models/" + file;
-}
-
 }  // namespace
 
 ReplayResult replay_log(const std::string& path) {
@@ -92,16 +87,13 @@ ReplayResult replay_log(const std::string& path) {
   ReplayResult result;
   try {
     const auto& head = lines[0];
-    const auto mission = read_mission_file(head.at("mission").get<std::string>());
+    MissionModels models(head.at("mission").get<std::string>());
+    const auto& mission = models.mission;
     const auto params = robot::read_body_file(head.at("body").get<std::string>());
-    const auto ir = perception::read_ir_calibration(models_path("ir-calibration.csv"));
-    const std::string fis =
-        mission.fis_path.empty() ? models_path("wall-follower.fll") : mission.fis_path;
-    navigation::WallFollower navigator(fuzzy::read_fll_file(fis), fis);
     LoggedRobot robot;
     Variables vars;
     const robot::Camera camera(params.camera);
-    Context ctx(robot, vars, navigator, ir, params.camera, camera.focal_px());
+    Context ctx(robot, vars, models.navigator, models.ir, params.camera, camera.focal_px());
     ctx.set_body(params);
     ctx.set_mission(mission);
     for (const auto& f : head.at("senses")) robot.frames.push_back(detail::frame_from_json(f));

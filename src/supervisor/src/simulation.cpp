@@ -11,6 +11,7 @@
 #include "pfnav/fuzzy/fll.hpp"
 #include "pfnav/perception/ir_calibration.hpp"
 #include "pfnav/robot/body.hpp"
+#include "pfnav/supervisor/mission_models.hpp"
 #include "pfnav/supervisor/supervisor.hpp"
 
 namespace pfnav::supervisor {
@@ -65,16 +66,11 @@ class RecordingRobot final : public RobotPort {
   std::vector<detail::Sensed> senses_;
 };
 
-std::string models_path(const char* file) {
-  return std::string(PFNAV_SOURCE_DIR) + "/models/" + file;
-}
-
 }  // namespace
 
 FaultProfile read_fault_profile(const std::string& name_or_path) {
   std::string path = name_or_path;
-  if (!std::filesystem::exists(path))
-    path = models_path(("faults-" + name_or_path + ".yaml").c_str());
+  if (!std::filesystem::exists(path)) path = shipped_model("faults-" + name_or_path + ".yaml");
   if (!std::filesystem::exists(path))
     throw InputError(Diagnostic{name_or_path,
                                 {},
@@ -128,17 +124,15 @@ SimulationSetup load_setup(const RunOptions& o) {
 struct MissionRun::Impl {
   explicit Impl(const RunOptions& o)
       : options(o),
-        mission(read_mission_file(resolve_mission(o.mission))),
+        models(o.mission),
+        mission(models.mission),
         setup(load_setup(o)),
-        ir(perception::read_ir_calibration(models_path("ir-calibration.csv"))),
-        fis_path(mission.fis_path.empty() ? models_path("wall-follower.fll") : mission.fis_path),
-        navigator(fuzzy::read_fll_file(fis_path), fis_path),
         body(setup.body, setup.world, o.seed),
         simulated(body),
         // Over a link the body is the robot's (or the emulator's); here only what it tells.
         truth(o.robot ? nullptr : &body),
         robot(o.robot ? *o.robot : simulated, truth, result),
-        ctx(robot, vars, navigator, ir, setup.body.camera, body.camera().focal_px()) {
+        ctx(robot, vars, models.navigator, models.ir, setup.body.camera, body.camera().focal_px()) {
     result.mission = mission.name;
     result.world = setup.world.name();
     result.seed = o.seed;
@@ -202,7 +196,7 @@ struct MissionRun::Impl {
                    {"activation", ctx.pending.activation},
                    {"action", navigation::action_name(ctx.pending.action)},
                    {"walk_cm", ctx.pending.walk_cm}};
-    const auto& evaluator = navigator.fis();
+    const auto& evaluator = models.navigator.fis();
     for (std::size_t b = 0; b < evaluator.engine().rule_blocks.size(); ++b) {
       for (std::size_t k = 0; k < evaluator.engine().rule_blocks[b].rules.size(); ++k)
         line["fis"]["rules"].push_back(evaluator.rule_activation(b, k));
@@ -243,11 +237,9 @@ struct MissionRun::Impl {
   }
 
   RunOptions options;
-  MissionFile mission;
+  MissionModels models;
+  const MissionFile& mission;
   SimulationSetup setup;
-  perception::IrCalibration ir;
-  std::string fis_path;
-  navigation::WallFollower navigator;
   RunResult result;  // what the recording robot collects: path length, marks, trajectory
   robot::Body body;
   SimulatedRobot simulated;

@@ -1,0 +1,25 @@
+#include "pfnav/supervisor/mission_models.hpp"
+
+#include "pfnav/fuzzy/fll.hpp"
+
+namespace pfnav::supervisor {
+
+namespace {
+
+std::string fis_of(const MissionFile& m) {
+  return m.fis_path.empty() ? shipped_model("wall-follower.fll") : m.fis_path;
+}
+
+}  // namespace
+
+std::string shipped_model(const std::string& file) {
+  return std::string(PFNAV_SOURCE_DIR) + "/models/" + file;
+}
+
+MissionModels::MissionModels(const std::string& mission_name_or_path)
+    : mission(read_mission_file(resolve_mission(mission_name_or_path))),
+      ir(perception::read_ir_calibration(shipped_model("ir-calibration.csv"))),
+      fis_path(fis_of(mission)),
+      navigator(fuzzy::read_fll_file(fis_path), fis_path) {}
+
+}  // namespace pfnav::supervisor
