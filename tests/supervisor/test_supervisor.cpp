@@ -441,29 +441,32 @@ TEST(Activities, KnockDownRetriesThenGivesUp) {
   EXPECT_STREQ(h.ctx.finished, "knock_failed");
 }
 
-TEST(Activities, KnockDownStepsCloserOnlyWhenTheStepCannotTouchTheTarget) {
+// The commands of one knock that misses, the arm reaching `reach_cm` beyond the body and the
+// front beam reading the target `gap_cm` from the body's edge.
+std::vector<robot::Command> after_a_missed_knock(double reach_cm, double gap_cm) {
   Harness h;
   auto knock = activity("knock_down", {{"attempts", {3}}});
   h.robot.knock_works = false;
-  h.ctx.knock_reach_cm = 4;             // a short arm: the miss says the gap is beyond 4 cm
-  h.robot.front = h.ctx.edge_cm + 5.5;  // a 5 cm step (σ 0.75 cm) could touch it: no step
-  h.ctx.look();
+  h.ctx.knock_reach_cm = reach_cm;
+  h.robot.front = h.ctx.edge_cm + gap_cm;
   knock->enter(h.ctx);
   knock->step(h.ctx);
-  ASSERT_EQ(h.robot.commands.size(), 1u);
-  EXPECT_EQ(h.robot.commands[0].motion, robot::Motion::kKnockDown);
+  return h.robot.commands;
+}
+
+TEST(Activities, KnockDownStepsCloserOnlyWhenTheStepCannotTouchTheTarget) {
+  // A short arm (the miss says the gap is beyond 4 cm) and 5.5 cm read: a 5 cm step (σ 0.75 cm)
+  // could touch it: no step.
+  const auto commands = after_a_missed_knock(4, 5.5);
+  ASSERT_EQ(commands.size(), 1u);
+  EXPECT_EQ(commands[0].motion, robot::Motion::kKnockDown);
 }
 
 TEST(Activities, AKnockThatMissedProvesTheTargetBeyondTheArmsReach) {
-  Harness h;
-  auto knock = activity("knock_down", {{"attempts", {3}}});
-  h.robot.knock_works = false;
-  h.ctx.knock_reach_cm = 6;
-  h.robot.front = h.ctx.edge_cm + 5.5;  // the beam reads it within reach: it is not (noise)
-  knock->enter(h.ctx);
-  knock->step(h.ctx);
-  ASSERT_EQ(h.robot.commands.size(), 2u);
-  EXPECT_EQ(h.robot.commands[1].motion, robot::Motion::kWalkShort);
+  // The beam reads it within the 6 cm reach: it is not (noise), so the step is safe.
+  const auto commands = after_a_missed_knock(6, 5.5);
+  ASSERT_EQ(commands.size(), 2u);
+  EXPECT_EQ(commands[1].motion, robot::Motion::kWalkShort);
 }
 
 TEST(Activities, AKnockThatMissedATargetOffTheAxisTurnsToItFirst) {

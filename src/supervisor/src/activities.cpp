@@ -133,9 +133,11 @@ void scan_corridor(Context& c, double deg) {
   c.command({Motion::kTurnLeft, deg});
 }
 
-// Turns `deg` away from the side the obstacle memory says limits the walk (+1: left).
-void turn_away_from(Context& c, int side, double deg) {
+// Turns `deg` away from the side the obstacle memory says limits the walk (+1: left); returns
+// the way it turned (+1: left, -1: right).
+int turn_away_from(Context& c, int side, double deg) {
   c.command({side > 0 ? Motion::kTurnRight : Motion::kTurnLeft, deg});
+  return side > 0 ? -1 : 1;
 }
 
 // After a bump the beams may not see what was hit (a corner between them): turn towards the
@@ -420,14 +422,11 @@ struct ChangeDirection final : Activity {
       // The FIS sees the way clear but something remembered is in the corridor: turn away from
       // it, and walk if the way is clear then.
       const int side = keep_way ? -c.unwalked_turn : remembered_clearance(c).side;
-      turn_away_from(c, side, turn_deg);
-      turned = side > 0 ? -1 : 1;
+      turned = turn_away_from(c, side, turn_deg);
       m = safe_walk(c, c.pending.walk_cm, stop_cm);
     }
     if (m && walk(c, *m, stop_cm).bumped) bump_reflex(c, 60);
-    if (m) {
-      c.unwalked_turn = 0;
-    } else {
+    if (!m) {  // (a walk that moves starts the count again: Context::command)
       ++c.unwalked_changes;
       if (turned != 0) c.unwalked_turn = turned;
     }

@@ -8,8 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include "log_format.hpp"
-#include "pfnav/fuzzy/fll.hpp"
-#include "pfnav/perception/ir_calibration.hpp"
 #include "pfnav/robot/body.hpp"
 #include "pfnav/supervisor/mission_models.hpp"
 #include "pfnav/supervisor/supervisor.hpp"
@@ -125,7 +123,6 @@ struct MissionRun::Impl {
   explicit Impl(const RunOptions& o)
       : options(o),
         models(o.mission),
-        mission(models.mission),
         setup(load_setup(o)),
         body(setup.body, setup.world, o.seed),
         simulated(body),
@@ -133,12 +130,12 @@ struct MissionRun::Impl {
         truth(o.robot ? nullptr : &body),
         robot(o.robot ? *o.robot : simulated, truth, result),
         ctx(robot, vars, models.navigator, models.ir, setup.body.camera, body.camera().focal_px()) {
-    result.mission = mission.name;
+    result.mission = models.mission.name;
     result.world = setup.world.name();
     result.seed = o.seed;
     ctx.set_body(setup.body);
-    ctx.set_mission(mission);
-    supervisor = std::make_unique<Supervisor>(mission, ctx);
+    ctx.set_mission(models.mission);
+    supervisor = std::make_unique<Supervisor>(models.mission, ctx);
     if (!o.log_path.empty()) open_log();
     result.trajectory.push_back({where(), place_id()});
     state_place = supervisor->current_place();  // cycle 0: the initial marking, the first frame
@@ -238,7 +235,6 @@ struct MissionRun::Impl {
 
   RunOptions options;
   MissionModels models;
-  const MissionFile& mission;
   SimulationSetup setup;
   RunResult result;  // what the recording robot collects: path length, marks, trajectory
   robot::Body body;
