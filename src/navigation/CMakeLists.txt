@@ -1,4 +1,4 @@
-add_library(pfnav_navigation src/wall_follower.cpp src/obstacle_memory.cpp)
+add_library(pfnav_navigation src/wall_follower.cpp src/obstacle_memory.cpp src/beam_edges.cpp)
 add_library(pfnav::navigation ALIAS pfnav_navigation)
 target_include_directories(pfnav_navigation PUBLIC include)
 target_link_libraries(pfnav_navigation PUBLIC pfnav::fuzzy)

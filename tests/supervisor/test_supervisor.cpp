@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <deque>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -230,6 +231,33 @@ TEST(Activities, WalksStayClearOfRememberedCornersAndScanFirst) {
   }
   EXPECT_NEAR(turned, 0, 1e-9);
   EXPECT_EQ(g.robot.commands.back().motion, robot::Motion::kWalkLong);
+}
+
+// With obstacle_memory_edges, a turn piece from a hit to an open reading remembers the hit
+// object's edge between the two rays, where no beam looked.
+TEST(Activities, AnEdgeSeenBetweenTwoPiecesOfATurnIsRemembered) {
+  std::array<std::size_t, 2> remembered{};
+  std::array<double, 2> travel{};
+  for (const bool edges : {false, true}) {
+    Harness h;
+    h.ctx.memory = navigation::ObstacleMemory(6);
+    h.ctx.memory_edges = edges;
+    h.robot.front = 40;  // something 40 cm ahead of the sensor
+    h.ctx.look();
+    h.robot.front = 120;  // 10° to the left, nothing
+    h.ctx.command({robot::Motion::kTurnLeft, 10});
+    remembered[edges] = h.ctx.memory.size();
+    // A thin probe (2 cm) 5° left, between the two rays: it passes the hit (3 cm off its
+    // axis); the hit object's edge, where it may reach, stops it.
+    travel[edges] =
+        h.ctx.memory
+            .clearance({h.ctx.x, h.ctx.y, 5 * M_PI / 180}, 0.02, 0, 10.0, h.ctx.stats.motions)
+            .travel_m;
+  }
+  EXPECT_EQ(remembered[0], 1u);  // the hit alone (the open reading and the sides are far)
+  EXPECT_GT(remembered[1], 1u);
+  EXPECT_EQ(travel[0], 10.0);
+  EXPECT_NEAR(travel[1], 0.40 - 0.06 - 0.02, 0.01);
 }
 
 TEST(Activities, AWalkToTheGoalStepsRoundARememberedCorner) {
@@ -564,12 +592,14 @@ TEST(MissionFile, EveryPlaceAndTransitionMustBeBound) {
   EXPECT_TRUE(careful.walk_in_steps);
   EXPECT_TRUE(careful.loops_to_least_visited);
   EXPECT_EQ(careful.obstacle_memory_margin_cm, 5);
+  EXPECT_FALSE(careful.obstacle_memory_edges);
+  EXPECT_TRUE(read_mission(head + "obstacle_memory_edges: true\n", "m.yaml").obstacle_memory_edges);
   const auto paper = read_mission_file(kModels + "mission-paper.yaml");
   EXPECT_FALSE(paper.walk_in_steps);
   EXPECT_FALSE(paper.loops_to_least_visited);
   EXPECT_EQ(paper.obstacle_memory_margin_cm, 3);
-  for (const char* bad :
-       {"walk_in_steps: often\n", "obstacle_memory_margin_cm: -1\n", "loop_break: spin\n"}) {
+  for (const char* bad : {"walk_in_steps: often\n", "obstacle_memory_margin_cm: -1\n",
+                          "loop_break: spin\n", "obstacle_memory_edges: maybe\n"}) {
     try {
       read_mission(head + bad, "m.yaml");
       ADD_FAILURE() << bad;

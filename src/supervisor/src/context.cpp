@@ -43,6 +43,7 @@ void Context::set_body(const robot::BodyParams& body) {
 void Context::set_mission(const MissionFile& mission) {
   memory = navigation::ObstacleMemory(mission.obstacle_memory_motions);
   memory_margin_m = mission.obstacle_memory_margin_cm / 100;
+  memory_edges = mission.obstacle_memory_edges;
   walk_in_steps = mission.walk_in_steps;
   loops_to_least_visited = mission.loops_to_least_visited;
 }
@@ -53,12 +54,25 @@ void Context::perceive(const robot::SensorFrame& f) {
   for (std::size_t i = 0; i < 3; ++i) {
     const double cm = ir.range(f.ir_adc[i]).cm;
     vars[kBeams[i]] = cm;
+    if (f.fallen) continue;
+    const double angle = heading + ir_deg[i] * kDeg;
+    const navigation::BeamReading reading{x + ir_offset_m * std::cos(angle),
+                                          y + ir_offset_m * std::sin(angle), angle, cm / 100};
     // Far readings are too noisy to place an obstacle; they never limit a walk anyway.
-    if (!f.fallen && cm < kRememberBelowCm) {
-      const double along = ir_offset_m + cm / 100, angle = heading + ir_deg[i] * kDeg;
+    if (cm < kRememberBelowCm) {
+      const double along = ir_offset_m + cm / 100;
       memory.record(x + along * std::cos(angle), y + along * std::sin(angle), stats.motions);
     }
+    if (memory_edges && last_readings_valid) {
+      const auto edge = navigation::edge_points(last_readings[i], reading);
+      for (int k = 0; k < edge.count; ++k) {
+        const auto& p = edge.points[static_cast<std::size_t>(k)];
+        memory.record(p.x, p.y, stats.motions);
+      }
+    }
+    last_readings[i] = reading;
   }
+  last_readings_valid = !f.fallen;
   vars[Var::kFallen] = f.fallen ? 1.0 : 0.0;
   vars[Var::kLinkOk] = robot.link_ok() ? 1.0 : 0.0;
   pan_deg = f.pan_deg;

@@ -54,6 +54,12 @@ class MissionReader {
         m.obstacle_memory_margin_cm = number(v, key);
         if (!(m.obstacle_memory_margin_cm >= 0 && m.obstacle_memory_margin_cm <= 50))
           fail(v, "'obstacle_memory_margin_cm' is a distance from 0 to 50 cm");
+      } else if (key == "obstacle_memory_edges") {
+        try {
+          m.obstacle_memory_edges = v.as<bool>();
+        } catch (const YAML::Exception&) {
+          fail(v, "'obstacle_memory_edges' is true or false");
+        }
       } else if (key == "walk_in_steps") {
         try {
           m.walk_in_steps = v.as<bool>();
@@ -73,7 +79,8 @@ class MissionReader {
         fail(kv.first, "unknown key '" + key +
                            "' (expected name, description, net, fis, places, transitions, "
                            "time_limit_s, cycle_limit, obstacle_memory_motions, "
-                           "obstacle_memory_margin_cm, walk_in_steps, loop_break)");
+                           "obstacle_memory_margin_cm, obstacle_memory_edges, walk_in_steps, "
+                           "loop_break)");
     }
     for (const char* key : {"net", "places", "transitions"}) {
       if (!root[key]) fail(root, std::string("missing '") + key + "'");

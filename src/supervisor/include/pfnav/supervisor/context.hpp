@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "pfnav/navigation/beam_edges.hpp"
 #include "pfnav/navigation/obstacle_memory.hpp"
 #include "pfnav/navigation/wall_follower.hpp"
 #include "pfnav/perception/ir_calibration.hpp"
@@ -68,7 +69,12 @@ struct Context {
   // IR hits of the last motions, in the dead-reckoned frame (off unless the mission asks).
   navigation::ObstacleMemory memory{0};
   double memory_margin_m = 0.03;  // walks keep this far sideways from remembered points
-  bool walk_in_steps = false;     // walks as short walks, sensed after each (the mission says)
+  // Edges seen between a beam's last reading and its next go into the memory too (the mission
+  // says); the last reading of each beam, while the robot is up.
+  bool memory_edges = false;
+  std::array<navigation::BeamReading, 3> last_readings{};
+  bool last_readings_valid = false;
+  bool walk_in_steps = false;  // walks as short walks, sensed after each (the mission says)
   bool loops_to_least_visited = false;  // a loop is left towards the least visited cell
   double target_x = 0, target_y = 0;    // where the target was last seen (dead-reckoned frame)
   int loops_broken = 0;

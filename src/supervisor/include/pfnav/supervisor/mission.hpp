@@ -34,6 +34,9 @@ struct MissionFile {
   // How many motions the IR hits are remembered to keep walks clear of corners the beams miss
   // (0: not at all, as in the paper).
   int obstacle_memory_motions = 0;
+  // Whether an object's edge seen between two neighbouring readings of a beam (one much nearer
+  // than the other) is remembered all along the gap between them, where its corner must be.
+  bool obstacle_memory_edges = false;
   // How far walks keep sideways from remembered points (dead reckoning drifts), cm.
   double obstacle_memory_margin_cm = 3;
   // Walks go as short walks with the IR read after each (stopping when the way closes), as
