@@ -1,18 +1,22 @@
 # The careful mission (--mission careful): the robust mission, plus a wider obstacle margin, walks
-# in 5 cm steps and corridor scans, which avoid most collisions with corners the IR beams miss
-# (docs/supervisor.md, "Collisions"), and turns kept one way when they find no walks; slower.
+# in 5 cm steps, corridor scans and remembered edges, which avoid most collisions with corners
+# the IR beams miss (docs/supervisor.md, "Collisions"), turns kept one way when they find no
+# walks, and a wall follower that keeps nearer to walls (wall-follower-near.fll: through
+# corridors and gaps; docs/fis-design.md).
 # Like the robust mission, it runs the paper's mission on the robust net
 # (supervisor-robust.pnml), which adds a fall (get up, then search again), a lost link (hold
 # still, resume the same activity when it returns) and a low battery (safe stop). Fault guards
 # have the highest priority: they fire before the activity's own outcome.
 name: careful
 net: supervisor-robust.pnml
-fis: wall-follower.fll
+fis: wall-follower-near.fll
 # Walks stay 5 cm sideways clear of the IR hits of the last 6 motions (corners between the
-# beams), go as 5 cm walks sensed after each, and scan their corridor first: ±40° before a walk
-# to the goal, ±20° before an exploring one (docs/supervisor.md, "Collisions").
+# beams) and of the edges seen between two readings, go as 5 cm walks sensed after each, and
+# scan their corridor first: ±40° before a walk to the goal, ±20° before an exploring one
+# (docs/supervisor.md, "Collisions").
 obstacle_memory_motions: 6
 obstacle_memory_margin_cm: 5
+obstacle_memory_edges: true
 walk_in_steps: true
 # An exploration loop is left towards the least visited of eight directions a walk can take.
 loop_break: least_visited

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 #include <tuple>
+#include <utility>
 
 #include "pfnav/fuzzy/evaluator.hpp"
 #include "pfnav/fuzzy/fll.hpp"
@@ -109,6 +110,31 @@ TEST_F(WallFollower, PlotDrawsEverySetAndTheRuleTable) {
             4u + 3u + 3u + 4u);  // front, left, right, action (walk's singletons are spikes)
   EXPECT_NE(svg.find("rules — front is VeryClose (rows: left, columns: right)"), std::string::npos);
   EXPECT_NE(svg.find(">TurnAround, Short<"), std::string::npos);
+}
+
+// The careful mission's variant (models/wall-follower-near.fll): the same 36 rules, the side
+// sets narrower. A wall 30 cm from the right sensor (the body's edge 14 cm from it), the front
+// clear: the paper's design turns away from it, round in circles in a 0.7 m corridor; the
+// variant walks on beside it.
+TEST(WallFollowerNear, WalksOnBesideAWallThePapersDesignTurnsAwayFrom) {
+  const auto decide = [](const std::string& file) {
+    Evaluator ev(read_fll_file(std::string(PFNAV_SOURCE_DIR) + "/models/" + file), file);
+    ev.set_input(0, 120);
+    ev.set_input(1, 55);
+    ev.set_input(2, 30);
+    ev.process();
+    return std::pair{static_cast<Action>(static_cast<int>(std::floor(ev.output(0)))), ev.output(1)};
+  };
+  EXPECT_EQ(decide("wall-follower.fll").first, kTurnLeft);
+  const auto [action, walk] = decide("wall-follower-near.fll");
+  EXPECT_EQ(action, kForward);
+  EXPECT_GT(walk, 15);
+  const auto near = read_fll_file(std::string(PFNAV_SOURCE_DIR) + "/models/wall-follower-near.fll");
+  const auto paper = read_fll_file(std::string(PFNAV_SOURCE_DIR) + "/models/wall-follower.fll");
+  ASSERT_EQ(near.rule_blocks.size(), 1u);
+  ASSERT_EQ(near.rule_blocks[0].rules.size(), paper.rule_blocks[0].rules.size());
+  for (std::size_t r = 0; r < near.rule_blocks[0].rules.size(); ++r)
+    EXPECT_EQ(near.rule_blocks[0].rules[r].text, paper.rule_blocks[0].rules[r].text);
 }
 
 TEST(WeightedSemantics, PerRuleAndPerTermDifferWhenTwoRulesShareATerm) {

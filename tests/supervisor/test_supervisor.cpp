@@ -592,7 +592,8 @@ TEST(MissionFile, EveryPlaceAndTransitionMustBeBound) {
   EXPECT_TRUE(careful.walk_in_steps);
   EXPECT_TRUE(careful.loops_to_least_visited);
   EXPECT_EQ(careful.obstacle_memory_margin_cm, 5);
-  EXPECT_FALSE(careful.obstacle_memory_edges);
+  EXPECT_TRUE(careful.obstacle_memory_edges);
+  EXPECT_NE(careful.fis_path.find("wall-follower-near.fll"), std::string::npos);
   EXPECT_TRUE(read_mission(head + "obstacle_memory_edges: true\n", "m.yaml").obstacle_memory_edges);
   const auto paper = read_mission_file(kModels + "mission-paper.yaml");
   EXPECT_FALSE(paper.walk_in_steps);
