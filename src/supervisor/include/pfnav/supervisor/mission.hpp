@@ -35,7 +35,7 @@ struct MissionFile {
   // (0: not at all, as in the paper).
   int obstacle_memory_motions = 0;
   // Whether an object's edge seen between two neighbouring readings of a beam (one much nearer
-  // than the other) is remembered all along the gap between them, where its corner must be.
+  // than the other) is remembered in the gap beside the nearer one, where its corner must be.
   bool obstacle_memory_edges = false;
   // How far walks keep sideways from remembered points (dead reckoning drifts), cm.
   double obstacle_memory_margin_cm = 3;
