@@ -12,7 +12,7 @@ net: supervisor-robust.pnml
 fis: wall-follower-near.fll
 # Walks stay 5 cm sideways clear of the IR hits of the last 6 motions (corners between the
 # beams) and of the edges seen between two readings, go as 5 cm walks sensed after each, and
-# scan their corridor first: ±40° before a walk to the goal, ±20° before an exploring one
+# scan their corridor first: ±40° before a walk to the goal or an exploring one
 # (docs/supervisor.md, "Collisions").
 obstacle_memory_motions: 6
 obstacle_memory_margin_cm: 5
@@ -30,7 +30,7 @@ places:
   P7: knock_down                             # knocking down goal
   P8: done                                   # task done
   P9: { activity: explore, search_every: 4 } # exploring (FIS)
-  P10: { activity: change_direction, turn_deg: 30, scan_deg: 20, same_way_after: 2 }  # changing direction
+  P10: { activity: change_direction, turn_deg: 30, scan_deg: 40, same_way_after: 2 }  # changing direction
   P11: get_up                               # Robot fallen, getting up
   P12: safe_stop                            # Robot stopped safely (battery low)
   P13: hold                                 # Link lost while waiting (holding still)
