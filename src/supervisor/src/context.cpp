@@ -56,12 +56,13 @@ void Context::perceive(const robot::SensorFrame& f) {
     vars[kBeams[i]] = cm;
     if (f.fallen) continue;
     const double angle = heading + ir_deg[i] * kDeg;
-    const navigation::BeamReading reading{x + ir_offset_m * std::cos(angle),
-                                          y + ir_offset_m * std::sin(angle), angle, cm / 100};
+    const double cos_a = std::cos(angle), sin_a = std::sin(angle);
+    const navigation::BeamReading reading{x + ir_offset_m * cos_a, y + ir_offset_m * sin_a, angle,
+                                          cm / 100};
     // Far readings are too noisy to place an obstacle; they never limit a walk anyway.
     if (cm < kRememberBelowCm) {
       const double along = ir_offset_m + cm / 100;
-      memory.record(x + along * std::cos(angle), y + along * std::sin(angle), stats.motions);
+      memory.record(x + along * cos_a, y + along * sin_a, stats.motions);
     }
     if (memory_edges && last_readings_valid) {
       const auto edge = navigation::edge_points(last_readings[i], reading);

@@ -55,17 +55,9 @@ class MissionReader {
         if (!(m.obstacle_memory_margin_cm >= 0 && m.obstacle_memory_margin_cm <= 50))
           fail(v, "'obstacle_memory_margin_cm' is a distance from 0 to 50 cm");
       } else if (key == "obstacle_memory_edges") {
-        try {
-          m.obstacle_memory_edges = v.as<bool>();
-        } catch (const YAML::Exception&) {
-          fail(v, "'obstacle_memory_edges' is true or false");
-        }
+        m.obstacle_memory_edges = boolean(v, key);
       } else if (key == "walk_in_steps") {
-        try {
-          m.walk_in_steps = v.as<bool>();
-        } catch (const YAML::Exception&) {
-          fail(v, "'walk_in_steps' is true or false");
-        }
+        m.walk_in_steps = boolean(v, key);
       } else if (key == "loop_break") {
         const auto how = v.IsScalar() ? v.as<std::string>() : std::string();
         if (how != "turn_around" && how != "least_visited")
@@ -97,6 +89,13 @@ class MissionReader {
     return std::filesystem::path(p).is_absolute()
                ? p
                : (std::filesystem::path(file_).parent_path() / p).string();
+  }
+  bool boolean(const YAML::Node& n, const std::string& what) const {
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(n, "'" + what + "' is true or false");
+    }
   }
   double number(const YAML::Node& n, const std::string& what) const {
     if (!n.IsScalar()) fail(n, "'" + what + "' is a number");
