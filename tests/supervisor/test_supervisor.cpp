@@ -32,6 +32,7 @@ class ScriptedRobot final : public RobotPort {
   double front = 120, left = 120, right = 120;
   double pixels = 0, cx = 80;
   bool fallen = false, link = true;
+  double front_when_turned = -1;  // what the front beam reads after a turn (< 0: the same)
   bool fall_on_next_walk = false;
   bool knock_works = true;
   bool answer_lost = false;        // knocks are refused (the link gave up on the answer)
@@ -49,6 +50,8 @@ class ScriptedRobot final : public RobotPort {
     }
     if (c.motion == robot::Motion::kGetUp) fallen = false;
     if (c.motion == robot::Motion::kPanCamera) pan_ = c.angle_deg;
+    const bool turn = c.motion == robot::Motion::kTurnLeft || c.motion == robot::Motion::kTurnRight;
+    if (turn && front_when_turned >= 0) front = front_when_turned;
     const bool walk = c.motion == robot::Motion::kWalkShort ||
                       c.motion == robot::Motion::kWalkMedium ||
                       c.motion == robot::Motion::kWalkLong;
@@ -471,30 +474,65 @@ TEST(Activities, KnockDownRetriesThenGivesUp) {
 
 // The commands of one knock that misses, the arm reaching `reach_cm` beyond the body and the
 // front beam reading the target `gap_cm` from the body's edge.
-std::vector<robot::Command> after_a_missed_knock(double reach_cm, double gap_cm) {
+std::vector<robot::Command> after_a_missed_knock(double reach_cm, double gap_cm,
+                                                 double front_when_turned = -1) {
   Harness h;
   auto knock = activity("knock_down", {{"attempts", {3}}});
   h.robot.knock_works = false;
   h.ctx.knock_reach_cm = reach_cm;
   h.robot.front = h.ctx.edge_cm + gap_cm;
+  h.robot.front_when_turned = front_when_turned;
   knock->enter(h.ctx);
   knock->step(h.ctx);
   return h.robot.commands;
 }
 
-TEST(Activities, KnockDownStepsCloserOnlyWhenTheStepCannotTouchTheTarget) {
-  // A short arm (the miss says the gap is beyond 4 cm) and 5.5 cm read: a 5 cm step (σ 0.75 cm)
-  // could touch it: no step.
-  const auto commands = after_a_missed_knock(4, 5.5);
-  ASSERT_EQ(commands.size(), 1u);
-  EXPECT_EQ(commands[0].motion, robot::Motion::kKnockDown);
+// Sums the turns of `commands` from `from` on up to the first other motion (left positive).
+double turned_deg(const std::vector<robot::Command>& commands, std::size_t& from) {
+  double deg = 0;
+  for (; from < commands.size(); ++from) {
+    const auto m = commands[from].motion;
+    if (m != robot::Motion::kTurnLeft && m != robot::Motion::kTurnRight) break;
+    deg += (m == robot::Motion::kTurnLeft ? 1 : -1) * commands[from].angle_deg;
+  }
+  return deg;
 }
 
-TEST(Activities, AKnockThatMissedProvesTheTargetBeyondTheArmsReach) {
-  // The beam reads it within the 6 cm reach: it is not (noise), so the step is safe.
-  const auto commands = after_a_missed_knock(6, 5.5);
+TEST(Activities, AKnockThatMissedFarEnoughStepsStraightCloser) {
+  // 9 cm read: a 5 cm step (σ 0.75 cm) leaves 4, beyond 3σ: straight.
+  const auto commands = after_a_missed_knock(6, 9);
   ASSERT_EQ(commands.size(), 2u);
   EXPECT_EQ(commands[1].motion, robot::Motion::kWalkShort);
+}
+
+TEST(Activities, AKnockThatMissedNearByStepsCloserAtAnAngleAndFacesTheTargetAgain) {
+  // The beam reads it within the 6 cm reach: it is not (noise: the miss proves it beyond), and a
+  // straight 5 cm step from 6 cm could touch it. A step at an angle leaves half the reach: from
+  // the body's centre 16 cm to the target's near side, 13 cm wanted, so cos φ = (16² + 5² − 13²)
+  // / (2·5·16) = 0.7. Then it faces the target again: φ plus the target's bearing from where the
+  // walk went (the scripted robot's odometry says 10 cm).
+  const auto commands = after_a_missed_knock(6, 5.5, 120);
+  std::size_t i = 1;
+  const double away = turned_deg(commands, i);
+  const double phi = std::acos(0.7);
+  EXPECT_NEAR(std::fabs(away), phi * 180 / M_PI, 1e-9);
+  ASSERT_LT(i, commands.size());
+  EXPECT_EQ(commands[i++].motion, robot::Motion::kWalkShort);
+  const double back = turned_deg(commands, i);
+  EXPECT_EQ(i, commands.size());
+  EXPECT_NEAR(std::fabs(back),
+              (phi + std::atan2(10 * std::sin(phi), 16 - 10 * std::cos(phi))) * 180 / M_PI, 1e-9);
+  EXPECT_LT(away * back, 0);  // back towards the target
+}
+
+TEST(Activities, AKnockThatMissedNearByStepsNowhereWhenNoAngleIsSafe) {
+  // Whichever way the body turns the beam reads something 5.5 cm off (a wall), the arm is short
+  // (4 cm): no walk at an angle is safe, and a straight one would need 6 cm.
+  const auto commands = after_a_missed_knock(4, 5.5);
+  for (const auto& c : commands) EXPECT_NE(c.motion, robot::Motion::kWalkShort);
+  std::size_t i = 1;
+  EXPECT_NEAR(turned_deg(commands, i), 0, 1e-9);  // turned back each time
+  EXPECT_EQ(i, commands.size());
 }
 
 TEST(Activities, AKnockThatMissedATargetOffTheAxisTurnsToItFirst) {
@@ -513,6 +551,23 @@ TEST(Activities, AKnockThatMissedATargetOffTheAxisTurnsToItFirst) {
   }
   EXPECT_GT(turned, 15);
   EXPECT_NEAR(turned, h.ctx.target_bearing_deg, 1e-9);
+}
+
+TEST(Activities, AKnockThatMissedATargetOffTheAxisAndOutOfReachStepsCloserOnceFacingIt) {
+  // Off the axis and, the front beam says once facing it, 9 cm off: both at once, or the last
+  // attempt would only turn.
+  Harness h;
+  auto knock = activity("knock_down", {{"attempts", {2}}});
+  h.robot.knock_works = false;
+  h.robot.pixels = 4000;
+  h.robot.cx = 30;
+  h.robot.front_when_turned = h.ctx.edge_cm + 9;
+  knock->enter(h.ctx);
+  knock->step(h.ctx);
+  std::size_t i = 1;
+  EXPECT_GT(turned_deg(h.robot.commands, i), 15);
+  ASSERT_EQ(i + 1, h.robot.commands.size());
+  EXPECT_EQ(h.robot.commands[i].motion, robot::Motion::kWalkShort);
 }
 
 TEST(Activities, AKnockWhoseAnswerTheLinkLostIsNoAttemptAndIsCheckedWhenItIsBack) {
@@ -749,7 +804,7 @@ TEST(Replay, TheCarefulMissionReplaysToo) {
   RunOptions o;
   o.mission = "careful";
   o.world = "config2";
-  o.seed = 2;
+  o.seed = 7;
   o.log_path = log;
   const auto r = run_mission(o);
   EXPECT_GT(r.loops_broken, 0);

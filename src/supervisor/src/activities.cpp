@@ -63,6 +63,7 @@ constexpr double kTargetMarginCm = 2.5, kKnockStepMarginCm = 1.0;
 constexpr double kTargetUncertaintyM = 0.12;
 
 constexpr double kShortWalkCm = 5;
+constexpr double kDeg = std::numbers::pi / 180;
 // A knock that missed turns to the target first when it is further off the axis than this (the
 // swing reaches 35° either side).
 constexpr double kKnockAimDeg = 15;
@@ -83,11 +84,18 @@ double front_gap_cm(const Context& c) {
 // How far the body can walk before the remembered IR hits (the corridor a walk sweeps).
 // The sideways margin shrinks as changes of direction keep finding no walk: in a tight spot the
 // margin that keeps dead-reckoning errors off the corners is what holds the body there.
-navigation::Clearance remembered_clearance(const Context& c, double heading) {
-  const navigation::Disk target{c.target_x, c.target_y, c.target_seen ? kTargetUncertaintyM : -1.0};
+// Where the camera saw the target (eq. 1 and dead reckoning): not an obstacle.
+navigation::Disk seen_target(const Context& c) {
+  return {c.target_x, c.target_y, c.target_seen ? kTargetUncertaintyM : -1.0};
+}
+navigation::Clearance remembered_clearance(const Context& c, double heading,
+                                           navigation::Disk target) {
   const double relax = std::clamp(1 - c.unwalked_changes / kMarginRelaxChanges, 0.0, 1.0);
   return c.memory.clearance({c.x, c.y, heading}, c.radius_m, relax * c.memory_margin_m, 10.0,
                             c.stats.motions, target);
+}
+navigation::Clearance remembered_clearance(const Context& c, double heading) {
+  return remembered_clearance(c, heading, seen_target(c));
 }
 navigation::Clearance remembered_clearance(const Context& c) {
   return remembered_clearance(c, c.heading);
@@ -95,16 +103,22 @@ navigation::Clearance remembered_clearance(const Context& c) {
 
 // The longest walk (of at most `wanted` cm) that keeps `margin_cm` between the body and what
 // the front IR sees, and clear of what the beams saw during the last motions (the obstacle
-// memory, when the mission keeps one); nothing when even the short one would not.
-std::optional<Motion> safe_walk(const Context& c, double wanted_cm, double margin_cm) {
+// memory, when the mission keeps one, but for the `target`); nothing when even the short one
+// would not.
+std::optional<Motion> safe_walk(const Context& c, double wanted_cm, double margin_cm,
+                                navigation::Disk target) {
   const double seen = c.vars[Var::kFront] - c.edge_cm - margin_cm;
-  const double room = std::min(seen, 100 * remembered_clearance(c).travel_m - kMemoryAheadMarginCm);
+  const double room = std::min(
+      seen, 100 * remembered_clearance(c, c.heading, target).travel_m - kMemoryAheadMarginCm);
   const double side = std::min(c.vars[Var::kLeft], c.vars[Var::kRight]) - c.edge_cm;
   if (side < 10) wanted_cm = std::min(wanted_cm, 15.0);  // squeezing past something: go slowly
   if (wanted_cm >= 22.5 && room >= 30) return Motion::kWalkLong;
   if (wanted_cm >= 10 && room >= 15) return Motion::kWalkMedium;
   if (room >= 5) return Motion::kWalkShort;
   return std::nullopt;
+}
+std::optional<Motion> safe_walk(const Context& c, double wanted_cm, double margin_cm) {
+  return safe_walk(c, wanted_cm, margin_cm, seen_target(c));
 }
 
 // A walk of `m`; with the mission's walk_in_steps, as short walks with the IR read after each
@@ -133,6 +147,18 @@ void scan_corridor(Context& c, double deg) {
   c.command({Motion::kTurnLeft, deg});
 }
 
+// The longest safe walk as safe_walk says, but a medium or long one only after scanning its
+// corridor ±`scan_deg` (0: no scan) and asking again with what the scan saw.
+std::optional<Motion> scanned_walk(Context& c, double wanted_cm, double margin_cm,
+                                   double scan_deg) {
+  auto m = safe_walk(c, wanted_cm, margin_cm);
+  if (m && *m != Motion::kWalkShort && scan_deg > 0) {
+    scan_corridor(c, scan_deg);
+    m = safe_walk(c, wanted_cm, margin_cm);
+  }
+  return m;
+}
+
 // Turns `deg` away from the side the obstacle memory says limits the walk (+1: left); returns
 // the way it turned (+1: left, -1: right).
 int turn_away_from(Context& c, int side, double deg) {
@@ -145,6 +171,46 @@ int turn_away_from(Context& c, int side, double deg) {
 void bump_reflex(Context& c, double turn_deg) {
   const bool left_freer = c.vars[Var::kLeft] >= c.vars[Var::kRight];
   c.command({left_freer ? Motion::kTurnLeft : Motion::kTurnRight, turn_deg});
+}
+
+// Closes the gap to the target `gap_cm` ahead of the body's edge (the arm did not reach it): a
+// short walk straight at it when the walk cannot touch it; nearer, a short walk at the angle
+// that leaves half the arm's reach (it closes the gap by less than its length), then facing
+// the target again; straight only when no walk at an angle is safe and the old margin allows.
+void step_closer(Context& c, double gap_cm) {
+  if (gap_cm >= kShortWalkCm + kTargetMarginCm) {
+    c.command({Motion::kWalkShort, 0});
+    return;
+  }
+  const double d = 100 * c.radius_m + gap_cm;  // the body's centre to the target's near side
+  const double wanted = 100 * c.radius_m + c.knock_reach_cm / 2;
+  const double s = kShortWalkCm;
+  const double phi =
+      std::acos(std::clamp((d * d + s * s - wanted * wanted) / (2 * s * d), -1.0, 1.0));
+  // The target's bearing (within the knock's aim when it gets here) and where it is, in the
+  // frame of the current heading.
+  const double b = c.vars[Var::kTargetVisible] != 0 ? c.target_bearing_deg * kDeg : 0.0;
+  const double tx = d * std::cos(b), ty = d * std::sin(b);
+  // The front beam places the target better than eq. 1 here (so near, the target overflows the
+  // image and its pixel count says it is further): its own remembered hits are no obstacle.
+  const navigation::Disk target{
+      c.x + tx / 100 * std::cos(c.heading) - ty / 100 * std::sin(c.heading),
+      c.y + tx / 100 * std::sin(c.heading) + ty / 100 * std::cos(c.heading), kTargetUncertaintyM};
+  const auto turn = [&](double rad) {
+    c.command({rad > 0 ? Motion::kTurnLeft : Motion::kTurnRight, std::fabs(rad) / kDeg});
+  };
+  const int freer = c.vars[Var::kLeft] >= c.vars[Var::kRight] ? 1 : -1;
+  for (const int side : {freer, -freer}) {
+    const double way = b + side * phi;
+    turn(way);
+    if (safe_walk(c, kShortWalkCm, kTargetMarginCm, target)) {
+      const double moved = 100 * c.command({Motion::kWalkShort, 0}).moved_m;
+      turn(std::atan2(ty - moved * std::sin(way), tx - moved * std::cos(way)) - way);
+      return;
+    }
+    turn(-way);
+  }
+  if (gap_cm >= kShortWalkCm + kKnockStepMarginCm) c.command({Motion::kWalkShort, 0});
 }
 
 // P1: an instruction arrives at once (the simulator's operator is always ready).
@@ -237,11 +303,7 @@ struct WalkToGoal final : Activity {
       return;
     }
     const double margin = sees_target ? kTargetMarginCm : margin_cm;
-    auto m = safe_walk(c, left, margin);
-    if (m && *m != Motion::kWalkShort) {
-      scan_corridor(c, scan_deg);
-      m = safe_walk(c, left, margin);
-    }
+    auto m = scanned_walk(c, left, margin, scan_deg);
     // What shows up ahead on the way is an obstacle unless the target is near.
     const double on_the_way = d > kTargetNearCm ? margin_cm : margin;
     if (!m && sees_target && left < kShortWalkCm) {
@@ -257,7 +319,7 @@ struct WalkToGoal final : Activity {
       const int side = remembered_clearance(c).side;
       if (side != 0) {
         turn_away_from(c, side, kDeflectDeg);
-        m = safe_walk(c, 15, margin_cm);
+        m = scanned_walk(c, 15, margin_cm, scan_deg);
         if (m && !walk(c, *m, margin_cm).bumped) {
           c.vars[Var::kStepDone] = 1;
           return;
@@ -307,12 +369,15 @@ struct KnockDown final : Activity {
     const double b = c.target_bearing_deg;
     if (c.vars[Var::kTargetVisible] != 0 && std::fabs(b) > kKnockAimDeg) {
       c.command({b > 0 ? Motion::kTurnLeft : Motion::kTurnRight, std::fabs(b)});
+      // Facing it now, the front beam says whether it was out of reach too.
+      const double gap = front_gap_cm(c);
+      if (gap > c.knock_reach_cm + kKnockStepMarginCm && gap < kTargetGoneGapCm)
+        step_closer(c, gap);
       return;
     }
     // Facing the target, a knock that missed proves the gap is beyond the swing's reach, however
     // short the front beam reads it (its noise near 20 cm is a few millimetres).
-    const double gap = std::max(front_gap_cm(c), c.knock_reach_cm);
-    if (gap >= kShortWalkCm + kKnockStepMarginCm) c.command({Motion::kWalkShort, 0});
+    step_closer(c, std::max(front_gap_cm(c), c.knock_reach_cm));
   }
 };
 
@@ -413,17 +478,13 @@ struct ChangeDirection final : Activity {
       case navigation::Action::kForward:
         break;
     }
-    auto m = safe_walk(c, c.pending.walk_cm, stop_cm);
-    if (m && *m != Motion::kWalkShort && scan_deg > 0) {
-      scan_corridor(c, scan_deg);
-      m = safe_walk(c, c.pending.walk_cm, stop_cm);
-    }
+    auto m = scanned_walk(c, c.pending.walk_cm, stop_cm, scan_deg);
     if (!m && action == navigation::Action::kForward) {
       // The FIS sees the way clear but something remembered is in the corridor: turn away from
       // it, and walk if the way is clear then.
       const int side = keep_way ? -c.unwalked_turn : remembered_clearance(c).side;
       turned = turn_away_from(c, side, turn_deg);
-      m = safe_walk(c, c.pending.walk_cm, stop_cm);
+      m = scanned_walk(c, c.pending.walk_cm, stop_cm, scan_deg);
     }
     if (m && walk(c, *m, stop_cm).bumped) bump_reflex(c, 60);
     if (!m) {  // (a walk that moves starts the count again: Context::command)
