@@ -75,6 +75,10 @@ constexpr double kDeflectDeg = 20;
 // Within this the front beam may see the target itself (beyond it, anything it sees is in the
 // way).
 constexpr double kTargetNearCm = 45;
+// A walk to the goal that a scan turned further off the target than this turns back first.
+constexpr double kReaimDeg = 6;
+// From this gap on the knock's steps closer (at most two short walks) reach the target.
+constexpr double kKnockStepsFromCm = 2 * kShortWalkCm + kTargetMarginCm;
 
 // From the body's front edge to what the front beam sees, cm.
 double front_gap_cm(const Context& c) {
@@ -117,24 +121,24 @@ std::optional<Motion> safe_walk(const Context& c, double wanted_cm, double margi
   if (room >= 5) return Motion::kWalkShort;
   return std::nullopt;
 }
-std::optional<Motion> safe_walk(const Context& c, double wanted_cm, double margin_cm) {
-  return safe_walk(c, wanted_cm, margin_cm, seen_target(c));
-}
 
 // A walk of `m`; with the mission's walk_in_steps, as short walks with the IR read after each
 // (the side beams record what the body passes; dead reckoning drifts less between checks): it
 // stops as soon as the next short walk would not be safe or a step bumped.
-robot::Outcome walk(Context& c, Motion m, double margin_cm) {
+robot::Outcome walk(Context& c, Motion m, double margin_cm, navigation::Disk target) {
   if (!c.walk_in_steps || m == Motion::kWalkShort) return c.command({m, 0});
   const int pieces = m == Motion::kWalkLong ? 6 : 3;  // 30 and 15 cm in 5 cm walks
   robot::Outcome total;
   for (int k = 0; k < pieces; ++k) {
-    if (k > 0 && !safe_walk(c, 5, margin_cm)) break;
+    if (k > 0 && !safe_walk(c, 5, margin_cm, target)) break;
     const auto o = c.command({Motion::kWalkShort, 0});
     total.add(o);
     if (o.bumped || o.fell || o.refused) break;
   }
   return total;
+}
+robot::Outcome walk(Context& c, Motion m, double margin_cm) {
+  return walk(c, m, margin_cm, seen_target(c));
 }
 
 // Looks left and right of the heading by `deg` and back, the IR streaming into the obstacle
@@ -149,14 +153,18 @@ void scan_corridor(Context& c, double deg) {
 
 // The longest safe walk as safe_walk says, but a medium or long one only after scanning its
 // corridor ±`scan_deg` (0: no scan) and asking again with what the scan saw.
-std::optional<Motion> scanned_walk(Context& c, double wanted_cm, double margin_cm,
-                                   double scan_deg) {
-  auto m = safe_walk(c, wanted_cm, margin_cm);
+std::optional<Motion> scanned_walk(Context& c, double wanted_cm, double margin_cm, double scan_deg,
+                                   navigation::Disk target) {
+  auto m = safe_walk(c, wanted_cm, margin_cm, target);
   if (m && *m != Motion::kWalkShort && scan_deg > 0) {
     scan_corridor(c, scan_deg);
-    m = safe_walk(c, wanted_cm, margin_cm);
+    m = safe_walk(c, wanted_cm, margin_cm, target);
   }
   return m;
+}
+std::optional<Motion> scanned_walk(Context& c, double wanted_cm, double margin_cm,
+                                   double scan_deg) {
+  return scanned_walk(c, wanted_cm, margin_cm, scan_deg, seen_target(c));
 }
 
 // Turns `deg` away from the side the obstacle memory says limits the walk (+1: left); returns
@@ -303,13 +311,22 @@ struct WalkToGoal final : Activity {
       return;
     }
     const double margin = sees_target ? kTargetMarginCm : margin_cm;
-    auto m = scanned_walk(c, left, margin, scan_deg);
+    auto m = safe_walk(c, left, margin, seen_target(c));
+    if (m && *m != Motion::kWalkShort && scan_deg > 0) {
+      scan_corridor(c, scan_deg);
+      // The scan's turns do not quite add up (each is noisy): face the target again.
+      const double b = c.target_bearing_deg;
+      if (c.vars[Var::kTargetVisible] != 0 && std::fabs(b) > kReaimDeg)
+        c.command({b > 0 ? Motion::kTurnLeft : Motion::kTurnRight, std::fabs(b)});
+      m = safe_walk(c, left, margin, seen_target(c));
+    }
+    const bool sees_it_now = sees_target && c.vars[Var::kFront] + 12 >= d;
     // What shows up ahead on the way is an obstacle unless the target is near.
     const double on_the_way = d > kTargetNearCm ? margin_cm : margin;
-    if (!m && sees_target && left < kShortWalkCm) {
-      // Less than a short walk left, and the beam sees the target: what stops the walk is the
-      // target itself (a walk turned 20° away would pass it out of the beam's sight). Near
-      // enough; the knock steps closer if it must.
+    if (!m && sees_it_now && (left < kShortWalkCm || front_gap_cm(c) < kKnockStepsFromCm)) {
+      // Less than a short walk left, or two from the arm's reach, and the beam sees the target:
+      // what stops the walk is the target itself (its hits beside the way), and a walk turned
+      // 20° away would pass it out of the beam's sight. Near enough; the knock steps closer.
       c.vars[Var::kReached] = 1;
       return;
     }
@@ -318,9 +335,11 @@ struct WalkToGoal final : Activity {
       // round it, and aim at the target again next time.
       const int side = remembered_clearance(c).side;
       if (side != 0) {
+        // Off the line to it, the target is an obstacle like any other.
+        const navigation::Disk none{};
         turn_away_from(c, side, kDeflectDeg);
-        m = scanned_walk(c, 15, margin_cm, scan_deg);
-        if (m && !walk(c, *m, margin_cm).bumped) {
+        m = scanned_walk(c, 15, margin_cm, scan_deg, none);
+        if (m && !walk(c, *m, margin_cm, none).bumped) {
           c.vars[Var::kStepDone] = 1;
           return;
         }
