@@ -53,6 +53,9 @@ class Params {
 // Remembered obstacle points are placed by dead reckoning: keep them this far from the body's
 // front (and sideways by the mission's obstacle_memory_margin_cm).
 constexpr double kMemoryAheadMarginCm = 3;
+// Each 5 cm step of a walk in steps drifts sideways from what the memory was placed by (σ 1 cm
+// of drift and 3° of heading a step): the sideways margin widens this much a step.
+constexpr double kDriftPerStepM = 0.01;
 // After this many changes of direction without a walk, the sideways margin is gone.
 constexpr double kMarginRelaxChanges = 4;
 // What a walk keeps between the body and the target the front beam sees (a short walk's length
@@ -85,18 +88,20 @@ double front_gap_cm(const Context& c) {
   return c.vars[Var::kFront] - c.edge_cm;
 }
 
-// How far the body can walk before the remembered IR hits (the corridor a walk sweeps).
-// The sideways margin shrinks as changes of direction keep finding no walk: in a tight spot the
-// margin that keeps dead-reckoning errors off the corners is what holds the body there.
 // Where the camera saw the target (eq. 1 and dead reckoning): not an obstacle.
 navigation::Disk seen_target(const Context& c) {
   return {c.target_x, c.target_y, c.target_seen ? kTargetUncertaintyM : -1.0};
 }
+
+// How far the body can walk before the remembered IR hits (the corridor a walk sweeps), the
+// sideways margin widened by `widen_m`.
+// The sideways margin shrinks as changes of direction keep finding no walk: in a tight spot the
+// margin that keeps dead-reckoning errors off the corners is what holds the body there.
 navigation::Clearance remembered_clearance(const Context& c, double heading,
-                                           navigation::Disk target) {
+                                           navigation::Disk target, double widen_m = 0) {
   const double relax = std::clamp(1 - c.unwalked_changes / kMarginRelaxChanges, 0.0, 1.0);
-  return c.memory.clearance({c.x, c.y, heading}, c.radius_m, relax * c.memory_margin_m, 10.0,
-                            c.stats.motions, target);
+  return c.memory.clearance({c.x, c.y, heading}, c.radius_m, relax * c.memory_margin_m + widen_m,
+                            10.0, c.stats.motions, target);
 }
 navigation::Clearance remembered_clearance(const Context& c, double heading) {
   return remembered_clearance(c, heading, seen_target(c));
@@ -110,10 +115,11 @@ navigation::Clearance remembered_clearance(const Context& c) {
 // memory, when the mission keeps one, but for the `target`); nothing when even the short one
 // would not.
 std::optional<Motion> safe_walk(const Context& c, double wanted_cm, double margin_cm,
-                                navigation::Disk target) {
+                                navigation::Disk target, double widen_m = 0) {
   const double seen = c.vars[Var::kFront] - c.edge_cm - margin_cm;
-  const double room = std::min(
-      seen, 100 * remembered_clearance(c, c.heading, target).travel_m - kMemoryAheadMarginCm);
+  const double room =
+      std::min(seen, 100 * remembered_clearance(c, c.heading, target, widen_m).travel_m -
+                         kMemoryAheadMarginCm);
   const double side = std::min(c.vars[Var::kLeft], c.vars[Var::kRight]) - c.edge_cm;
   if (side < 10) wanted_cm = std::min(wanted_cm, 15.0);  // squeezing past something: go slowly
   if (wanted_cm >= 22.5 && room >= 30) return Motion::kWalkLong;
@@ -130,7 +136,7 @@ robot::Outcome walk(Context& c, Motion m, double margin_cm, navigation::Disk tar
   const int pieces = m == Motion::kWalkLong ? 6 : 3;  // 30 and 15 cm in 5 cm walks
   robot::Outcome total;
   for (int k = 0; k < pieces; ++k) {
-    if (k > 0 && !safe_walk(c, 5, margin_cm, target)) break;
+    if (k > 0 && !safe_walk(c, 5, margin_cm, target, k * kDriftPerStepM)) break;
     const auto o = c.command({Motion::kWalkShort, 0});
     total.add(o);
     if (o.bumped || o.fell || o.refused) break;
