@@ -367,6 +367,44 @@ TEST(Activities, ExploringWalksScanTheirCorridorWhenTheMissionSays) {
   EXPECT_NE(h.robot.commands.back().motion, robot::Motion::kTurnRight);
 }
 
+TEST(Activities, AWalkThatTurnedAwayFromARememberedObstacleScansTheSideItTurnedTo) {
+  // The FIS walks forward, long; a remembered point just ahead on the right: turn left 30°
+  // (the front beam sweeps the new corridor's right side as it goes), scan the left ±20° and
+  // back (2 + 2 pieces), then walk.
+  Harness h;
+  h.ctx.memory = navigation::ObstacleMemory(6);
+  auto explore = activity("explore");
+  auto change = activity("change_direction", {{"turn_deg", {30}}, {"scan_deg", {20}}});
+  h.ctx.look();
+  h.ctx.memory.record(0.14, -0.08, h.ctx.stats.motions);  // clear of the body turned by 30°
+  explore->step(h.ctx);
+  ASSERT_EQ(h.ctx.pending.action, navigation::Action::kForward);
+  change->step(h.ctx);
+  const auto& cs = h.robot.commands;
+  ASSERT_EQ(cs.size(), 8u);
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_EQ(cs[k].motion, robot::Motion::kTurnLeft) << k;
+  for (std::size_t k = 5; k < 7; ++k) EXPECT_EQ(cs[k].motion, robot::Motion::kTurnRight) << k;
+  EXPECT_EQ(cs[7].motion, robot::Motion::kWalkLong);
+}
+
+TEST(Activities, AWalkInStepsWidensItsMarginToTheMemoryAsItGoes) {
+  // A point 14.5 cm to the left, 25 cm ahead: clear of the body and its 3 cm margin at the
+  // start, but each step's drift may bring the body 1 cm nearer. The scripted steps go 10 cm:
+  // at the third, with 2 cm more, the point is in the way.
+  Harness h;
+  h.ctx.memory = navigation::ObstacleMemory(12);
+  h.ctx.walk_in_steps = true;
+  auto explore = activity("explore");
+  auto change = activity("change_direction", {{"turn_deg", {30}}});
+  h.ctx.look();
+  h.ctx.memory.record(0.25, 0.145, h.ctx.stats.motions);
+  explore->step(h.ctx);
+  ASSERT_EQ(h.ctx.pending.action, navigation::Action::kForward);
+  change->step(h.ctx);
+  ASSERT_EQ(h.robot.commands.size(), 2u);
+  for (const auto& c : h.robot.commands) EXPECT_EQ(c.motion, robot::Motion::kWalkShort);
+}
+
 TEST(Activities, ExploreTurnsAwayFromARememberedObstacleTheFisCannotSee) {
   Harness h;
   h.ctx.memory = navigation::ObstacleMemory(6);
@@ -568,6 +606,26 @@ TEST(Activities, AKnockThatMissedATargetOffTheAxisAndOutOfReachStepsCloserOnceFa
   EXPECT_GT(turned_deg(h.robot.commands, i), 15);
   ASSERT_EQ(i + 1, h.robot.commands.size());
   EXPECT_EQ(h.robot.commands[i].motion, robot::Motion::kWalkShort);
+}
+
+TEST(Activities, AKnockWalksFirstToATargetTheFrontBeamSeesOutOfReach) {
+  // Eq. 1 says 17.7 cm (4000 pixels) and the beam sees it there, 9 cm off the body: a short
+  // walk, no knock (it would only miss and spend an attempt); within the reach, the knock.
+  Harness h;
+  auto knock = activity("knock_down", {{"attempts", {1}}});
+  h.robot.pixels = 4000;
+  h.robot.front = h.ctx.edge_cm + 9;
+  h.ctx.look();
+  knock->enter(h.ctx);
+  knock->step(h.ctx);
+  ASSERT_EQ(h.robot.commands.size(), 1u);
+  EXPECT_EQ(h.robot.commands[0].motion, robot::Motion::kWalkShort);
+  h.robot.front = h.ctx.edge_cm + 4;
+  h.ctx.look();
+  knock->step(h.ctx);
+  ASSERT_EQ(h.robot.commands.size(), 2u);
+  EXPECT_EQ(h.robot.commands[1].motion, robot::Motion::kKnockDown);
+  EXPECT_EQ(h.vars[Var::kKnockedDown], 1);
 }
 
 TEST(Activities, AKnockWhoseAnswerTheLinkLostIsNoAttemptAndIsCheckedWhenItIsBack) {

@@ -70,6 +70,8 @@ constexpr double kDeg = std::numbers::pi / 180;
 // A knock that missed turns to the target first when it is further off the axis than this (the
 // swing reaches 35° either side).
 constexpr double kKnockAimDeg = 15;
+// The knock walks up to this many short walks to a target out of reach before knocking.
+constexpr int kKnockFreeSteps = 4;
 // Knocking starts with the target within 7.5 cm of the body: once the front beam sees nothing
 // within this, the target is no longer standing there.
 constexpr double kTargetGoneGapCm = 20;
@@ -149,28 +151,35 @@ robot::Outcome walk(Context& c, Motion m, double margin_cm) {
 
 // Looks left and right of the heading by `deg` and back, the IR streaming into the obstacle
 // memory: the front beam alone misses a corner a little off the heading that the body's width
-// would still hit.
-void scan_corridor(Context& c, double deg) {
+// would still hit. After a turn to one side (`turned`: +1 left, -1 right) the front beam has
+// just swept the other: only the side it turned to is looked at.
+void scan_corridor(Context& c, double deg, int turned = 0) {
   if (deg <= 0) return;
+  if (turned != 0) {
+    c.command({turned > 0 ? Motion::kTurnLeft : Motion::kTurnRight, deg});
+    c.command({turned > 0 ? Motion::kTurnRight : Motion::kTurnLeft, deg});
+    return;
+  }
   c.command({Motion::kTurnLeft, deg});
   c.command({Motion::kTurnRight, 2 * deg});
   c.command({Motion::kTurnLeft, deg});
 }
 
 // The longest safe walk as safe_walk says, but a medium or long one only after scanning its
-// corridor ±`scan_deg` (0: no scan) and asking again with what the scan saw.
+// corridor ±`scan_deg` (0: no scan; after a turn, the side turned to) and asking again with
+// what the scan saw.
 std::optional<Motion> scanned_walk(Context& c, double wanted_cm, double margin_cm, double scan_deg,
-                                   navigation::Disk target) {
+                                   int turned, navigation::Disk target) {
   auto m = safe_walk(c, wanted_cm, margin_cm, target);
   if (m && *m != Motion::kWalkShort && scan_deg > 0) {
-    scan_corridor(c, scan_deg);
+    scan_corridor(c, scan_deg, turned);
     m = safe_walk(c, wanted_cm, margin_cm, target);
   }
   return m;
 }
-std::optional<Motion> scanned_walk(Context& c, double wanted_cm, double margin_cm,
-                                   double scan_deg) {
-  return scanned_walk(c, wanted_cm, margin_cm, scan_deg, seen_target(c));
+std::optional<Motion> scanned_walk(Context& c, double wanted_cm, double margin_cm, double scan_deg,
+                                   int turned) {
+  return scanned_walk(c, wanted_cm, margin_cm, scan_deg, turned, seen_target(c));
 }
 
 // Turns `deg` away from the side the obstacle memory says limits the walk (+1: left); returns
@@ -343,8 +352,8 @@ struct WalkToGoal final : Activity {
       if (side != 0) {
         // Off the line to it, the target is an obstacle like any other.
         const navigation::Disk none{};
-        turn_away_from(c, side, kDeflectDeg);
-        m = scanned_walk(c, 15, margin_cm, scan_deg, none);
+        const int turned = turn_away_from(c, side, kDeflectDeg);
+        m = scanned_walk(c, 15, margin_cm, scan_deg, turned, none);
         if (m && !walk(c, *m, margin_cm, none).bumped) {
           c.vars[Var::kStepDone] = 1;
           return;
@@ -364,10 +373,13 @@ struct WalkToGoal final : Activity {
 // A knock whose answer the link lost may have been done: when the link is back, the target is
 // down if neither the camera nor the front beam finds it where it stood.
 struct KnockDown final : Activity {
-  int attempts, left = 0;
+  int attempts, left = 0, free_steps = 0;
   bool unanswered = false;  // kept across the hold places' round trip
   explicit KnockDown(int a) : attempts(a) {}
-  void enter(Context&) override { left = attempts; }
+  void enter(Context&) override {
+    left = attempts;
+    free_steps = kKnockFreeSteps;
+  }
   void step(Context& c) override {
     if (unanswered) {
       unanswered = false;
@@ -376,6 +388,16 @@ struct KnockDown final : Activity {
         c.vars[Var::kKnockedDown] = 1;
         return;
       }
+    }
+    // The front beam sees the target (where eq. 1 says) a straight short walk off the arm's
+    // reach: walk first; a knock would only miss and spend an attempt (a step may slip).
+    const double gap = front_gap_cm(c);
+    const bool beam_on_target = std::fabs(c.vars[Var::kFront] - c.target_distance_cm) <= 10;
+    if (beam_on_target && gap >= kShortWalkCm + kTargetMarginCm && gap < kTargetGoneGapCm &&
+        free_steps > 0) {
+      --free_steps;
+      c.command({Motion::kWalkShort, 0});
+      return;
     }
     const auto o = c.command({Motion::kKnockDown, 0});
     if (o.knocked_down) {
@@ -395,9 +417,9 @@ struct KnockDown final : Activity {
     if (c.vars[Var::kTargetVisible] != 0 && std::fabs(b) > kKnockAimDeg) {
       c.command({b > 0 ? Motion::kTurnLeft : Motion::kTurnRight, std::fabs(b)});
       // Facing it now, the front beam says whether it was out of reach too.
-      const double gap = front_gap_cm(c);
-      if (gap > c.knock_reach_cm + kKnockStepMarginCm && gap < kTargetGoneGapCm)
-        step_closer(c, gap);
+      const double facing_gap = front_gap_cm(c);
+      if (facing_gap > c.knock_reach_cm + kKnockStepMarginCm && facing_gap < kTargetGoneGapCm)
+        step_closer(c, facing_gap);
       return;
     }
     // Facing the target, a knock that missed proves the gap is beyond the swing's reach, however
@@ -503,13 +525,13 @@ struct ChangeDirection final : Activity {
       case navigation::Action::kForward:
         break;
     }
-    auto m = scanned_walk(c, c.pending.walk_cm, stop_cm, scan_deg);
+    auto m = scanned_walk(c, c.pending.walk_cm, stop_cm, scan_deg, turned);
     if (!m && action == navigation::Action::kForward) {
       // The FIS sees the way clear but something remembered is in the corridor: turn away from
       // it, and walk if the way is clear then.
       const int side = keep_way ? -c.unwalked_turn : remembered_clearance(c).side;
       turned = turn_away_from(c, side, turn_deg);
-      m = scanned_walk(c, c.pending.walk_cm, stop_cm, scan_deg);
+      m = scanned_walk(c, c.pending.walk_cm, stop_cm, scan_deg, turned);
     }
     if (m && walk(c, *m, stop_cm).bumped) bump_reflex(c, 60);
     if (!m) {  // (a walk that moves starts the count again: Context::command)
