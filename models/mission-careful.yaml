@@ -11,9 +11,10 @@ name: careful
 net: supervisor-robust.pnml
 fis: wall-follower-near.fll
 # Walks stay 5 cm sideways clear of the IR hits of the last 6 motions (corners between the
-# beams) and of the edges seen between two readings, go as 5 cm walks sensed after each, and
-# scan their corridor first: ±40° before a walk to the goal or an exploring one
-# (docs/supervisor.md, "Collisions").
+# beams) and of the edges seen between two readings, go as 5 cm walks sensed after each (the
+# margin 1 cm wider a step: drift), and scan their corridor first: ±40° before a walk to the
+# goal or an exploring one, after a turn only on the side turned to (docs/supervisor.md,
+# "Collisions").
 obstacle_memory_motions: 6
 obstacle_memory_margin_cm: 5
 obstacle_memory_edges: true

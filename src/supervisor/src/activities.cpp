@@ -214,8 +214,9 @@ void step_closer(Context& c, double gap_cm) {
   // frame of the current heading.
   const double b = c.vars[Var::kTargetVisible] != 0 ? c.target_bearing_deg * kDeg : 0.0;
   const double tx = d * std::cos(b), ty = d * std::sin(b);
-  // The front beam places the target better than eq. 1 here (so near, the target overflows the
-  // image and its pixel count says it is further): its own remembered hits are no obstacle.
+  // The front beam places the target; eq. 1 does not, once the body turns away from it (at the
+  // image's edge, part of it out of view, it counts fewer pixels: further by eq. 1, up to 25 cm
+  // measured). Its own remembered hits are no obstacle to the walk.
   const navigation::Disk target{
       c.x + tx / 100 * std::cos(c.heading) - ty / 100 * std::sin(c.heading),
       c.y + tx / 100 * std::sin(c.heading) + ty / 100 * std::cos(c.heading), kTargetUncertaintyM};
