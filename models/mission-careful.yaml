@@ -27,7 +27,8 @@ places:
   P3: turn_to_goal                           # turning
   P4: { activity: focus, tolerance_deg: 6 }  # camera focusing goal
   P5: compute_distance                       # calculating distance (eq. 1)
-  P6: { activity: walk_to_goal, reach_cm: 19, scan_deg: 40 }   # walking towards goal
+  # Something before the target: two exploring moves, then search again (docs/supervisor.md).
+  P6: { activity: walk_to_goal, reach_cm: 19, scan_deg: 40, explore_moves: 2 }   # walking towards goal
   P7: knock_down                             # knocking down goal
   P8: done                                   # task done
   P9: { activity: explore, search_every: 4 } # exploring (FIS)

@@ -498,6 +498,28 @@ TEST(Activities, ExploreAsksTheFisAndEverySoOftenForASearch) {
   EXPECT_EQ(h.vars[Var::kSearchRequested], 1);
 }
 
+TEST(Activities, ABlockedWalkToTheGoalSearchesAgainOnceItsExploringMovesAreDone) {
+  // Something 30 cm ahead, the target 100 cm off: blocked. One exploring move (explore_moves),
+  // then a search at once, although search_every (4) moves have not passed.
+  Harness h;
+  auto walk = activity("walk_to_goal", {{"explore_moves", {1}}});
+  auto explore = activity("explore");
+  auto change = activity("change_direction");
+  h.robot.front = 30;
+  h.ctx.look();
+  h.ctx.target_distance_cm = 100;
+  walk->step(h.ctx);
+  ASSERT_EQ(h.vars[Var::kBlocked], 1);
+  h.vars.clear_outcomes();
+  explore->step(h.ctx);
+  EXPECT_EQ(h.vars[Var::kSearchRequested], 0);  // the exploring move first
+  EXPECT_EQ(h.vars[Var::kFisAction], 1);
+  change->step(h.ctx);
+  h.vars.clear_outcomes();
+  explore->step(h.ctx);
+  EXPECT_EQ(h.vars[Var::kSearchRequested], 1);
+}
+
 TEST(Activities, KnockDownRetriesThenGivesUp) {
   Harness h;
   auto knock = activity("knock_down", {{"attempts", {2}}});

@@ -315,6 +315,7 @@ struct WalkToGoal final : Activity {
     if (front < kTargetNearCm && front + margin_cm < d) {  // an obstacle before the target
       c.vars[Var::kBlocked] = 1;
       c.ignore_target_moves = explore_moves;
+      c.search_when_free = true;
       c.vars[Var::kStepDone] = 1;
       return;
     }
@@ -365,6 +366,7 @@ struct WalkToGoal final : Activity {
     if (!m || walk(c, *m, on_the_way).bumped) {  // blocked, or hit what the beams missed
       c.vars[Var::kBlocked] = 1;
       c.ignore_target_moves = explore_moves;
+      c.search_when_free = true;
     }
     c.vars[Var::kStepDone] = 1;
   }
@@ -473,8 +475,10 @@ struct Explore final : Activity {
   int search_every, loop_visits;
   Explore(int s, int l) : search_every(s), loop_visits(l) {}
   void step(Context& c) override {
-    if (c.moves_since_search >= search_every && c.ignore_target_moves <= 0) {
+    const bool due = c.moves_since_search >= search_every || c.search_when_free;
+    if (due && c.ignore_target_moves <= 0) {
       c.moves_since_search = 0;
+      c.search_when_free = false;
       c.vars[Var::kSearchRequested] = 1;
       return;
     }

@@ -64,7 +64,8 @@ struct Context {
   // left, -1 right).
   int unwalked_changes = 0, unwalked_turn = 0;
   int moves_since_search = 0;
-  int ignore_target_moves = 0;  // after a blocked approach, explore before looking again
+  int ignore_target_moves = 0;    // after a blocked approach, explore before looking again
+  bool search_when_free = false;  // and then look again at once
   LoopDetector loops;
   // IR hits of the last motions, in the dead-reckoned frame (off unless the mission asks).
   navigation::ObstacleMemory memory{0};
