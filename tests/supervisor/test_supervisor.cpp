@@ -717,6 +717,14 @@ TEST(MissionFile, EveryPlaceAndTransitionMustBeBound) {
             6);
   EXPECT_EQ(read_mission_file(kModels + "mission-paper.yaml").obstacle_memory_motions, 0);
   EXPECT_EQ(read_mission_file(resolve_mission("careful")).obstacle_memory_motions, 6);
+  try {  // a key twice: which one counts is nobody's guess
+    read_mission(head + "fis: a.fll\nfis: b.fll\n", "m.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("m.yaml:5:1: error: [mission] key 'fis' appears twice"),
+              std::string::npos)
+        << e.what();
+  }
   try {
     read_mission(head + "obstacle_memory_motions: 2.5\n", "m.yaml");
     FAIL();

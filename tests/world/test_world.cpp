@@ -165,6 +165,14 @@ TEST(WorldFile, BadWorldsAreRefusedWithTheRightMessage) {
                 .find("the target lies outside the arena"),
             std::string::npos);
   EXPECT_NE(error_of("- 1\n- 2\n").find("a world file is a mapping"), std::string::npos);
+  // A key twice (the parser keeps both; the reader would see one), at any depth.
+  EXPECT_NE(error_of(kHead + kTail + "start: { x: 0.5, y: 0.3 }\n")
+                .find("w.yaml:5:1: error: [world] key 'start' appears twice (first on line 4)"),
+            std::string::npos)
+      << error_of(kHead + kTail + "start: { x: 0.5, y: 0.3 }\n");
+  EXPECT_NE(error_of(kHead + "target: { x: 1.7, y: 1.6, x: 1.2 }\nstart: { x: 0.3, y: 0.3 }\n")
+                .find("key 'x' appears twice"),
+            std::string::npos);
 }
 
 TEST(WorldFile, ARosMapBecomesObstacles) {

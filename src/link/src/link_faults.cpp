@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "pfnav/common/diagnostic.hpp"
+#include "pfnav/common/unique_keys.hpp"
 
 namespace pfnav::link {
 
@@ -48,6 +49,7 @@ LinkFaults parse_link_faults(const std::string& text, const std::string& file) {
                    e.msg,
                    {}});
   }
+  reject_duplicate_keys(root, file, "link faults");
   if (!root.IsMap()) fail(root, "a link fault profile is a mapping of settings");
   LinkFaults f;
   const auto number = [&](const YAML::Node& v, const std::string& key, double lo, double hi) {

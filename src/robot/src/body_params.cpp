@@ -8,6 +8,7 @@
 #include <map>
 
 #include "pfnav/common/diagnostic.hpp"
+#include "pfnav/common/unique_keys.hpp"
 
 namespace pfnav::robot {
 
@@ -93,6 +94,7 @@ BodyParams read_body(const std::string& yaml_text, const std::string& file) {
   } catch (const YAML::ParserException& e) {
     fail(e.mark, e.msg);
   }
+  reject_duplicate_keys(root, file, "body");
   if (!root.IsMap())
     fail(root.Mark(), "a body file is a mapping (name, motion, noise, ir, camera)");
   BodyParams b;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "pfnav/common/unique_keys.hpp"
+
 namespace pfnav::supervisor {
 
 namespace {
@@ -26,6 +28,7 @@ class MissionReader {
       throw InputError(
           Diagnostic{file_, {e.mark.line + 1, e.mark.column + 1}, "mission", e.msg, {}});
     }
+    reject_duplicate_keys(root, file_, "mission");
     if (!root.IsMap())
       fail(root, "a mission file is a mapping (name, net, fis, places, transitions)");
     MissionFile m;

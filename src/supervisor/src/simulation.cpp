@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "log_format.hpp"
+#include "pfnav/common/unique_keys.hpp"
 #include "pfnav/robot/body.hpp"
 #include "pfnav/supervisor/mission_models.hpp"
 #include "pfnav/supervisor/supervisor.hpp"
@@ -82,6 +83,7 @@ FaultProfile read_fault_profile(const std::string& name_or_path) {
   };
   try {
     const YAML::Node root = YAML::Load(read_text_file(path));
+    reject_duplicate_keys(root, path, "faults");
     if (!root.IsMap()) fail(root, "a fault profile is a mapping (name, falls)");
     for (const auto& kv : root) {
       const auto key = kv.first.as<std::string>();

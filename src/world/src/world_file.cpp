@@ -11,6 +11,7 @@
 #include <set>
 
 #include "occupancy_map.hpp"
+#include "pfnav/common/unique_keys.hpp"
 #include "pfnav/world/world.hpp"
 
 namespace pfnav::world {
@@ -75,7 +76,9 @@ class WorldReader {
  private:
   YAML::Node load(const std::string& text) const {
     try {
-      return YAML::Load(text);
+      YAML::Node root = YAML::Load(text);
+      reject_duplicate_keys(root, file_, "world");
+      return root;
     } catch (const YAML::ParserException& e) {
       throw InputError(Diagnostic{file_, {e.mark.line + 1, e.mark.column + 1}, "world", e.msg, {}});
     }
