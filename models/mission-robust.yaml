@@ -22,7 +22,8 @@ places:
   P6: { activity: walk_to_goal, reach_cm: 19, explore_moves: 1 }   # walking towards goal
   P7: knock_down                             # knocking down goal
   P8: done                                   # task done
-  P9: { activity: explore, search_every: 4 } # exploring (FIS)
+  # After leaving a loop, two moves on that way while the front is clear (docs/supervisor.md).
+  P9: { activity: explore, search_every: 4, escape_moves: 2 } # exploring (FIS)
   P10: { activity: change_direction, turn_deg: 30 }            # changing direction
   P11: get_up                               # Robot fallen, getting up
   P12: safe_stop                            # Robot stopped safely (battery low)

@@ -178,8 +178,8 @@ TEST(MonitorApi, ALinkedRobotsStateCarriesTheLinkStatistics) {
 }
 
 TEST(MonitorApi, EventsStreamEveryCycleAndASlowClientSkips) {
-  supervisor::RunOptions long_run;  // config2 with a noisy body: hundreds of cycles
-  long_run.world = "config2";
+  supervisor::RunOptions long_run;  // the corridor: a thousand cycles, more than 1.5 s at 200/s
+  long_run.world = "corridor";
   Served s({}, 1000, long_run);
   ASSERT_EQ(s.control({{"command", "start"}})->status, 200);
   auto c = s.client();

@@ -520,6 +520,39 @@ TEST(Activities, ABlockedWalkToTheGoalSearchesAgainOnceItsExploringMovesAreDone)
   EXPECT_EQ(h.vars[Var::kSearchRequested], 1);
 }
 
+// The exploring moves after a loop break, with the FIS saying turn left (right side close) and
+// the front clear: what each of `moves` moves decides.
+std::vector<navigation::Action> after_a_loop_break(int escape_moves, int moves) {
+  Harness h;
+  auto explore = activity(
+      "explore", {{"loop_visits", {2}}, {"escape_moves", {static_cast<double>(escape_moves)}}});
+  h.robot.front = 100;
+  h.robot.right = 25;
+  h.ctx.look();
+  explore->step(h.ctx);  // the cell's first visit
+  h.vars.clear_outcomes();
+  explore->step(h.ctx);  // its second: a loop, broken
+  EXPECT_EQ(h.ctx.loops_broken, 1);
+  std::vector<navigation::Action> decided;
+  for (int k = 0; k < moves; ++k) {
+    h.ctx.x += 0.3;  // walked on: a new cell each time
+    h.vars.clear_outcomes();
+    explore->step(h.ctx);
+    decided.push_back(h.ctx.pending.action);
+  }
+  return decided;
+}
+
+TEST(Activities, AfterALoopBreakTheRobotWalksOnThatWayForEscapeMoves) {
+  const auto fis = after_a_loop_break(0, 1);
+  ASSERT_EQ(fis.size(), 1u);
+  ASSERT_NE(fis[0], navigation::Action::kForward);  // what the FIS says here
+  const auto escaping = after_a_loop_break(2, 3);
+  EXPECT_EQ(escaping[0], navigation::Action::kForward);
+  EXPECT_EQ(escaping[1], navigation::Action::kForward);
+  EXPECT_EQ(escaping[2], fis[0]);  // two moves, then the FIS again
+}
+
 TEST(Activities, KnockDownRetriesThenGivesUp) {
   Harness h;
   auto knock = activity("knock_down", {{"attempts", {2}}});

@@ -27,8 +27,9 @@ for (const [what, path] of [["Chromium", chromiumPath], ["the dashboard build", 
 const base = `http://127.0.0.1:${port}`;
 mkdirSync(artifacts, { recursive: true });
 
+// The corridor: a mission long enough (minutes at 20×) to pause and step it before it ends.
 const server = spawn(binary, ["serve", "--port", String(port), "--assets", resolve(here, "../dist"),
-  "--speed", "20", "--world", "config1"], { stdio: ["ignore", "inherit", "inherit"] });
+  "--speed", "20", "--world", "corridor"], { stdio: ["ignore", "inherit", "inherit"] });
 let browser;
 const fail = (message) => { throw new Error(message); };
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));

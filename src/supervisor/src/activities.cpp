@@ -82,6 +82,8 @@ constexpr double kDeflectDeg = 20;
 constexpr double kTargetNearCm = 45;
 // A walk to the goal that a scan turned further off the target than this turns back first.
 constexpr double kReaimDeg = 6;
+// Leaving a loop, the robot walks on the way it chose while the front beam sees this far clear.
+constexpr double kEscapeClearCm = 60, kEscapeWalkCm = 30;
 // From this gap on the knock's steps closer (at most two short walks) reach the target.
 constexpr double kKnockStepsFromCm = 2 * kShortWalkCm + kTargetMarginCm;
 
@@ -470,10 +472,12 @@ void leave_towards_the_least_visited(Context& c) {
 
 // P9: ask the FIS what to do (or, every few moves, ask for a new search); a loop (the same
 // dead-reckoned cell visited again and again) is broken by turning around on the other wall, or
-// (loop_break: least_visited) towards the least visited direction.
+// (loop_break: least_visited) towards the least visited direction. With `escape_moves: N`, the
+// N moves after a loop break walk on that way while the front is clear, whatever the FIS says
+// (a wall follower turns back to the walls of the loop it just left).
 struct Explore final : Activity {
-  int search_every, loop_visits;
-  Explore(int s, int l) : search_every(s), loop_visits(l) {}
+  int search_every, loop_visits, escape_moves;
+  Explore(int s, int l, int e) : search_every(s), loop_visits(l), escape_moves(e) {}
   void step(Context& c) override {
     const bool due = c.moves_since_search >= search_every || c.search_when_free;
     if (due && c.ignore_target_moves <= 0) {
@@ -484,7 +488,13 @@ struct Explore final : Activity {
     }
     c.pending = c.navigator.decide({c.vars[Var::kFront], c.vars[Var::kLeft], c.vars[Var::kRight]});
     c.pending_turn_deg = 0;
+    if (c.escape_moves_left > 0) {
+      --c.escape_moves_left;
+      if (c.vars[Var::kFront] >= kEscapeClearCm)
+        c.pending = {navigation::Action::kForward, kEscapeWalkCm};
+    }
     if (c.loops.visit(c.x, c.y, loop_visits)) {
+      c.escape_moves_left = escape_moves;
       if (c.loops_to_least_visited)
         leave_towards_the_least_visited(c);
       else
@@ -608,9 +618,10 @@ std::unique_ptr<Activity> make_activity(const ActivityBinding& b, const std::str
     return std::make_unique<Done>();
   }
   if (a == "explore") {
-    const auto p = with({"search_every", "loop_visits"});
+    const auto p = with({"search_every", "loop_visits", "escape_moves"});
     return std::make_unique<Explore>(static_cast<int>(p.get("search_every", 4)),
-                                     static_cast<int>(p.get("loop_visits", 4)));
+                                     static_cast<int>(p.get("loop_visits", 4)),
+                                     static_cast<int>(p.get("escape_moves", 0)));
   }
   if (a == "change_direction") {
     const auto p = with({"turn_deg", "stop_cm", "scan_deg", "same_way_after"});

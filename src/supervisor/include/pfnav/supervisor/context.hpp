@@ -66,6 +66,7 @@ struct Context {
   int moves_since_search = 0;
   int ignore_target_moves = 0;    // after a blocked approach, explore before looking again
   bool search_when_free = false;  // and then look again at once
+  int escape_moves_left = 0;      // after leaving a loop: walk on that way while the front is clear
   LoopDetector loops;
   // IR hits of the last motions, in the dead-reckoned frame (off unless the mission asks).
   navigation::ObstacleMemory memory{0};
