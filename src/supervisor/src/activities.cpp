@@ -219,9 +219,8 @@ void step_closer(Context& c, double gap_cm) {
   // The front beam places the target; eq. 1 does not, once the body turns away from it (at the
   // image's edge, part of it out of view, it counts fewer pixels: further by eq. 1, up to 25 cm
   // measured). Its own remembered hits are no obstacle to the walk.
-  const navigation::Disk target{
-      c.x + tx / 100 * std::cos(c.heading) - ty / 100 * std::sin(c.heading),
-      c.y + tx / 100 * std::sin(c.heading) + ty / 100 * std::cos(c.heading), kTargetUncertaintyM};
+  const navigation::Disk target{c.x + d / 100 * std::cos(c.heading + b),
+                                c.y + d / 100 * std::sin(c.heading + b), kTargetUncertaintyM};
   const auto turn = [&](double rad) {
     c.command({rad > 0 ? Motion::kTurnLeft : Motion::kTurnRight, std::fabs(rad) / kDeg});
   };
@@ -401,7 +400,7 @@ struct KnockDown final : Activity {
     if (beam_on_target && gap >= kShortWalkCm + kTargetMarginCm && gap < kTargetGoneGapCm &&
         free_steps > 0) {
       --free_steps;
-      c.command({Motion::kWalkShort, 0});
+      step_closer(c, gap);  // straight, so far off
       return;
     }
     const auto o = c.command({Motion::kKnockDown, 0});
