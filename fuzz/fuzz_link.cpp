@@ -10,8 +10,10 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   pfl_decoder d;
   pfl_decoder_init(&d);
-  pfl_robot robot;
-  pfl_robot_init(&robot, 500, 0);
+  pfl_robot robot, keyed;
+  static const std::uint8_t key[PFL_KEY_SIZE] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+  pfl_robot_init(&robot, 500, 0, nullptr);
+  pfl_robot_init(&keyed, 500, 0, key);
   pfl_rc100_decoder rc;
   pfl_rc100_init(&rc);
   for (std::size_t i = 0; i < size; ++i) {
@@ -29,11 +31,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       pfl_status st;
       (void)pfl_unpack_status(&f, &st);
       pfl_command c;
-      if (pfl_robot_receive(&robot, &f, static_cast<std::uint32_t>(i), &c) == PFL_ROBOT_EXECUTE &&
+      const auto now = static_cast<std::uint32_t>(i);
+      if (pfl_robot_receive(&robot, &f, now, now * 2654435761u, &c) == PFL_ROBOT_EXECUTE &&
           (c.motion >= PFL_MOTION_COUNT || c.angle_cdeg > 18000 || c.angle_cdeg < -18000))
         std::abort();
+      // Without the key nothing gets through the authenticated session (a 2^-64 chance).
+      if (pfl_robot_receive(&keyed, &f, now, now, &c) != PFL_ROBOT_NONE) std::abort();
       std::uint8_t out[PFL_MAX_FRAME];
-      if (pfl_encode(&f, out, sizeof out) != PFL_OVERHEAD + f.length) std::abort();
+      if (pfl_encode(&f, nullptr, out, sizeof out) != PFL_OVERHEAD + f.length) std::abort();
+      if (pfl_encode(&f, key, out, sizeof out) != PFL_OVERHEAD + PFL_TAG_SIZE + f.length)
+        std::abort();
     }
   }
   return 0;

@@ -2,8 +2,10 @@
  * C99, no malloc, no floating point, no I/O: the caller moves the bytes. docs/protocol.md
  * specifies the frames; firmware/test-vectors.txt holds vectors both sides are tested against.
  *
- * Frame: A5 5A | version | type | seq | ack | length | payload[length] | CRC-16 (big endian)
- * The CRC (CCITT-FALSE: poly 0x1021, init 0xFFFF) covers version..payload. */
+ * Frame: A5 5A | version | type | session (u32) | seq | ack | length | payload[length]
+ *        | [tag: SipHash-2-4, 8 bytes, when the type's top bit says so] | CRC-16 (big endian)
+ * The CRC (CCITT-FALSE: poly 0x1021, init 0xFFFF) covers version..tag; the tag (keyed with a
+ * pre-shared key) covers version..payload. */
 #ifndef PFNAV_LINK_H
 #define PFNAV_LINK_H
 
@@ -16,31 +18,45 @@ extern "C" {
 
 #define PFL_SYNC0 0xA5u
 #define PFL_SYNC1 0x5Au
-#define PFL_VERSION 1u
-#define PFL_HEADER_SIZE 7u
-#define PFL_OVERHEAD 9u /* header and CRC */
+#define PFL_VERSION 2u
+#define PFL_HEADER_SIZE 11u
+#define PFL_OVERHEAD 13u /* header and CRC */
+#define PFL_TAG_SIZE 8u  /* the SipHash-2-4 tag of an authenticated frame */
+#define PFL_KEY_SIZE 16u
+#define PFL_AUTHENTICATED 0x80u /* in the type byte: a tag follows the payload */
 #define PFL_MAX_PAYLOAD 96u
-#define PFL_MAX_FRAME (PFL_OVERHEAD + PFL_MAX_PAYLOAD)
+#define PFL_MAX_FRAME (PFL_OVERHEAD + PFL_MAX_PAYLOAD + PFL_TAG_SIZE)
 #define PFL_MAX_REGIONS 6u /* the largest colour regions a sensor frame carries */
 
 typedef enum {
   PFL_SENSOR = 1,   /* robot -> PC: IR, pan, flags, colour regions */
   PFL_COMMAND = 2,  /* PC -> robot: one motion; retransmitted until its status says done */
   PFL_STATUS = 3,   /* robot -> PC: the state and outcome of a command */
-  PFL_HEARTBEAT = 4 /* either way: "still here" when there is nothing else to send */
+  PFL_HEARTBEAT = 4, /* either way: "still here" when there is nothing else to send */
+  PFL_HELLO = 5,     /* PC -> robot, session 0: open a session (u32 nonce of the PC's) */
+  PFL_WELCOME = 6    /* robot -> PC: the session opened, its id in the header (nonce echoed) */
 } pfl_type;
 
 typedef struct {
   uint8_t type, seq, ack, length;
+  uint32_t session; /* 0 in a HELLO; the robot's id of the session in every other frame */
+  uint8_t authenticated; /* decoded: the frame carried a tag (in tag); encode: add one */
+  uint8_t tag[PFL_TAG_SIZE];
   uint8_t payload[PFL_MAX_PAYLOAD];
 } pfl_frame;
 
 uint16_t pfl_crc16(const uint8_t* data, size_t size, uint16_t crc);
 #define PFL_CRC_INIT 0xFFFFu
 
-/* Writes the frame into out (at least PFL_OVERHEAD + length bytes); returns its size, or 0 when
- * the frame is invalid (unknown type, payload too long) or out is too small. */
-size_t pfl_encode(const pfl_frame* frame, uint8_t* out, size_t capacity);
+/* SipHash-2-4 (Aumasson & Bernstein) of data under a 16-byte key. */
+uint64_t pfl_siphash24(const uint8_t key[PFL_KEY_SIZE], const uint8_t* data, size_t size);
+
+/* Writes the frame into out (at least PFL_OVERHEAD + length bytes, + PFL_TAG_SIZE with a key);
+ * returns its size, or 0 when the frame is invalid (unknown type, payload too long) or out is
+ * too small. With a key (not NULL) the frame is authenticated: it carries the tag. */
+size_t pfl_encode(const pfl_frame* frame, const uint8_t* key, uint8_t* out, size_t capacity);
+/* 1 when the frame carries a tag and the tag is right under key. */
+int pfl_authentic(const pfl_frame* frame, const uint8_t key[PFL_KEY_SIZE]);
 
 /* Why bytes were thrown away; counters only grow (they wrap at 2^32). */
 typedef struct {
@@ -123,39 +139,65 @@ void pfl_pack_status(const pfl_status* m, pfl_frame* f);
 int pfl_unpack_status(const pfl_frame* f, pfl_status* m);
 void pfl_pack_heartbeat(uint32_t time_ms, pfl_frame* f);
 int pfl_unpack_heartbeat(const pfl_frame* f, uint32_t* time_ms);
+void pfl_pack_hello(uint32_t nonce, pfl_frame* f); /* also sets session 0 */
+int pfl_unpack_hello(const pfl_frame* f, uint32_t* nonce);
+void pfl_pack_welcome(uint32_t nonce, pfl_frame* f);
+int pfl_unpack_welcome(const pfl_frame* f, uint32_t* nonce);
 
-/* The robot's session: which commands are new (execute once) and which are retransmissions
- * (answer with the status again), the frames it sends, and the watchdog. Time is the caller's
- * millisecond tick (wraps at 2^32; only differences are used). */
+/* The robot's session (docs/protocol.md, "Sessions"): a PC opens one with a HELLO; the robot
+ * chooses its id (from the caller's random number) and answers WELCOME. Only frames of the
+ * current session count: they feed the watchdog, and their commands run once each, in order,
+ * inside a window of PFL_WINDOW numbers ahead of the last one; everything else is ignored and
+ * counted. A HELLO opens a new session only when there is none or the current one's PC has gone
+ * quiet (the watchdog stopped the robot): a restarted PC is obeyed within the watchdog's time,
+ * a replayed HELLO cannot take a robot from a live PC, and frames captured in an earlier
+ * session never match the new id. With a key every frame must carry a right tag. Time is the
+ * caller's millisecond tick (wraps at 2^32; only differences are used). */
 typedef struct {
+  uint32_t session;     /* the current session's id; 0: none yet */
+  uint32_t pc_nonce;    /* the nonce of the HELLO that opened it */
+  const uint8_t* key;   /* PFL_KEY_SIZE bytes, or NULL: frames are not authenticated */
   uint8_t tx_seq;       /* the seq of the robot's next frame */
-  uint8_t last_command; /* the seq of the last command accepted */
+  uint8_t last_command; /* the seq of the last command accepted (0: none in this session) */
   uint8_t has_command;
-  uint8_t stopped; /* the watchdog fired; cleared by the next command or heartbeat */
+  uint8_t stopped; /* the watchdog fired; cleared by the next frame of the session */
   uint32_t watchdog_ms, last_heard_ms;
   pfl_status status; /* of the last command: RUNNING, then DONE with its outcome */
   uint32_t commands, duplicates, stale, rejected, watchdog_stops;
+  uint32_t sessions;        /* sessions opened */
+  uint32_t foreign;         /* frames of another session (or before any) */
+  uint32_t refused_hellos;  /* HELLOs while a live PC holds the session */
+  uint32_t unauthenticated; /* frames without a right tag (with a key) */
 } pfl_robot;
 
-/* Commands up to this many numbers older than the last are late copies, never executed. */
-#define PFL_STALE_WINDOW 16
+/* A command more than this many numbers ahead of the last is out of the window (never a PC's:
+ * it numbers commands one by one, and gives up on one at most after 8 s), and so is any older
+ * one (a late copy). */
+#define PFL_WINDOW 16
 
-typedef enum { PFL_ROBOT_NONE = 0, PFL_ROBOT_EXECUTE = 1, PFL_ROBOT_REPLY = 2 } pfl_robot_action;
+typedef enum {
+  PFL_ROBOT_NONE = 0,
+  PFL_ROBOT_EXECUTE = 1, /* a new command (in *command): start it; send its RUNNING status */
+  PFL_ROBOT_REPLY = 2,   /* a retransmission of the current command: send its status again */
+  PFL_ROBOT_SESSION = 3, /* a new session: stop any motion, reset, answer with the WELCOME */
+  PFL_ROBOT_WELCOME = 4  /* the HELLO of the current session again: send the WELCOME again */
+} pfl_robot_action;
 
-void pfl_robot_init(pfl_robot* r, uint32_t watchdog_ms, uint32_t now_ms);
-/* A frame from the PC. EXECUTE: a new command, in *command: start it (its status is RUNNING
- * now; send it). REPLY: a retransmission of the current command: send its status again, do not
- * execute it twice. NONE: a heartbeat, a late copy of an older command, or a frame that is not
- * for the robot. */
+/* key: PFL_KEY_SIZE bytes that outlive the session, or NULL. */
+void pfl_robot_init(pfl_robot* r, uint32_t watchdog_ms, uint32_t now_ms, const uint8_t* key);
+/* A frame from the PC; random: a fresh random number (used for a new session's id). NONE: a
+ * heartbeat, a late or foreign copy, or a frame that is not for the robot. */
 pfl_robot_action pfl_robot_receive(pfl_robot* r, const pfl_frame* f, uint32_t now_ms,
-                                   pfl_command* command);
+                                   uint32_t random, pfl_command* command);
 /* 1 once when nothing valid has been heard for watchdog_ms: stop moving now. */
 int pfl_robot_watchdog(pfl_robot* r, uint32_t now_ms);
 /* The current command has ended with this outcome (its status becomes DONE). */
 void pfl_robot_finish(pfl_robot* r, uint32_t duration_ms, uint16_t moved_mm, uint8_t steps,
                       uint8_t outcome);
-/* The next frame to send: the current command's status, or a sensor frame. */
+/* The next frame to send: the current command's status, the WELCOME, or a sensor frame. Send
+ * them with pfl_encode(f, r->key, ...). */
 void pfl_robot_status_frame(pfl_robot* r, pfl_frame* f);
+void pfl_robot_welcome_frame(pfl_robot* r, pfl_frame* f);
 void pfl_robot_sensor_frame(pfl_robot* r, const pfl_sensor* m, pfl_frame* f);
 
 /* The stock Robotis link (RC-100 / Zigbee SDK): FF 55 DL ~DL DH ~DH, 16 bits per packet. */

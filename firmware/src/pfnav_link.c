@@ -28,30 +28,118 @@ static int payload_size_ok(uint8_t type, uint8_t length) {
     case PFL_STATUS:
       return length == 10u;
     case PFL_HEARTBEAT:
+    case PFL_HELLO:
+    case PFL_WELCOME:
       return length == 4u;
     default:
       return 0;
   }
 }
 
-size_t pfl_encode(const pfl_frame* f, uint8_t* out, size_t capacity) {
-  size_t size;
+static uint64_t rotl(uint64_t x, int b) {
+  return (x << b) | (x >> (64 - b));
+}
+
+static uint64_t get64(const uint8_t* p) {
+  uint64_t v = 0;
+  int i;
+  for (i = 7; i >= 0; --i) v = (v << 8) | p[i];
+  return v;
+}
+
+#define SIPROUND                   \
+  do {                             \
+    v0 += v1;                      \
+    v1 = rotl(v1, 13);             \
+    v1 ^= v0;                      \
+    v0 = rotl(v0, 32);             \
+    v2 += v3;                      \
+    v3 = rotl(v3, 16);             \
+    v3 ^= v2;                      \
+    v0 += v3;                      \
+    v3 = rotl(v3, 21);             \
+    v3 ^= v0;                      \
+    v2 += v1;                      \
+    v1 = rotl(v1, 17);             \
+    v1 ^= v2;                      \
+    v2 = rotl(v2, 32);             \
+  } while (0)
+
+uint64_t pfl_siphash24(const uint8_t key[PFL_KEY_SIZE], const uint8_t* data, size_t size) {
+  const uint64_t k0 = get64(key), k1 = get64(key + 8);
+  uint64_t v0 = k0 ^ 0x736f6d6570736575ull, v1 = k1 ^ 0x646f72616e646f6dull,
+           v2 = k0 ^ 0x6c7967656e657261ull, v3 = k1 ^ 0x7465646279746573ull, m;
+  size_t i, full = size - size % 8u;
+  int round;
+  for (i = 0; i < full; i += 8) {
+    m = get64(data + i);
+    v3 ^= m;
+    SIPROUND;
+    SIPROUND;
+    v0 ^= m;
+  }
+  m = (uint64_t)(size & 0xFFu) << 56;
+  for (i = full; i < size; ++i) m |= (uint64_t)data[i] << (8u * (i - full));
+  v3 ^= m;
+  SIPROUND;
+  SIPROUND;
+  v0 ^= m;
+  v2 ^= 0xFFu;
+  for (round = 0; round < 4; ++round) SIPROUND;
+  return v0 ^ v1 ^ v2 ^ v3;
+}
+
+static void put32(uint8_t* p, uint32_t v);
+static uint32_t get32(const uint8_t* p);
+
+/* The header's bytes from the version on (what the tag and the CRC cover, with the payload). */
+static void put_header(const pfl_frame* f, int tagged, uint8_t* out) {
+  out[0] = PFL_VERSION;
+  out[1] = (uint8_t)(f->type | (tagged ? PFL_AUTHENTICATED : 0u));
+  put32(out + 2, f->session);
+  out[6] = f->seq;
+  out[7] = f->ack;
+  out[8] = f->length;
+}
+
+static uint64_t frame_tag(const pfl_frame* f, const uint8_t key[PFL_KEY_SIZE]) {
+  uint8_t bytes[PFL_HEADER_SIZE - 2u + PFL_MAX_PAYLOAD];
+  put_header(f, 1, bytes);
+  memcpy(bytes + PFL_HEADER_SIZE - 2u, f->payload, f->length);
+  return pfl_siphash24(key, bytes, PFL_HEADER_SIZE - 2u + f->length);
+}
+
+size_t pfl_encode(const pfl_frame* f, const uint8_t* key, uint8_t* out, size_t capacity) {
+  size_t size, at;
   uint16_t crc;
   if (!payload_size_ok(f->type, f->length)) return 0;
-  size = PFL_OVERHEAD + f->length;
+  size = PFL_OVERHEAD + f->length + (key ? PFL_TAG_SIZE : 0u);
   if (capacity < size) return 0;
   out[0] = PFL_SYNC0;
   out[1] = PFL_SYNC1;
-  out[2] = PFL_VERSION;
-  out[3] = f->type;
-  out[4] = f->seq;
-  out[5] = f->ack;
-  out[6] = f->length;
+  put_header(f, key != NULL, out + 2);
   memcpy(out + PFL_HEADER_SIZE, f->payload, f->length);
-  crc = pfl_crc16(out + 2, PFL_HEADER_SIZE - 2u + f->length, PFL_CRC_INIT);
-  out[size - 2] = (uint8_t)(crc >> 8);
-  out[size - 1] = (uint8_t)(crc & 0xFFu);
+  at = PFL_HEADER_SIZE + f->length;
+  if (key) {
+    uint64_t tag = frame_tag(f, key);
+    int i;
+    for (i = 0; i < 8; ++i) out[at + (size_t)i] = (uint8_t)(tag >> (8 * i));
+    at += PFL_TAG_SIZE;
+  }
+  crc = pfl_crc16(out + 2, at - 2u, PFL_CRC_INIT);
+  out[at] = (uint8_t)(crc >> 8);
+  out[at + 1] = (uint8_t)(crc & 0xFFu);
   return size;
+}
+
+int pfl_authentic(const pfl_frame* f, const uint8_t key[PFL_KEY_SIZE]) {
+  uint64_t want;
+  uint8_t diff = 0;
+  int i;
+  if (!f->authenticated || f->length > PFL_MAX_PAYLOAD) return 0;
+  want = frame_tag(f, key);
+  for (i = 0; i < 8; ++i) diff |= (uint8_t)(f->tag[i] ^ (uint8_t)(want >> (8 * i)));
+  return diff == 0; /* every byte compared: the time does not tell how much was right */
 }
 
 void pfl_decoder_init(pfl_decoder* d) {
@@ -71,7 +159,8 @@ static void drop(pfl_decoder* d, size_t n) {
 
 int pfl_decoder_next(pfl_decoder* d, pfl_frame* out) {
   while (d->size > 0) {
-    size_t length, size;
+    size_t length, size, tag;
+    uint8_t type;
     uint16_t crc;
     if (d->buffer[0] != PFL_SYNC0 || (d->size > 1 && d->buffer[1] != PFL_SYNC1)) {
       ++d->stats.dropped_bytes;
@@ -79,27 +168,33 @@ int pfl_decoder_next(pfl_decoder* d, pfl_frame* out) {
       continue;
     }
     if (d->size < PFL_HEADER_SIZE) return 0;
-    length = d->buffer[6];
-    if (d->buffer[2] != PFL_VERSION || !payload_size_ok(d->buffer[3], (uint8_t)length)) {
+    length = d->buffer[10];
+    type = (uint8_t)(d->buffer[3] & (uint8_t)~PFL_AUTHENTICATED);
+    tag = (d->buffer[3] & PFL_AUTHENTICATED) ? PFL_TAG_SIZE : 0u;
+    if (d->buffer[2] != PFL_VERSION || !payload_size_ok(type, (uint8_t)length)) {
       ++d->stats.header_errors;
       ++d->stats.dropped_bytes;
       drop(d, 1); /* look for a sync inside what we took for a header */
       continue;
     }
-    size = PFL_OVERHEAD + length;
+    size = PFL_OVERHEAD + length + tag;
     if (d->size < size) return 0;
-    crc = pfl_crc16(d->buffer + 2, PFL_HEADER_SIZE - 2u + length, PFL_CRC_INIT);
+    crc = pfl_crc16(d->buffer + 2, size - 4u, PFL_CRC_INIT);
     if ((uint16_t)((d->buffer[size - 2] << 8) | d->buffer[size - 1]) != crc) {
       ++d->stats.crc_errors;
       ++d->stats.dropped_bytes;
       drop(d, 1);
       continue;
     }
-    out->type = d->buffer[3];
-    out->seq = d->buffer[4];
-    out->ack = d->buffer[5];
+    out->type = type;
+    out->session = get32(d->buffer + 4);
+    out->seq = d->buffer[8];
+    out->ack = d->buffer[9];
     out->length = (uint8_t)length;
     memcpy(out->payload, d->buffer + PFL_HEADER_SIZE, length);
+    out->authenticated = tag ? 1u : 0u;
+    memset(out->tag, 0, sizeof out->tag);
+    if (tag) memcpy(out->tag, d->buffer + PFL_HEADER_SIZE + length, PFL_TAG_SIZE);
     drop(d, size);
     ++d->stats.frames;
     return 1;
@@ -230,17 +325,79 @@ int pfl_unpack_heartbeat(const pfl_frame* f, uint32_t* time_ms) {
   return 1;
 }
 
-void pfl_robot_init(pfl_robot* r, uint32_t watchdog_ms, uint32_t now_ms) {
+void pfl_pack_hello(uint32_t nonce, pfl_frame* f) {
+  f->type = PFL_HELLO;
+  f->length = 4;
+  f->session = 0;
+  put32(f->payload, nonce);
+}
+
+int pfl_unpack_hello(const pfl_frame* f, uint32_t* nonce) {
+  if (f->type != PFL_HELLO || f->length != 4u || f->session != 0) return 0;
+  *nonce = get32(f->payload);
+  return 1;
+}
+
+void pfl_pack_welcome(uint32_t nonce, pfl_frame* f) {
+  f->type = PFL_WELCOME;
+  f->length = 4;
+  put32(f->payload, nonce);
+}
+
+int pfl_unpack_welcome(const pfl_frame* f, uint32_t* nonce) {
+  if (f->type != PFL_WELCOME || f->length != 4u || f->session == 0) return 0;
+  *nonce = get32(f->payload);
+  return 1;
+}
+
+void pfl_robot_init(pfl_robot* r, uint32_t watchdog_ms, uint32_t now_ms, const uint8_t* key) {
   memset(r, 0, sizeof *r);
   r->watchdog_ms = watchdog_ms;
   r->last_heard_ms = now_ms;
+  r->key = key;
+}
+
+/* A HELLO: a new session when the robot is free, the same WELCOME again for its own PC. */
+static pfl_robot_action hello(pfl_robot* r, uint32_t nonce, uint32_t now_ms, uint32_t random) {
+  uint32_t id;
+  if (r->session != 0 && nonce == r->pc_nonce) return PFL_ROBOT_WELCOME; /* its WELCOME lost */
+  if (r->session != 0 && !r->stopped) {
+    ++r->refused_hellos; /* a live PC holds the robot */
+    return PFL_ROBOT_NONE;
+  }
+  id = random ^ (nonce * 0x9E3779B1u);
+  if (id == 0 || id == r->session) id = ~id ^ 0x5A5A5A5Au; /* never 0, never the last one */
+  r->session = id;
+  r->pc_nonce = nonce;
+  r->has_command = 0;
+  r->last_command = 0;
+  r->stopped = 0;
+  r->last_heard_ms = now_ms;
+  memset(&r->status, 0, sizeof r->status);
+  ++r->sessions;
+  return PFL_ROBOT_SESSION;
 }
 
 pfl_robot_action pfl_robot_receive(pfl_robot* r, const pfl_frame* f, uint32_t now_ms,
-                                   pfl_command* command) {
-  uint32_t t;
-  uint8_t was_stopped;
-  if (f->type == PFL_HEARTBEAT && pfl_unpack_heartbeat(f, &t)) {
+                                   uint32_t random, pfl_command* command) {
+  uint32_t value;
+  uint8_t ahead;
+  if (r->key && !pfl_authentic(f, r->key)) {
+    ++r->unauthenticated;
+    return PFL_ROBOT_NONE;
+  }
+  if (f->type == PFL_HELLO) {
+    if (!pfl_unpack_hello(f, &value)) {
+      ++r->rejected;
+      return PFL_ROBOT_NONE;
+    }
+    return hello(r, value, now_ms, random);
+  }
+  if (r->session == 0 || f->session != r->session) {
+    ++r->foreign; /* an earlier session's frame (a replay, a PC that lost its session) */
+    return PFL_ROBOT_NONE;
+  }
+  if (f->type == PFL_HEARTBEAT && pfl_unpack_heartbeat(f, &value)) {
     r->last_heard_ms = now_ms;
     r->stopped = 0;
     return PFL_ROBOT_NONE;
@@ -249,22 +406,17 @@ pfl_robot_action pfl_robot_receive(pfl_robot* r, const pfl_frame* f, uint32_t no
     ++r->rejected;
     return PFL_ROBOT_NONE;
   }
-  was_stopped = r->stopped;
   r->last_heard_ms = now_ms;
   r->stopped = 0;
-  if (r->has_command) {
-    /* Serial-number arithmetic: a command older than the last one is a late copy (delayed or
-     * reordered on the way) and must not run again. After a watchdog stop a far-away number is
-     * a PC that restarted: accept it. */
-    const int8_t age = (int8_t)(uint8_t)(r->last_command - f->seq);
-    if (age == 0) {
-      ++r->duplicates;
-      return PFL_ROBOT_REPLY;
-    }
-    if (age > 0 && !(was_stopped && age > PFL_STALE_WINDOW)) {
-      ++r->stale;
-      return PFL_ROBOT_NONE;
-    }
+  /* Serial-number arithmetic: the PC numbers commands one by one from 1 in a session. */
+  ahead = (uint8_t)(f->seq - r->last_command);
+  if (r->has_command && ahead == 0) {
+    ++r->duplicates;
+    return PFL_ROBOT_REPLY;
+  }
+  if (ahead == 0 || ahead > PFL_WINDOW) {
+    ++r->stale; /* a late copy, or a number no PC of this session has reached */
+    return PFL_ROBOT_NONE;
   }
   r->has_command = 1;
   r->last_command = f->seq;
@@ -291,16 +443,25 @@ void pfl_robot_finish(pfl_robot* r, uint32_t duration_ms, uint16_t moved_mm, uin
   r->status.outcome = outcome;
 }
 
-void pfl_robot_status_frame(pfl_robot* r, pfl_frame* f) {
-  pfl_pack_status(&r->status, f);
+static void address(pfl_robot* r, pfl_frame* f) {
+  f->session = r->session;
   f->seq = r->tx_seq++;
   f->ack = r->last_command;
 }
 
+void pfl_robot_status_frame(pfl_robot* r, pfl_frame* f) {
+  pfl_pack_status(&r->status, f);
+  address(r, f);
+}
+
+void pfl_robot_welcome_frame(pfl_robot* r, pfl_frame* f) {
+  pfl_pack_welcome(r->pc_nonce, f);
+  address(r, f);
+}
+
 void pfl_robot_sensor_frame(pfl_robot* r, const pfl_sensor* m, pfl_frame* f) {
   pfl_pack_sensor(m, f);
-  f->seq = r->tx_seq++;
-  f->ack = r->last_command;
+  address(r, f);
 }
 
 void pfl_rc100_encode(uint16_t value, uint8_t out[PFL_RC100_SIZE]) {

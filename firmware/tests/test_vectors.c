@@ -35,11 +35,16 @@ static size_t expected_bytes(const char* line, uint8_t* out, size_t cap) {
   return n;
 }
 
-static void check_frame(int ln, const pfl_frame* f, const uint8_t* want, size_t want_size,
-                        pfl_frame* decoded) {
+static const uint8_t vector_key[PFL_KEY_SIZE] = {0, 1, 2,  3,  4,  5,  6,  7,
+                                                  8, 9, 10, 11, 12, 13, 14, 15};
+
+/* Encodes f (with the vectors' key when the line says key=1) to the expected bytes, and decodes
+ * those bytes back into *decoded: one frame, with the same session, authentic under the key. */
+static void check_frame(int ln, const pfl_frame* f, const uint8_t* key, const uint8_t* want,
+                        size_t want_size, pfl_frame* decoded) {
   uint8_t got[PFL_MAX_FRAME];
   pfl_decoder d;
-  size_t i, size = pfl_encode(f, got, sizeof got);
+  size_t i, size = pfl_encode(f, key, got, sizeof got);
   int frames = 0;
   if (size != want_size || memcmp(got, want, size) != 0) fail(ln, "encoding differs");
   pfl_decoder_init(&d);
@@ -48,6 +53,22 @@ static void check_frame(int ln, const pfl_frame* f, const uint8_t* want, size_t 
     while (pfl_decoder_next(&d, decoded)) ++frames;
   }
   if (frames != 1) fail(ln, "the expected bytes do not decode to one frame");
+  if (decoded->session != f->session || decoded->seq != f->seq || decoded->ack != f->ack)
+    fail(ln, "header fields");
+  if (key && !pfl_authentic(decoded, key)) fail(ln, "the tag does not verify");
+  if (!key && decoded->authenticated) fail(ln, "an untagged frame decoded as tagged");
+}
+
+/* The bytes of "data=HEX" in a line. */
+static size_t data_bytes(const char* line, uint8_t* out, size_t cap) {
+  size_t n = 0;
+  const char* hex = strstr(line, "data=") + 5;
+  unsigned v;
+  while (n < cap && hex[0] != ' ' && sscanf(hex, "%2x", &v) == 1) {
+    out[n++] = (uint8_t)v;
+    hex += 2;
+  }
+  return n;
 }
 
 static void parse_regions(const char* line, pfl_sensor* m) {
@@ -88,23 +109,40 @@ int main(int argc, char** argv) {
     uint8_t want[PFL_MAX_FRAME];
     size_t want_size = expected_bytes(line, want, sizeof want);
     pfl_frame f, back;
+    const uint8_t* key;
     ++ln;
     if (line[0] == '#' || line[0] == '\n') continue;
     memset(&f, 0, sizeof f);
+    memset(&back, 0, sizeof back);
     f.seq = (uint8_t)field(line, "seq");
     f.ack = (uint8_t)field(line, "ack");
+    f.session = (uint32_t)field(line, "session");
+    key = field(line, "key") ? vector_key : NULL;
     ++checked;
     if (strncmp(line, "crc16 ", 6) == 0) {
       uint8_t data[64];
-      size_t n = 0;
-      const char* hex = strstr(line, "data=") + 5;
-      unsigned v;
-      while (n < sizeof data && sscanf(hex, "%2x", &v) == 1 && hex[0] != ' ') {
-        data[n++] = (uint8_t)v;
-        hex += 2;
-      }
+      const size_t n = data_bytes(line, data, sizeof data);
       if (pfl_crc16(data, n, PFL_CRC_INIT) != (uint16_t)((want[0] << 8) | want[1]))
         fail(ln, "CRC differs");
+    } else if (strncmp(line, "siphash ", 8) == 0) {
+      uint8_t data[64];
+      const size_t n = data_bytes(line, data, sizeof data);
+      const uint64_t tag = pfl_siphash24(vector_key, data, n);
+      int i;
+      for (i = 0; i < 8; ++i)
+        if (want_size != 8 || want[i] != (uint8_t)(tag >> (8 * i))) fail(ln, "SipHash differs");
+    } else if (strncmp(line, "hello ", 6) == 0 || strncmp(line, "welcome ", 8) == 0) {
+      const int is_hello = line[0] == 'h';
+      uint32_t nonce = 0;
+      const uint32_t want_nonce = (uint32_t)field(line, "nonce");
+      if (is_hello)
+        pfl_pack_hello(want_nonce, &f);
+      else
+        pfl_pack_welcome(want_nonce, &f);
+      check_frame(ln, &f, key, want, want_size, &back);
+      if (!(is_hello ? pfl_unpack_hello(&back, &nonce) : pfl_unpack_welcome(&back, &nonce)) ||
+          nonce != want_nonce)
+        fail(ln, "hello/welcome fields");
     } else if (strncmp(line, "rc100 ", 6) == 0) {
       uint8_t got[PFL_RC100_SIZE];
       pfl_rc100_decoder d;
@@ -121,7 +159,7 @@ int main(int argc, char** argv) {
       m.motion = (uint8_t)field(line, "motion");
       m.angle_cdeg = (int16_t)field(line, "angle_cdeg");
       pfl_pack_command(&m, &f);
-      check_frame(ln, &f, want, want_size, &back);
+      check_frame(ln, &f, key, want, want_size, &back);
       if (!pfl_unpack_command(&back, &out) || out.motion != m.motion ||
           out.angle_cdeg != m.angle_cdeg || back.seq != f.seq || back.ack != f.ack)
         fail(ln, "command fields");
@@ -136,13 +174,13 @@ int main(int argc, char** argv) {
       m.steps = (uint8_t)field(line, "steps");
       m.outcome = (uint8_t)field(line, "outcome");
       pfl_pack_status(&m, &f);
-      check_frame(ln, &f, want, want_size, &back);
+      check_frame(ln, &f, key, want, want_size, &back);
       if (!pfl_unpack_status(&back, &out) || memcmp(&out, &m, sizeof m) != 0)
         fail(ln, "status fields");
     } else if (strncmp(line, "heartbeat ", 10) == 0) {
       uint32_t t = 0;
       pfl_pack_heartbeat((uint32_t)field(line, "time_ms"), &f);
-      check_frame(ln, &f, want, want_size, &back);
+      check_frame(ln, &f, key, want, want_size, &back);
       if (!pfl_unpack_heartbeat(&back, &t) || t != (uint32_t)field(line, "time_ms"))
         fail(ln, "heartbeat fields");
     } else if (strncmp(line, "sensor ", 7) == 0) {
@@ -159,7 +197,7 @@ int main(int argc, char** argv) {
       m.flags = (uint8_t)field(line, "flags");
       parse_regions(line, &m);
       pfl_pack_sensor(&m, &f);
-      check_frame(ln, &f, want, want_size, &back);
+      check_frame(ln, &f, key, want, want_size, &back);
       if (!pfl_unpack_sensor(&back, &out) || memcmp(&out, &m, sizeof m) != 0)
         fail(ln, "sensor fields");
     } else {

@@ -41,12 +41,13 @@ LinkSession::LinkSession(const supervisor::RunOptions& o, const std::string& uri
   const auto& arena = *p.arena;
   if (p.robot_end) {
     p.body = std::make_unique<robot::Body>(arena.body, arena.world, o.seed);
-    p.emulator = std::thread([&p, setup] {
+    const auto options = emulator_options(setup);  // here: a bad key file throws in this thread
+    p.emulator = std::thread([&p, setup, options] {
       if (setup.protocol == "rc100") {
         link::Rc100Emulator emulator(*p.robot_end, *p.body, setup.speed);
         emulator.serve(p.stop);
       } else {
-        link::RobotEmulator emulator(*p.robot_end, *p.body, emulator_options(setup));
+        link::RobotEmulator emulator(*p.robot_end, *p.body, options);
         emulator.serve(p.stop);
       }
     });
@@ -57,14 +58,21 @@ LinkSession::LinkSession(const supervisor::RunOptions& o, const std::string& uri
     connected = rc100->connect(std::chrono::seconds(3));
     p.port = std::move(rc100);
   } else {
-    auto linked =
-        std::make_unique<link::LinkedRobot>(*p.pc, link::LinkOptions{}.scaled(setup.speed));
+    auto options = link::LinkOptions{}.scaled(setup.speed);
+    options.key = setup.key();
+    auto linked = std::make_unique<link::LinkedRobot>(*p.pc, options);
     connected = linked->connect(std::chrono::seconds(3));
     p.port = std::move(linked);
   }
   if (!connected)
     throw InputError(Diagnostic{
-        uri, {}, "link", "no robot answers (is `pfnav robot --listen " + uri + "` running?)", {}});
+        uri,
+        {},
+        "link",
+        "no robot opened a session within 3 s",
+        "is `pfnav robot --listen " + uri +
+            "` running, with the same --link-key? A robot serves one PC at a time: it takes a new "
+            "one once the last has been silent for its watchdog time"});
 }
 
 LinkSession::~LinkSession() = default;

@@ -3,10 +3,12 @@
 
 #include <CLI/CLI.hpp>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "pfnav/link/emulator.hpp"
 #include "pfnav/link/link_faults.hpp"
+#include "pfnav/link/link_key.hpp"
 #include "pfnav/link/transport.hpp"
 #include "pfnav/supervisor/simulation.hpp"
 
@@ -17,6 +19,11 @@ struct LinkSetup {
   double speed = 1;             // the emulator: simulated seconds per wall second
   int watchdog_ms = 500;
   std::string protocol = "pfnav";  // or rc100: the stock Robotis packets (docs/protocol.md)
+  std::string key_file;            // the authenticated mode's pre-shared key; empty: off
+  std::optional<link::LinkKey> key() const {
+    if (key_file.empty()) return std::nullopt;
+    return link::read_link_key(key_file);
+  }
 };
 
 inline void add_link_options(CLI::App& cmd, LinkSetup& s) {
@@ -35,6 +42,9 @@ inline void add_link_options(CLI::App& cmd, LinkSetup& s) {
                  "program understands; no retransmission, see docs/protocol.md)")
       ->check(CLI::IsMember({"pfnav", "rc100"}))
       ->capture_default_str();
+  cmd.add_option("--link-key", s.key_file,
+                 "authenticate every frame with this pre-shared key (a file of 32 hex digits, "
+                 "mode 600; both sides need it; docs/protocol.md)");
 }
 
 inline std::unique_ptr<link::Transport> with_faults(std::unique_ptr<link::Transport> t,
@@ -48,6 +58,7 @@ inline link::EmulatorOptions emulator_options(const LinkSetup& s) {
   link::EmulatorOptions o;
   o.speed = s.speed;
   o.watchdog = std::chrono::milliseconds(s.watchdog_ms);
+  o.key = s.key();
   return o;
 }
 

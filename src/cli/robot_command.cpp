@@ -32,6 +32,7 @@ void add_robot_command(CLI::App& app, int& exit_code) {
   cmd->callback([o, link, listen, seconds, &exit_code] {
     const auto setup = supervisor::load_setup(*o);
     robot::Body body(setup.body, setup.world, o->seed);
+    const auto options = emulator_options(*link);  // a bad key file: an error before serving
     auto transport = with_faults(link::open_transport(*listen, link::Role::kRobot), *link, o->seed);
     std::atomic<bool> stop{false};
     std::cerr << "pfnav robot: " << transport->describe() << ", world " << setup.world.name()
@@ -52,13 +53,17 @@ void add_robot_command(CLI::App& app, int& exit_code) {
       std::cerr << "pfnav robot: " << emulator.commands() << " commands, " << emulator.rejected()
                 << " packets with a bad complement dropped\n";
     } else {
-      link::RobotEmulator emulator(*transport, body, emulator_options(*link));
+      link::RobotEmulator emulator(*transport, body, options);
       emulator.serve(stop);
       timer.join();
       const auto s = emulator.stats();
-      std::cerr << "pfnav robot: " << s.commands << " commands (" << s.duplicates
-                << " retransmissions ignored), " << s.watchdog_stops << " watchdog stops, "
-                << s.crc_errors << " corrupted frames rejected\n";
+      std::cerr << "pfnav robot: " << s.sessions << " sessions, " << s.commands << " commands ("
+                << s.duplicates << " retransmissions, " << s.stale << " late or out of window), "
+                << s.watchdog_stops << " watchdog stops, " << s.crc_errors
+                << " corrupted frames rejected, " << s.foreign << " frames of other sessions, "
+                << s.foreign_sources << " datagrams from other senders, " << s.refused_hellos
+                << " session requests refused (a live PC held the robot), " << s.unauthenticated
+                << " unauthenticated\n";
     }
     exit_code = kExitOk;
   });

@@ -177,17 +177,33 @@ TEST(Watchdog, TheRobotStopsWithinItsTimeoutWhenThePcGoesAway) {
   RobotEmulator emulator(*robot_end, body, {});  // real time, 500 ms watchdog
   std::atomic<bool> stop{false};
   std::thread serving([&] { emulator.serve(stop); });
-  // A long walk (8 steps of 0.8 s), then the PC says nothing more.
-  pfl_frame f{};
-  const auto c = to_wire(robot::Command{robot::Motion::kWalkLong, 0});
-  pfl_pack_command(&c, &f);
-  f.seq = 1;
-  FrameBytes bytes;
-  pc->send(encode(f, bytes));
-  const auto sent = std::chrono::steady_clock::now();
+  // A session, then a long walk (8 steps of 0.8 s), then the PC says nothing more.
   pfl_decoder d;
   pfl_decoder_init(&d);
   std::array<std::uint8_t, 512> buffer;
+  pfl_frame f{};
+  pfl_pack_hello(42, &f);
+  FrameBytes bytes;
+  pc->send(encode(f, bytes));
+  std::uint32_t session = 0;
+  const auto hello_sent = std::chrono::steady_clock::now();
+  while (session == 0 && std::chrono::steady_clock::now() - hello_sent < milliseconds(1000)) {
+    const auto n = pc->receive(buffer, milliseconds(5));
+    for (std::size_t i = 0; i < n; ++i) {
+      pfl_decoder_push(&d, buffer[i]);
+      pfl_frame got;
+      std::uint32_t nonce = 0;
+      while (pfl_decoder_next(&d, &got))
+        if (pfl_unpack_welcome(&got, &nonce) && nonce == 42) session = got.session;
+    }
+  }
+  ASSERT_NE(session, 0u);
+  const auto c = to_wire(robot::Command{robot::Motion::kWalkLong, 0});
+  pfl_pack_command(&c, &f);
+  f.seq = 1;
+  f.session = session;
+  pc->send(encode(f, bytes));
+  const auto sent = std::chrono::steady_clock::now();
   bool aborted = false;
   auto stopped_after = milliseconds(0);
   while (!aborted && std::chrono::steady_clock::now() - sent < milliseconds(3000)) {

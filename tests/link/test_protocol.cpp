@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <sodium.h>
+
 #include "pfnav/link/wire.hpp"
 
 namespace pfnav::link {
@@ -54,12 +56,21 @@ std::vector<Vector> read_vectors() {
   return out;
 }
 
-std::vector<std::uint8_t> frame_bytes(pfl_frame f, long seq, long ack) {
+constexpr LinkKey kVectorKey{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+
+std::vector<std::uint8_t> frame_bytes(pfl_frame f, long seq, long ack, std::uint32_t session = 0,
+                                      const LinkKey* key = nullptr) {
   f.seq = static_cast<std::uint8_t>(seq);
   f.ack = static_cast<std::uint8_t>(ack);
+  f.session = session;
   FrameBytes out;
-  const auto s = encode(f, out);
+  const auto s = encode(f, out, key);
   return {s.begin(), s.end()};
+}
+
+std::vector<std::uint8_t> vector_bytes(const pfl_frame& f, const Vector& v) {
+  return frame_bytes(f, v.num("seq"), v.num("ack"), static_cast<std::uint32_t>(v.num("session")),
+                     v.fields.count("key") ? &kVectorKey : nullptr);
 }
 
 TEST(WireFormat, PfnavTypesEncodeToTheSharedTestVectors) {
@@ -73,7 +84,7 @@ TEST(WireFormat, PfnavTypesEncodeToTheSharedTestVectors) {
       pfl_frame f{};
       const auto w = to_wire(c);
       pfl_pack_command(&w, &f);
-      EXPECT_EQ(frame_bytes(f, v.num("seq"), v.num("ack")), v.bytes);
+      EXPECT_EQ(vector_bytes(f, v), v.bytes);
       const auto back = from_wire(w);
       ASSERT_TRUE(back);
       EXPECT_EQ(back->motion, c.motion);
@@ -111,7 +122,7 @@ TEST(WireFormat, PfnavTypesEncodeToTheSharedTestVectors) {
       pfl_frame f{};
       const auto w = to_wire(s, battery);
       pfl_pack_sensor(&w, &f);
-      EXPECT_EQ(frame_bytes(f, v.num("seq"), v.num("ack")), v.bytes);
+      EXPECT_EQ(vector_bytes(f, v), v.bytes);
       const auto back = from_wire(w);
       EXPECT_EQ(back.ir_adc, s.ir_adc);
       EXPECT_DOUBLE_EQ(back.pan_deg, s.pan_deg);
@@ -135,20 +146,32 @@ TEST(WireFormat, PfnavTypesEncodeToTheSharedTestVectors) {
       EXPECT_EQ(w.outcome, v.num("outcome"));
       pfl_frame f{};
       pfl_pack_status(&w, &f);
-      EXPECT_EQ(frame_bytes(f, v.num("seq"), v.num("ack")), v.bytes);
+      EXPECT_EQ(vector_bytes(f, v), v.bytes);
       const auto back = from_wire(w);
       EXPECT_DOUBLE_EQ(back.moved_m, o.moved_m);
       EXPECT_EQ(back.bumped, o.bumped);
       ++checked;
+    } else if (v.kind == "hello" || v.kind == "welcome") {
+      pfl_frame f{};
+      const auto nonce = static_cast<std::uint32_t>(v.num("nonce"));
+      if (v.kind == "hello")
+        pfl_pack_hello(nonce, &f);
+      else
+        pfl_pack_welcome(nonce, &f);
+      EXPECT_EQ(vector_bytes(f, v), v.bytes);
+      ++checked;
     }
   }
-  EXPECT_GE(checked, 7);
+  EXPECT_GE(checked, 12);
 }
 
-std::vector<std::uint8_t> command_frame(std::uint8_t seq, const pfl_command& c) {
+constexpr std::uint32_t kTestSession = 0x1234;
+
+std::vector<std::uint8_t> command_frame(std::uint8_t seq, const pfl_command& c,
+                                        std::uint32_t session = kTestSession) {
   pfl_frame f{};
   pfl_pack_command(&c, &f);
-  return frame_bytes(f, seq, 0);
+  return frame_bytes(f, seq, 0, session);
 }
 
 TEST(Decoder, ACutFrameIsRejectedAndTheNextOneStillArrives) {
@@ -173,12 +196,20 @@ TEST(Decoder, ACutFrameIsRejectedAndTheNextOneStillArrives) {
 }
 
 // Feeds one stream through a decoder into the robot's session; returns the commands executed.
+// The robot's session is opened with the id kTestSession (the "random" number is chosen so).
 struct Robot {
   pfl_decoder decoder;
   pfl_robot session;
   Robot() {
     pfl_decoder_init(&decoder);
-    pfl_robot_init(&session, 500, 0);
+    pfl_robot_init(&session, 500, 0, nullptr);
+    pfl_frame hello{};
+    pfl_pack_hello(1, &hello);
+    pfl_command c;
+    if (pfl_robot_receive(&session, &hello, 0, kTestSession ^ 0x9E3779B1u, &c) !=
+            PFL_ROBOT_SESSION ||
+        session.session != kTestSession)
+      std::abort();
   }
   template <typename F>
   void feed(const std::vector<std::uint8_t>& bytes, F&& executed) {
@@ -187,7 +218,7 @@ struct Robot {
       pfl_frame f;
       while (pfl_decoder_next(&decoder, &f)) {
         pfl_command c;
-        if (pfl_robot_receive(&session, &f, 0, &c) == PFL_ROBOT_EXECUTE) executed(f.seq, c);
+        if (pfl_robot_receive(&session, &f, 0, 0, &c) == PFL_ROBOT_EXECUTE) executed(f.seq, c);
       }
     }
   }
@@ -286,31 +317,181 @@ TEST(Rc100, PacketsAsTheRobotisSdkAndResynchronisesAfterGarbage) {
   EXPECT_EQ(pfl_rc100_word(PFL_RC100_IR_LEFT, 0x3FF), 0x33FF);
 }
 
+// A robot session driven frame by frame, as the PC's frames arrive.
+struct Session {
+  pfl_robot r{};
+  std::uint32_t now = 1000;
+  explicit Session(const std::uint8_t* key = nullptr) { pfl_robot_init(&r, 500, now, key); }
+  pfl_robot_action hello(std::uint32_t nonce, std::uint32_t random = 77) {
+    pfl_frame f{};
+    pfl_pack_hello(nonce, &f);
+    pfl_command c;
+    return pfl_robot_receive(&r, &f, now, random, &c);
+  }
+  pfl_robot_action command(std::uint8_t seq, std::uint32_t session, pfl_command c = {0, 0}) {
+    pfl_frame f{};
+    pfl_pack_command(&c, &f);
+    f.seq = seq;
+    f.session = session;
+    pfl_command got;
+    return pfl_robot_receive(&r, &f, now, 0, &got);
+  }
+};
+
 TEST(RobotSession, ExecutesACommandOnceAndStopsWhenThePcGoesQuiet) {
-  pfl_robot r;
-  pfl_robot_init(&r, 500, 1000);
+  Session s;
+  ASSERT_EQ(s.hello(5), PFL_ROBOT_SESSION);
+  const auto id = s.r.session;
+  ASSERT_NE(id, 0u);
+  s.now = 1010;
+  EXPECT_EQ(s.command(1, id), PFL_ROBOT_EXECUTE);
+  s.now = 1050;
+  EXPECT_EQ(s.command(1, id), PFL_ROBOT_REPLY);  // a retransmission
+  EXPECT_EQ(s.r.duplicates, 1u);
+  EXPECT_EQ(s.command(2, id), PFL_ROBOT_EXECUTE);
+  s.now = 1060;
+  EXPECT_EQ(s.command(1, id), PFL_ROBOT_NONE);  // a late copy of an older command
+  EXPECT_EQ(s.r.stale, 1u);
+  EXPECT_EQ(pfl_robot_watchdog(&s.r, 1559), 0);
+  EXPECT_EQ(pfl_robot_watchdog(&s.r, 1560), 1);  // 500 ms after the last frame from the PC
+  EXPECT_EQ(pfl_robot_watchdog(&s.r, 1600), 0);  // once
   pfl_frame f{};
-  const pfl_command c{0, 0};
-  pfl_pack_command(&c, &f);
-  f.seq = 9;
-  pfl_command got;
-  EXPECT_EQ(pfl_robot_receive(&r, &f, 1010, &got), PFL_ROBOT_EXECUTE);
-  EXPECT_EQ(pfl_robot_receive(&r, &f, 1050, &got), PFL_ROBOT_REPLY);  // a retransmission
-  EXPECT_EQ(r.duplicates, 1u);
-  f.seq = 8;  // a late copy of an older command: never executed
-  EXPECT_EQ(pfl_robot_receive(&r, &f, 1060, &got), PFL_ROBOT_NONE);
-  EXPECT_EQ(r.stale, 1u);
-  f.seq = 9;
-  EXPECT_EQ(pfl_robot_watchdog(&r, 1559), 0);
-  EXPECT_EQ(pfl_robot_watchdog(&r, 1560), 1);  // 500 ms after the last frame from the PC
-  EXPECT_EQ(pfl_robot_watchdog(&r, 1600), 0);  // once
   pfl_pack_heartbeat(0, &f);
-  pfl_robot_receive(&r, &f, 1700, &got);
-  EXPECT_EQ(r.stopped, 0);
+  f.session = id;
+  pfl_command got;
+  pfl_robot_receive(&s.r, &f, 1700, 0, &got);
+  EXPECT_EQ(s.r.stopped, 0);
   // The counter wraps: only differences count.
-  pfl_robot_init(&r, 500, 0xFFFFFF00u);
-  EXPECT_EQ(pfl_robot_watchdog(&r, 0x000000F0u), 0);
-  EXPECT_EQ(pfl_robot_watchdog(&r, 0x00000200u), 1);
+  pfl_robot_init(&s.r, 500, 0xFFFFFF00u, nullptr);
+  EXPECT_EQ(pfl_robot_watchdog(&s.r, 0x000000F0u), 0);
+  EXPECT_EQ(pfl_robot_watchdog(&s.r, 0x00000200u), 1);
+}
+
+TEST(RobotSession, ARestartedPcIsObeyedOnceTheOldOneHasGoneQuiet) {
+  Session s;
+  ASSERT_EQ(s.hello(5), PFL_ROBOT_SESSION);
+  const auto first = s.r.session;
+  for (std::uint8_t q = 1; q <= 40; ++q) ASSERT_EQ(s.command(q, first), PFL_ROBOT_EXECUTE);
+  // The PC restarts: a new nonce while the old session is live is refused...
+  EXPECT_EQ(s.hello(6), PFL_ROBOT_NONE);
+  EXPECT_EQ(s.r.refused_hellos, 1u);
+  // ... and accepted once the watchdog has stopped the robot; its seq 1 is a new command.
+  s.now += 500;
+  ASSERT_EQ(pfl_robot_watchdog(&s.r, s.now), 1);
+  ASSERT_EQ(s.hello(6, 78), PFL_ROBOT_SESSION);
+  const auto second = s.r.session;
+  EXPECT_NE(second, first);
+  EXPECT_EQ(s.r.stopped, 0);
+  EXPECT_EQ(s.command(1, second), PFL_ROBOT_EXECUTE);
+  EXPECT_EQ(s.hello(6), PFL_ROBOT_WELCOME);  // its WELCOME was lost: the same session again
+  EXPECT_EQ(s.r.session, second);
+  // Even with the same random number a new session never reuses the last id.
+  s.now += 500;
+  pfl_robot_watchdog(&s.r, s.now);
+  ASSERT_EQ(s.hello(7, second ^ (7u * 0x9E3779B1u)), PFL_ROBOT_SESSION);
+  EXPECT_NE(s.r.session, second);
+  EXPECT_NE(s.r.session, 0u);
+}
+
+TEST(RobotSession, FramesOfAnotherSessionOrOutsideTheWindowNeverExecute) {
+  Session s;
+  ASSERT_EQ(s.hello(5), PFL_ROBOT_SESSION);
+  const auto old = s.r.session;
+  for (int q = 1; q <= 255; ++q) ASSERT_EQ(s.command(static_cast<std::uint8_t>(q), old),
+                                           PFL_ROBOT_EXECUTE);
+  s.now += 500;
+  pfl_robot_watchdog(&s.r, s.now);
+  ASSERT_EQ(s.hello(9, 1234), PFL_ROBOT_SESSION);
+  const auto current = s.r.session;
+  // Replayed frames of the old session, every number, while the new PC works: none executes,
+  // and the new PC is obeyed throughout.
+  int executed_foreign = 0;
+  for (int q = 1; q <= 200; ++q) {
+    for (int replay = 0; replay < 256; ++replay)
+      if (s.command(static_cast<std::uint8_t>(replay), old) != PFL_ROBOT_NONE) ++executed_foreign;
+    ASSERT_EQ(s.command(static_cast<std::uint8_t>(q), current), PFL_ROBOT_EXECUTE) << q;
+  }
+  EXPECT_EQ(executed_foreign, 0);
+  EXPECT_EQ(s.r.foreign, 200u * 256u);
+  // Inside the session: a number far ahead (seq 23 while the PC is at 7) is out of the window,
+  // and does not stop the next real command.
+  Session t;
+  ASSERT_EQ(t.hello(5), PFL_ROBOT_SESSION);
+  const auto id = t.r.session;
+  for (std::uint8_t q = 1; q <= 7; ++q) ASSERT_EQ(t.command(q, id), PFL_ROBOT_EXECUTE);
+  EXPECT_EQ(t.command(7 + PFL_WINDOW + 1, id), PFL_ROBOT_NONE);
+  EXPECT_EQ(t.command(8, id), PFL_ROBOT_EXECUTE);
+  EXPECT_EQ(t.command(8 + PFL_WINDOW, id), PFL_ROBOT_EXECUTE);  // the window's edge: a PC that
+                                                                // gave up on 15 commands
+  // Before any session nothing but a HELLO counts.
+  Session u;
+  EXPECT_EQ(u.command(1, 0), PFL_ROBOT_NONE);
+  EXPECT_EQ(u.command(1, 77), PFL_ROBOT_NONE);
+}
+
+TEST(RobotSession, TheAuthenticatedModeTakesOnlyTaggedFramesOfTheKey) {
+  const LinkKey key{9, 8, 7, 6, 5, 4, 3, 2, 1, 0, 1, 2, 3, 4, 5, 6};
+  LinkKey other = key;
+  other[15] ^= 1;
+  Session s(key.data());
+  // Through the encoder and decoder, as on the wire.
+  const auto deliver = [&](pfl_frame f, const LinkKey* with) {
+    FrameBytes bytes;
+    const auto wire = encode(f, bytes, with);
+    pfl_decoder d;
+    pfl_decoder_init(&d);
+    pfl_frame got{};
+    for (const auto b : wire) pfl_decoder_push(&d, b);
+    EXPECT_EQ(pfl_decoder_next(&d, &got), 1);
+    pfl_command c;
+    return pfl_robot_receive(&s.r, &got, s.now, 99, &c);
+  };
+  pfl_frame hello{};
+  pfl_pack_hello(3, &hello);
+  EXPECT_EQ(deliver(hello, nullptr), PFL_ROBOT_NONE);  // untagged
+  EXPECT_EQ(deliver(hello, &other), PFL_ROBOT_NONE);   // another key
+  EXPECT_EQ(s.r.unauthenticated, 2u);
+  ASSERT_EQ(deliver(hello, &key), PFL_ROBOT_SESSION);
+  pfl_frame cmd{};
+  const pfl_command walk{0, 0};
+  pfl_pack_command(&walk, &cmd);
+  cmd.seq = 1;
+  cmd.session = s.r.session;
+  EXPECT_EQ(deliver(cmd, &other), PFL_ROBOT_NONE);
+  EXPECT_EQ(deliver(cmd, &key), PFL_ROBOT_EXECUTE);
+  // A tagged frame with one payload bit changed (and its CRC made right again) is refused.
+  FrameBytes bytes;
+  cmd.seq = 2;
+  auto wire = encode(cmd, bytes, &key);
+  std::vector<std::uint8_t> forged(wire.begin(), wire.end());
+  forged[PFL_HEADER_SIZE] ^= 1;  // motion 0 -> 1
+  const auto crc = pfl_crc16(forged.data() + 2, forged.size() - 4, PFL_CRC_INIT);
+  forged[forged.size() - 2] = static_cast<std::uint8_t>(crc >> 8);
+  forged[forged.size() - 1] = static_cast<std::uint8_t>(crc & 0xFF);
+  pfl_decoder d;
+  pfl_decoder_init(&d);
+  for (const auto b : forged) pfl_decoder_push(&d, b);
+  pfl_frame got{};
+  ASSERT_EQ(pfl_decoder_next(&d, &got), 1);
+  pfl_command c;
+  EXPECT_EQ(pfl_robot_receive(&s.r, &got, s.now, 0, &c), PFL_ROBOT_NONE);
+  EXPECT_EQ(s.r.unauthenticated, 4u);
+}
+
+TEST(SipHash, AgreesWithLibsodiumOnRandomKeysAndMessages) {
+  ASSERT_GE(sodium_init(), 0);
+  std::mt19937_64 rng(42);
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::uint8_t key[crypto_shorthash_siphash24_KEYBYTES];
+    for (auto& k : key) k = static_cast<std::uint8_t>(rng());
+    std::vector<std::uint8_t> message(static_cast<std::size_t>(trial % 131));
+    for (auto& m : message) m = static_cast<std::uint8_t>(rng());
+    std::uint8_t want[crypto_shorthash_siphash24_BYTES];
+    crypto_shorthash_siphash24(want, message.data(), message.size(), key);
+    const auto got = pfl_siphash24(key, message.data(), message.size());
+    for (int i = 0; i < 8; ++i)
+      ASSERT_EQ(want[i], static_cast<std::uint8_t>(got >> (8 * i))) << trial;
+  }
 }
 
 }  // namespace

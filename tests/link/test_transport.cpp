@@ -58,15 +58,29 @@ std::vector<std::uint8_t> receive_all(Transport& t, std::size_t want, millisecon
   return got;
 }
 
-TEST(Udp, TheRobotAnswersWhoeverSpokeLast) {
+TEST(Udp, TheRobotAnswersOnlyThePeerItWasPinnedTo) {
   const auto [robot, port] = test::bind_udp_robot();
   auto pc = open_transport("udp://127.0.0.1:" + std::to_string(port), Role::kPc);
   const std::vector<std::uint8_t> hello{1, 2, 3};
   pc->send(hello);
   EXPECT_EQ(receive_all(*robot, 3, milliseconds(1000)), hello);
+  EXPECT_TRUE(robot->from_peer());  // nobody pinned yet: everyone is
   const std::vector<std::uint8_t> reply{9, 8};
+  robot->send(reply);  // not pinned: to nobody
+  std::array<std::uint8_t, 8> none;
+  EXPECT_EQ(pc->receive(none, milliseconds(50)), 0u);
+  robot->pin_peer();
+  EXPECT_NE(robot->peer().find("127.0.0.1:"), std::string::npos);
   robot->send(reply);
   EXPECT_EQ(receive_all(*pc, 2, milliseconds(1000)), reply);
+  // A second sender is heard but flagged, and the replies still go to the pinned PC.
+  auto other = open_transport("udp://127.0.0.1:" + std::to_string(port), Role::kPc);
+  other->send(hello);
+  EXPECT_EQ(receive_all(*robot, 3, milliseconds(1000)), hello);
+  EXPECT_FALSE(robot->from_peer());
+  robot->send(reply);
+  EXPECT_EQ(receive_all(*pc, 2, milliseconds(1000)), reply);
+  EXPECT_EQ(other->receive(none, milliseconds(50)), 0u);
 }
 
 TEST(Serial, BytesCrossAPseudoTerminalAt57600Baud) {

@@ -14,7 +14,8 @@ RobotEmulator::RobotEmulator(Transport& transport, robot::Body& body, EmulatorOp
   pfl_decoder_init(&decoder_);
   // The session counts wall milliseconds; the watchdog is in the robot's time.
   const double watchdog_ms = static_cast<double>(o_.watchdog.count()) / o_.speed;
-  pfl_robot_init(&session_, static_cast<std::uint32_t>(std::max(1.0, std::round(watchdog_ms))), 0);
+  pfl_robot_init(&session_, static_cast<std::uint32_t>(std::max(1.0, std::round(watchdog_ms))), 0,
+                 o_.key ? o_.key->data() : nullptr);
   next_sensors_ = start_;
 }
 
@@ -24,20 +25,87 @@ std::uint32_t RobotEmulator::now_ms() const {
 }
 
 EmulatorStats RobotEmulator::stats() const {
-  return {session_.commands,
-          session_.duplicates,
-          session_.rejected,
-          session_.watchdog_stops,
-          aborted_,
-          frames_sent_,
-          decoder_.stats.crc_errors,
-          decoder_.stats.dropped_bytes};
+  EmulatorStats s;
+  s.commands = session_.commands;
+  s.duplicates = session_.duplicates;
+  s.stale = session_.stale;
+  s.rejected = session_.rejected;
+  s.watchdog_stops = session_.watchdog_stops;
+  s.aborted = aborted_;
+  s.frames_sent = frames_sent_;
+  s.crc_errors = decoder_.stats.crc_errors;
+  s.dropped_bytes = decoder_.stats.dropped_bytes;
+  s.sessions = session_.sessions;
+  s.foreign = session_.foreign;
+  s.refused_hellos = session_.refused_hellos;
+  s.unauthenticated = session_.unauthenticated;
+  s.foreign_sources = foreign_sources_;
+  return s;
 }
 
 void RobotEmulator::send(pfl_frame& f) {
   FrameBytes bytes;
-  transport_.send(encode(f, bytes));
+  transport_.send(encode(f, bytes, o_.key ? &*o_.key : nullptr));
   ++frames_sent_;
+}
+
+void RobotEmulator::start_session() {
+  // A new PC: whatever the last one started ends here, and the robot is back at the start.
+  if (running_) ++aborted_;
+  running_ = false;
+  body_.reset();
+  transport_.pin_peer();
+  pfl_frame w{};
+  pfl_robot_welcome_frame(&session_, &w);
+  send(w);
+  send_sensors();
+}
+
+void RobotEmulator::receive(const pfl_frame& f, bool from_peer) {
+  // Another sender may only ask for a session (a restarted PC has a new address).
+  if (!from_peer && f.type != PFL_HELLO) {
+    ++foreign_sources_;
+    return;
+  }
+  pfl_command c{};
+  const auto action = pfl_robot_receive(&session_, &f, now_ms(), static_cast<std::uint32_t>(random_()), &c);
+  if (!from_peer && action != PFL_ROBOT_SESSION) {
+    ++foreign_sources_;
+    return;
+  }
+  switch (action) {
+    case PFL_ROBOT_SESSION:
+      start_session();
+      break;
+    case PFL_ROBOT_WELCOME: {
+      pfl_frame w{};
+      pfl_robot_welcome_frame(&session_, &w);
+      send(w);
+      break;
+    }
+    case PFL_ROBOT_EXECUTE: {
+      // A new command while one runs: the PC gave up on the old one (its status can no
+      // longer be asked for), so it just ends here.
+      if (running_) ++aborted_;
+      const auto command = from_wire(c);
+      outcome_ = body_.execute(*command);
+      running_ = true;
+      motion_end_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                       std::chrono::duration<double>(outcome_.duration_s / o_.speed));
+      pfl_frame s{};
+      pfl_robot_status_frame(&session_, &s);
+      send(s);
+      break;
+    }
+    case PFL_ROBOT_REPLY: {
+      pfl_frame s{};
+      pfl_robot_status_frame(&session_, &s);
+      send(s);
+      break;
+    }
+    case PFL_ROBOT_NONE:
+      break;
+  }
 }
 
 void RobotEmulator::send_sensors() {
@@ -72,41 +140,19 @@ void RobotEmulator::serve(const std::atomic<bool>& stop) {
     const auto until = [&](Clock::time_point t) {
       return std::chrono::ceil<std::chrono::milliseconds>(std::max(t - now, Clock::duration{}));
     };
-    wait = std::min(wait, until(next_sensors_));
+    if (session_.session != 0) wait = std::min(wait, until(next_sensors_));
     if (running_) wait = std::min(wait, until(motion_end_));
     const std::size_t n = transport_.receive(buffer, wait);
+    const bool from_peer = transport_.from_peer();
+    // A stranger's datagram is decoded on its own: its bytes never mix with the peer's stream.
+    if (!from_peer) pfl_decoder_init(&stranger_);
+    auto& decoder = from_peer ? decoder_ : stranger_;
     for (std::size_t i = 0; i < n; ++i) {
-      pfl_decoder_push(&decoder_, buffer[i]);
+      pfl_decoder_push(&decoder, buffer[i]);
       pfl_frame f;
-      while (pfl_decoder_next(&decoder_, &f)) {
-        pfl_command c{};
-        switch (pfl_robot_receive(&session_, &f, now_ms(), &c)) {
-          case PFL_ROBOT_EXECUTE: {
-            // A new command while one runs: the PC gave up on the old one (its status can no
-            // longer be asked for), so it just ends here.
-            if (running_) ++aborted_;
-            const auto command = from_wire(c);
-            outcome_ = body_.execute(*command);
-            running_ = true;
-            motion_end_ =
-                Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>(outcome_.duration_s / o_.speed));
-            pfl_frame s{};
-            pfl_robot_status_frame(&session_, &s);
-            send(s);
-            break;
-          }
-          case PFL_ROBOT_REPLY: {
-            pfl_frame s{};
-            pfl_robot_status_frame(&session_, &s);
-            send(s);
-            break;
-          }
-          case PFL_ROBOT_NONE:
-            break;
-        }
-      }
+      while (pfl_decoder_next(&decoder, &f)) receive(f, from_peer);
     }
+    if (session_.session == 0) continue;  // nobody to talk to yet
     if (pfl_robot_watchdog(&session_, now_ms()) && running_) {
       ++aborted_;
       finish(PFL_OUT_ABORTED);

@@ -13,8 +13,8 @@ LinkOptions LinkOptions::scaled(double speed) const {
     return std::max(std::chrono::milliseconds(1),
                     std::chrono::milliseconds(std::lround(static_cast<double>(t.count()) / speed)));
   };
-  return {scale(retransmit), scale(poll),    scale(heartbeat),
-          scale(lost_after), scale(give_up), scale(fresh_frame)};
+  return {scale(retransmit), scale(poll),    scale(heartbeat),        scale(lost_after),
+          scale(give_up),    scale(fresh_frame), key};
 }
 
 std::vector<std::pair<std::string, double>> LinkStats::named() const {
@@ -34,6 +34,8 @@ std::vector<std::pair<std::string, double>> LinkStats::named() const {
                              static_cast<double>(frames_missed + frames_received)
                        : 0.0},
           {"given_up", static_cast<double>(given_up)},
+          {"foreign_frames", static_cast<double>(foreign_frames)},
+          {"unauthenticated", static_cast<double>(unauthenticated)},
           {"rtt_mean_ms", rtt_samples ? rtt_sum_ms / static_cast<double>(rtt_samples) : 0.0},
           {"rtt_max_ms", rtt_max_ms}};
 }
@@ -41,7 +43,7 @@ std::vector<std::pair<std::string, double>> LinkStats::named() const {
 LinkedRobot::LinkedRobot(Transport& transport, LinkOptions options)
     : transport_(transport), o_(options) {
   pfl_decoder_init(&decoder_);
-  last_rx_ = last_tx_ = Clock::now() - o_.lost_after;
+  last_rx_ = last_tx_ = last_foreign_ = Clock::now() - o_.lost_after;
 }
 
 const LinkStats& LinkedRobot::stats() const {
@@ -70,8 +72,9 @@ void LinkedRobot::send_command() {
 
 void LinkedRobot::transmit(pfl_frame& f) {
   f.ack = last_rx_seq_;
+  if (f.type != PFL_HELLO) f.session = session_;
   FrameBytes bytes;
-  transport_.send(encode(f, bytes));
+  transport_.send(encode(f, bytes, o_.key ? &*o_.key : nullptr));
   ++stats_.frames_sent;
   last_tx_ = Clock::now();
 }
@@ -84,6 +87,20 @@ void LinkedRobot::heartbeat_if_due() {
 }
 
 void LinkedRobot::handle(const pfl_frame& f) {
+  if (o_.key && !pfl_authentic(&f, o_.key->data())) {
+    ++stats_.unauthenticated;
+    return;
+  }
+  std::uint32_t nonce = 0;
+  if (session_ == 0 && pfl_unpack_welcome(&f, &nonce) && nonce == nonce_) {
+    session_ = f.session;  // ours: the WELCOME echoes this PC's nonce
+    heard_ = false;        // the robot's numbering of this session starts the gap count
+  }
+  if (session_ == 0 || f.session != session_) {
+    ++stats_.foreign_frames;
+    last_foreign_ = Clock::now();
+    return;
+  }
   ++stats_.frames_received;
   // The robot numbers every frame it sends: a gap is frames lost on the way (a repeat or a
   // late one, "behind" the last, is not).
@@ -108,6 +125,7 @@ void LinkedRobot::handle(const pfl_frame& f) {
         ++stats_.duplicate_statuses;  // about an older command, or repeated
         return;
       }
+      last_answer_ = Clock::now();
       if (!acknowledged_ && !retransmitted_) {
         const double ms =
             std::chrono::duration<double, std::milli>(Clock::now() - first_tx_).count();
@@ -130,6 +148,10 @@ void LinkedRobot::handle(const pfl_frame& f) {
       last_rx_ = Clock::now();
       return;
     }
+    case PFL_WELCOME:
+      if (!pfl_unpack_welcome(&f, &nonce)) break;
+      last_rx_ = Clock::now();
+      return;
     default:
       break;
   }
@@ -158,11 +180,21 @@ void LinkedRobot::pump(std::chrono::milliseconds wait) {
 }
 
 bool LinkedRobot::connect(std::chrono::milliseconds timeout) {
+  // A fresh nonce per PC start: an old WELCOME (captured, or late) cannot answer this HELLO.
+  std::random_device entropy;
+  do nonce_ = entropy(); while (nonce_ == 0);
+  session_ = 0;
   const auto end = Clock::now() + timeout;
   while (Clock::now() < end) {
-    heartbeat_if_due();
-    pump(std::chrono::milliseconds(20));
-    if (link_ok()) return true;
+    if (session_ == 0 && Clock::now() - last_tx_ >= o_.retransmit) {
+      pfl_frame f{};
+      pfl_pack_hello(nonce_, &f);
+      send_frame(f);
+    } else if (session_ != 0) {
+      heartbeat_if_due();
+    }
+    pump(std::chrono::milliseconds(5));
+    if (session_ != 0 && frames_ > 0) return true;
   }
   return false;
 }
@@ -173,7 +205,7 @@ robot::Outcome LinkedRobot::execute(const robot::Command& c) {
   ++stats_.commands;
   waiting_ = true;
   acknowledged_ = done_ = retransmitted_ = false;
-  first_tx_ = Clock::now();
+  first_tx_ = last_answer_ = Clock::now();
   send_command();
   for (;;) {
     const auto since_tx =
@@ -188,9 +220,18 @@ robot::Outcome LinkedRobot::execute(const robot::Command& c) {
     }
     pump(interval - std::min(interval, since_tx) + std::chrono::milliseconds(1));
     if (done_) return from_wire(status_);
-    if (Clock::now() - last_rx_ >= o_.give_up) {
+    if (Clock::now() - last_answer_ >= o_.give_up) {
       waiting_ = false;
       ++stats_.given_up;
+      // The robot is heard, but in another session, and not in ours: no outage explains
+      // that (it restarted, or another PC took it over when this one fell silent).
+      if (!link_ok() && Clock::now() - last_foreign_ < o_.lost_after)
+        throw LinkError(transport_.describe(),
+                        "the robot has not acknowledged command " + std::to_string(command_seq_) +
+                            " for " + std::to_string(o_.give_up.count()) +
+                            " ms and its frames belong to another session: it no longer knows "
+                            "this one (did it restart, or did another PC take it over?); start "
+                            "the mission again");
       robot::Outcome refused;
       refused.refused = true;
       return refused;

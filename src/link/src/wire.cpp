@@ -91,8 +91,8 @@ robot::Outcome from_wire(const pfl_status& s) {
   return o;
 }
 
-std::span<const std::uint8_t> encode(const pfl_frame& f, FrameBytes& out) {
-  return {out.data(), pfl_encode(&f, out.data(), out.size())};
+std::span<const std::uint8_t> encode(const pfl_frame& f, FrameBytes& out, const LinkKey* key) {
+  return {out.data(), pfl_encode(&f, key ? key->data() : nullptr, out.data(), out.size())};
 }
 
 }  // namespace pfnav::link

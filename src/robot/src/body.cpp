@@ -38,10 +38,22 @@ const char* motion_name(Motion m) {
 Body::Body(BodyParams params, const world::World& world, std::uint64_t seed)
     : p_(std::move(params)),
       world_(world),
+      seed_(seed),
       rng_(seed),
       ir_(p_.ir),
       camera_(p_.camera),
       pose_(world.start()) {
+  heading_bias_ = gauss(p_.noise.heading_bias_sigma_deg) * kDeg;
+}
+
+void Body::reset() {
+  rng_ = Rng(seed_);
+  ir_ = IrArray(p_.ir);
+  camera_ = Camera(p_.camera);
+  pose_ = world_.start();
+  pan_ = time_ = 0;
+  fallen_ = just_turned_ = false;
+  target_standing_ = true;
   heading_bias_ = gauss(p_.noise.heading_bias_sigma_deg) * kDeg;
 }
 

@@ -50,6 +50,9 @@ class FaultyTransport final : public Transport {
   void send(std::span<const std::uint8_t> bytes) override;
   std::size_t receive(std::span<std::uint8_t> buffer, std::chrono::milliseconds timeout) override;
   std::string describe() const override;
+  bool from_peer() const override { return inner_->from_peer(); }
+  void pin_peer() override { inner_->pin_peer(); }
+  std::string peer() const override { return inner_->peer(); }
   const FaultStats& stats() const { return stats_; }
 
  private:

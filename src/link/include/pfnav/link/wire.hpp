@@ -14,6 +14,8 @@
 namespace pfnav::link {
 
 using FrameBytes = std::array<std::uint8_t, PFL_MAX_FRAME>;
+// The pre-shared key of the authenticated mode (docs/protocol.md, "Authenticated mode").
+using LinkKey = std::array<std::uint8_t, PFL_KEY_SIZE>;
 
 pfl_command to_wire(const robot::Command& c);
 std::optional<robot::Command> from_wire(const pfl_command& c);
@@ -25,7 +27,8 @@ robot::SensorFrame from_wire(const pfl_sensor& s);
 std::uint8_t outcome_flags(const robot::Outcome& o);
 robot::Outcome from_wire(const pfl_status& s);
 
-// A whole frame's bytes (the size is the span's).
-std::span<const std::uint8_t> encode(const pfl_frame& f, FrameBytes& out);
+// A whole frame's bytes (the size is the span's); tagged when a key is given.
+std::span<const std::uint8_t> encode(const pfl_frame& f, FrameBytes& out,
+                                     const LinkKey* key = nullptr);
 
 }  // namespace pfnav::link

@@ -64,6 +64,9 @@ class Body {
 
   Outcome execute(const Command& c);
   SensorFrame sense();
+  // Back to the state it was made in (the world's start, the target standing, the same seed):
+  // the emulator's robot for a new session.
+  void reset();
 
   const world::Pose& pose() const { return pose_; }
   double pan_rad() const { return pan_; }
@@ -83,6 +86,7 @@ class Body {
 
   BodyParams p_;
   const world::World& world_;
+  std::uint64_t seed_;
   Rng rng_;
   IrArray ir_;
   Camera camera_;
