@@ -25,7 +25,19 @@ void add_serve_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--host", server->host, "address to bind (not 127.0.0.1: needs --token)")
       ->capture_default_str();
-  cmd->add_option("--token", server->token, "a secret the controls must send as a bearer token");
+  cmd->add_option("--token", server->token,
+                  "a secret every API request must send as a bearer token (the event stream: "
+                  "?token=)");
+  cmd->add_option("--allow-host", server->allowed_hosts,
+                  "a host name requests may carry besides localhost and IP addresses (a "
+                  "reverse proxy's, say); repeatable");
+  cmd->add_option("--allow-world", server->worlds,
+                  "a world file or name /api/world?name= and a reset may use besides the shipped "
+                  "ones; repeatable");
+  cmd->add_option("--max-streams", server->max_streams,
+                  "open event streams at most (one more is answered 503)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   cmd->add_option("--assets", server->assets,
                   "a directory to serve at / instead of the dashboard built in (e.g. web/dist)");
   add_mission_options(*cmd, *o);

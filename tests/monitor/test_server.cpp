@@ -126,7 +126,8 @@ TEST(MonitorApi, BadRequestsGetA4xxWithAReason) {
   bad(R"({"command": "fire", "transition": "T99"})", 400, "no such transition");
   bad(R"({"command": "fault", "fault": "meteor"})", 400, "unknown fault");
   bad(R"({"command": "speed", "speed": -1})", 400, "speed needs");
-  bad(R"({"command": "reset", "world": "atlantis"})", 400, "atlantis");
+  bad(R"({"command": "reset", "world": "atlantis"})", 400, "no such world");
+  bad(R"({"command": "reset", "world": "/etc/passwd"})", 400, "no such world");
   const auto missing = c.Get("/api/nothing");
   EXPECT_EQ(missing->status, 404);
   EXPECT_NE(missing->body.find("no such resource"), std::string::npos);
@@ -143,7 +144,12 @@ TEST(MonitorApi, ATokenGuardsTheControlsAndIsNeededOffLoopback) {
   EXPECT_EQ(s.control({{"command", "step"}})->status, 401);
   EXPECT_EQ(s.control({{"command", "step"}}, "wrong")->status, 401);
   EXPECT_EQ(s.control({{"command", "step"}}, "s3cret")->status, 200);
-  EXPECT_EQ(s.client().Get("/api/state")->status, 200);  // reading needs none
+  EXPECT_EQ(s.client().Get("/api/state")->status, 401);  // reading needs it too
+  auto c = s.client();
+  c.set_bearer_token_auth("s3cret");
+  EXPECT_EQ(c.Get("/api/state")->status, 200);
+  EXPECT_EQ(s.client().Get("/api/net?token=s3cret")->status, 200);  // for EventSource
+  EXPECT_EQ(s.client().Get("/api/net?token=s3creT")->status, 401);
   LiveMission m(Served::options());
   ServerOptions open;
   open.host = "0.0.0.0";

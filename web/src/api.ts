@@ -52,16 +52,24 @@ async function json<T>(response: Response): Promise<T> {
   return body as T;
 }
 
-export const getNet = () => fetch("/api/net").then((r) => json<Net>(r));
+// A server started with --token wants it on every API request: `?token=SECRET` in the page's
+// address is sent as a bearer token (and, for the event stream, which cannot send headers, in
+// its address).
+export const token = new URLSearchParams(location.search).get("token") ?? undefined;
+const auth = (): Record<string, string> => (token ? { Authorization: `Bearer ${token}` } : {});
+const read = (path: string) => fetch(path, { headers: auth() });
+
+export const getNet = () => read("/api/net").then((r) => json<Net>(r));
 export const getWorld = (name?: string) =>
-  fetch(name ? `/api/world?name=${encodeURIComponent(name)}` : "/api/world").then((r) =>
+  read(name ? `/api/world?name=${encodeURIComponent(name)}` : "/api/world").then((r) =>
     json<World>(r),
   );
-export const getState = () => fetch("/api/state").then((r) => json<State>(r));
+export const getState = () => read("/api/state").then((r) => json<State>(r));
+export const eventsUrl = () =>
+  token ? `/api/events?token=${encodeURIComponent(token)}` : "/api/events";
 
-export function control(body: Record<string, unknown>, token?: string) {
-  const headers: Record<string, string> = { "Content-Type": "application/json" };
-  if (token) headers.Authorization = `Bearer ${token}`;
+export function control(body: Record<string, unknown>) {
+  const headers: Record<string, string> = { "Content-Type": "application/json", ...auth() };
   return fetch("/api/control", { method: "POST", headers, body: JSON.stringify(body) }).then((r) =>
     json<{ ok: boolean; running: boolean }>(r),
   );

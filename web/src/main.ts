@@ -1,14 +1,21 @@
 // The live monitor's dashboard: the net, the arena, the sensors, the FIS's reasoning and the
 // events of the mission `pfnav serve` runs, streamed cycle by cycle (docs/monitor.md).
 import "./style.css";
-import { control, getNet, getState, getWorld, type CycleState, type State } from "./api";
+import {
+  control,
+  eventsUrl,
+  getNet,
+  getState,
+  getWorld,
+  type CycleState,
+  type State,
+} from "./api";
 import { ArenaView } from "./arena_view";
 import { FisView } from "./fis_view";
 import { NetView } from "./net_view";
 import { SeriesView } from "./series_view";
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
-const token = new URLSearchParams(location.search).get("token") ?? undefined;
 
 async function main() {
   const [net, world, first] = await Promise.all([getNet(), getWorld(), getState()]);
@@ -69,7 +76,7 @@ async function main() {
   showState(first);
 
   let replaying: CycleState[] | null = null;  // a loaded run log: live events are not shown
-  const stream = new EventSource("/api/events");
+  const stream = new EventSource(eventsUrl());
   stream.onmessage = (e) => {
     const id = Number(e.lastEventId);
     if (replaying || id <= lastSequence) return;
@@ -80,7 +87,7 @@ async function main() {
   const act = async (body: Record<string, unknown>) => {
     $("error").textContent = "";
     try {
-      const r = await control(body, token);
+      const r = await control(body);
       setRunning(r.running);
       if (body.command !== "start") showState(await getState());
     } catch (err) {

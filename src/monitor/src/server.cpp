@@ -2,13 +2,20 @@
 
 #include <httplib.h>
 
+#include <arpa/inet.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
 
 #include "pfnav/common/diagnostic.hpp"
+#include "pfnav/common/text.hpp"
 #include "pfnav/monitor/embedded_assets.hpp"
 #include "pfnav/world/world.hpp"
+#include "worker_pool.hpp"
 
 namespace pfnav::monitor {
 
@@ -24,16 +31,49 @@ std::string literal_pattern(std::string_view path) {
   return pattern;
 }
 
-constexpr int kWorkerThreads = 32;  // each event stream holds one: 10 dashboards and room
+constexpr std::size_t kWorkers = 8, kMaxWorkers = 512;  // it grows while all are busy
 constexpr int kSendBufferBytes = 16 * 1024;
+constexpr std::size_t kMaxBody = 64 * 1024;
+constexpr int kReadTimeoutS = 2;  // between two bytes of a request: a stalled sender is cut
 
 void reply_error(httplib::Response& res, int status, const std::string& why) {
   res.status = status;
-  res.set_content(nlohmann::json{{"error", why}}.dump(), "application/json");
+  // Never a 500 for bytes a client sent: invalid UTF-8 in a reason is replaced, not thrown.
+  res.set_content(
+      nlohmann::json{{"error", why}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
+      "application/json");
 }
 
 bool loopback(const std::string& host) {
   return host == "127.0.0.1" || host == "localhost" || host == "::1";
+}
+
+// Equal strings, in a time that does not depend on where they first differ.
+bool same_secret(const std::string& a, const std::string& b) {
+  unsigned char diff = a.size() == b.size() ? 0 : 1;
+  const std::size_t n = std::max(a.size(), b.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto x = i < a.size() ? static_cast<unsigned char>(a[i]) : 0;
+    const auto y = i < b.size() ? static_cast<unsigned char>(b[i]) : 0;
+    diff = static_cast<unsigned char>(diff | (x ^ y));
+  }
+  return diff == 0;
+}
+
+bool is_ip_literal(const std::string& host) {
+  unsigned char buffer[sizeof(in6_addr)];
+  if (host.size() > 2 && host.front() == '[' && host.back() == ']')
+    return inet_pton(AF_INET6, host.substr(1, host.size() - 2).c_str(), buffer) == 1;
+  return inet_pton(AF_INET, host.c_str(), buffer) == 1;
+}
+
+// "name:port" → "name" ("[::1]:8080" → "[::1]"); lower case.
+std::string host_name(std::string host) {
+  const auto colon = host.rfind(':');
+  if (colon != std::string::npos && host.find(']', colon) == std::string::npos)
+    host.resize(colon);
+  for (auto& c : host) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return host;
 }
 
 }  // namespace
@@ -49,8 +89,12 @@ MonitorServer::MonitorServer(LiveMission& mission, ServerOptions options)
                                 {}});
   if (!o_.assets.empty() && !std::filesystem::is_directory(o_.assets))
     throw InputError(Diagnostic{o_.assets, {}, "monitor", "--assets: no such directory", {}});
-  http_->new_task_queue = [] { return new httplib::ThreadPool(kWorkerThreads); };
-  http_->set_payload_max_length(64 * 1024);
+  worlds_ = o_.worlds;
+  worlds_.push_back(mission_.world_name());
+  http_->new_task_queue = [] { return new GrowingPool(kWorkers, kMaxWorkers); };
+  http_->set_payload_max_length(kMaxBody);
+  http_->set_read_timeout(kReadTimeoutS, 0);
+  http_->set_keep_alive_timeout(kReadTimeoutS);
   // A small send buffer bounds how far a slow client lags: its stream blocks after a few
   // cycles, and the next cycle it gets is the newest (it skips the rest).
   // No Nagle: an event goes out at once, not after the client's delayed ACK (~40 ms).
@@ -60,7 +104,77 @@ MonitorServer::MonitorServer(LiveMission& mission, ServerOptions options)
     ::setsockopt(sock, SOL_SOCKET, SO_SNDBUF, &buffer, sizeof buffer);
     ::setsockopt(sock, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
   });
+  protections();
   routes();
+}
+
+bool MonitorServer::host_allowed(const std::string& header) const {
+  const auto host = host_name(header);
+  if (host.empty()) return false;
+  if (loopback(host) || host == "[::1]" || is_ip_literal(host) || host == host_name(o_.host))
+    return true;
+  return std::any_of(o_.allowed_hosts.begin(), o_.allowed_hosts.end(),
+                     [&](const std::string& a) { return host_name(a) == host; });
+}
+
+bool MonitorServer::authorized(const std::string& header, const std::string& query) const {
+  if (o_.token.empty()) return true;
+  return same_secret(header, "Bearer " + o_.token) || (!query.empty() && same_secret(query, o_.token));
+}
+
+std::optional<std::string> MonitorServer::world_file(const std::string& name) const {
+  // Only names, never paths: a world the server was started with, or a shipped one.
+  if (std::find(worlds_.begin(), worlds_.end(), name) != worlds_.end())
+    return world::resolve_world(name);
+  auto shipped = world::shipped_world(name);
+  if (shipped.empty()) return std::nullopt;
+  return shipped;
+}
+
+// Everything a request must pass before it is routed — and before its body is read.
+void MonitorServer::protections() {
+  http_->set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+    using Result = httplib::Server::HandlerResponse;
+    // DNS rebinding: a page of evil.example resolved to 127.0.0.1 still says Host: evil.example.
+    if (!host_allowed(req.get_header_value("Host"))) {
+      reply_error(res, 421, "this server answers to localhost names and IP addresses only "
+                            "(pfnav serve --allow-host NAME for another)");
+      return Result::Handled;
+    }
+    const bool api = req.path.rfind("/api/", 0) == 0;
+    if (req.method == "OPTIONS") {  // no cross-origin use: a preflight gets no CORS headers
+      res.status = 204;
+      res.set_header("Allow", api && req.path == "/api/control" ? "POST, OPTIONS" : "GET, OPTIONS");
+      return Result::Handled;
+    }
+    if (api && !authorized(req.get_header_value("Authorization"), req.get_param_value("token"))) {
+      reply_error(res, 401, "this server needs 'Authorization: Bearer TOKEN'");
+      return Result::Handled;
+    }
+    if (req.method != "GET" && req.method != "HEAD") {
+      // CSRF: a browser sends Origin with every cross-origin POST; it must be this server's.
+      const auto origin = req.get_header_value("Origin");
+      if (!origin.empty() && origin != "http://" + req.get_header_value("Host")) {
+        reply_error(res, 403, "cross-origin requests are refused");
+        return Result::Handled;
+      }
+      // A form or a no-cors fetch cannot send this type without a preflight.
+      if (req.get_header_value("Content-Type").rfind("application/json", 0) != 0) {
+        reply_error(res, 415, "the body must be JSON (Content-Type: application/json)");
+        return Result::Handled;
+      }
+      if (req.has_header("Transfer-Encoding")) {  // chunked: its length is unknown in advance
+        reply_error(res, 411, "send the body with a Content-Length (at most 64 KiB)");
+        return Result::Handled;
+      }
+      const auto length = req.get_header_value("Content-Length");
+      if (length.size() > 9 || (!length.empty() && std::stoul(length) > kMaxBody)) {
+        reply_error(res, 413, "the body is over 64 KiB");
+        return Result::Handled;
+      }
+    }
+    return Result::Unhandled;
+  });
 }
 
 MonitorServer::~MonitorServer() {
@@ -97,12 +211,15 @@ void MonitorServer::routes() {
   });
   s.Get("/api/world", [this](const httplib::Request& req, httplib::Response& res) {
     if (!req.has_param("name")) return res.set_content(mission_.world_json(), "application/json");
-    try {  // another world, for a replayed log
-      res.set_content(
-          world_json(world::read_world_file(world::resolve_world(req.get_param_value("name")))),
-          "application/json");
-    } catch (const InputError& e) {
-      reply_error(res, 404, e.what());
+    const auto file = world_file(req.get_param_value("name"));  // another, for a replayed log
+    if (!file)
+      return reply_error(res, 404,
+                         "no such world: this server serves the shipped worlds and those it was "
+                         "started with, by name");
+    try {
+      res.set_content(world_json(world::read_world_file(*file)), "application/json");
+    } catch (const InputError&) {  // its diagnostic may quote the file: not over the network
+      reply_error(res, 500, "that world's file does not read (see the server's own checks)");
     }
   });
   s.Get("/api/state", [this](const httplib::Request&, httplib::Response& res) {
@@ -117,10 +234,18 @@ void MonitorServer::routes() {
     res.set_content(j.dump(), "application/json");
   });
   s.Get("/api/events", [this](const httplib::Request&, httplib::Response& res) {
+    if (streams_.fetch_add(1) >= o_.max_streams) {
+      streams_.fetch_sub(1);
+      res.set_header("Retry-After", "5");
+      return reply_error(res, 503, "too many event streams open (" +
+                                       std::to_string(o_.max_streams) + "); try again later");
+    }
     res.set_header("Cache-Control", "no-cache");
     auto last = std::make_shared<std::uint64_t>(0);
+    // The count drops when the stream ends, however it ends (httplib drops the provider).
+    auto slot = std::shared_ptr<void>(nullptr, [this](void*) { streams_.fetch_sub(1); });
     res.set_chunked_content_provider(
-        "text/event-stream", [this, last](std::size_t, httplib::DataSink& sink) {
+        "text/event-stream", [this, last, slot](std::size_t, httplib::DataSink& sink) {
           if (stopping_.load()) {
             sink.done();
             return true;
@@ -139,8 +264,9 @@ void MonitorServer::routes() {
         });
   });
   s.Post("/api/control", [this](const httplib::Request& req, httplib::Response& res) {
-    if (!o_.token.empty() && req.get_header_value("Authorization") != "Bearer " + o_.token)
-      return reply_error(res, 401, "the controls need 'Authorization: Bearer TOKEN'");
+    if (const auto bad = invalid_utf8_at(req.body); bad >= 0)
+      return reply_error(res, 400,
+                         "the body is not UTF-8 (byte " + std::to_string(bad + 1) + ")");
     nlohmann::json body;
     try {
       body = nlohmann::json::parse(req.body);
@@ -164,7 +290,17 @@ void MonitorServer::routes() {
       } else if (command == "step") {
         mission_.step();
       } else if (command == "reset") {
-        mission_.reset(text("world").value_or(""));
+        const auto world = text("world").value_or("");
+        if (world.empty()) {
+          mission_.reset();
+        } else {
+          const auto file = world_file(world);
+          if (!file)
+            return reply_error(res, 400,
+                               "no such world: a reset takes a shipped world or one the server "
+                               "was started with, by name");
+          mission_.reset(*file);
+        }
       } else if (command == "fire") {
         const auto t = text("transition");
         if (!t) return reply_error(res, 400, "fire needs \"transition\": \"T...\"");
@@ -211,14 +347,14 @@ void MonitorServer::routes() {
   });
   s.set_exception_handler(
       [](const httplib::Request&, httplib::Response& res, std::exception_ptr e) {
-        std::string what = "internal error";
+        // The reason stays on the server's side: it may hold what a client should not see.
         try {
           std::rethrow_exception(e);
         } catch (const std::exception& x) {
-          what = x.what();
+          std::fprintf(stderr, "pfnav serve: a request failed: %s\n", x.what());
         } catch (...) {
         }
-        reply_error(res, 500, what);
+        reply_error(res, 500, "internal error (logged by the server)");
       });
 }
 

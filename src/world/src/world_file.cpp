@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <deque>
 #include <filesystem>
@@ -259,6 +260,19 @@ World read_world(const std::string& yaml_text, const std::string& file, double c
 
 World read_world_file(const std::string& path, double clearance) {
   return read_world(read_text_file(path), path, clearance);
+}
+
+std::string shipped_world(const std::string& name) {
+  const bool plain = !name.empty() && name.size() <= 64 &&
+                     std::all_of(name.begin(), name.end(), [](char c) {
+                       return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+                     });
+  if (!plain) return {};
+  for (const std::string& root : {std::string("."), std::string(PFNAV_SOURCE_DIR)}) {
+    const auto candidate = std::filesystem::path(root) / "worlds" / (name + ".yaml");
+    if (std::filesystem::is_regular_file(candidate)) return candidate.string();
+  }
+  return {};
 }
 
 std::string resolve_world(const std::string& name_or_path) {

@@ -9,12 +9,18 @@
 //   POST /api/control  {"command": "start" | "pause" | "step" | "reset" | "fire" | "fault" |
 //                      "speed", "transition": "T2", "fault": "fall", "world": "config2",
 //                      "speed": 5}
-// It binds 127.0.0.1 by default; another address needs a token, and then every control needs
-// `Authorization: Bearer TOKEN`. A bad request gets a 4xx with {"error": reason}.
+// It binds 127.0.0.1 by default; another address needs a token, and then every API request
+// needs `Authorization: Bearer TOKEN` (or `?token=` for the event stream). Every request's Host
+// must be a localhost name, an IP address or an allowed name (DNS rebinding); a POST must be
+// JSON and same-origin (CSRF); bodies are capped before they are read; event streams are
+// capped; worlds are served by name from the shipped ones and those the server was started
+// with, never from a path a client names (docs/monitor.md, "Protections").
 
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "pfnav/monitor/live_mission.hpp"
 
@@ -31,6 +37,11 @@ struct ServerOptions {
   // A directory to serve at / (e.g. web/dist after `npm run build`) instead of the dashboard
   // compiled into the binary; empty: the compiled-in one.
   std::string assets;
+  // Worlds /api/world?name= and a reset may name besides the shipped ones (and the mission's).
+  std::vector<std::string> worlds;
+  // Host names a request may carry besides localhost names and IP addresses (--allow-host).
+  std::vector<std::string> allowed_hosts;
+  int max_streams = 16;  // open event streams; one more gets a 503
 };
 
 class MonitorServer {
@@ -50,11 +61,17 @@ class MonitorServer {
 
  private:
   void routes();
+  void protections();
+  bool host_allowed(const std::string& host) const;
+  bool authorized(const std::string& header, const std::string& query_token) const;
+  std::optional<std::string> world_file(const std::string& name) const;
 
   LiveMission& mission_;
   ServerOptions o_;
   std::unique_ptr<httplib::Server> http_;
   std::atomic<bool> stopping_{false};
+  std::atomic<int> streams_{0};
+  std::vector<std::string> worlds_;  // the names (or paths) the server was started with
 };
 
 }  // namespace pfnav::monitor

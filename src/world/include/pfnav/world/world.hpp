@@ -78,5 +78,8 @@ World read_world(const std::string& yaml_text, const std::string& file, double c
 
 // The shipped worlds by name (worlds/NAME.yaml under the source or install tree), or a path.
 std::string resolve_world(const std::string& name_or_path);
+// The file of a shipped world by its plain name (letters, digits, '-', '_': never a path), in
+// ./worlds or the source tree's worlds/; empty when there is none.
+std::string shipped_world(const std::string& name);
 
 }  // namespace pfnav::world
