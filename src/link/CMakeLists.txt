@@ -7,6 +7,6 @@ add_library(pfnav::link ALIAS pfnav_link)
 target_include_directories(pfnav_link PUBLIC include)
 target_link_libraries(pfnav_link PUBLIC pfnav::link_c pfnav::robot pfnav::supervisor
                                         pfnav::common Threads::Threads
-                                 PRIVATE yaml-cpp)
+                                 PRIVATE pfnav::yaml yaml-cpp)
 target_compile_definitions(pfnav_link PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pfnav_warnings(pfnav_link)

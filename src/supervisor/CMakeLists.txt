@@ -8,6 +8,6 @@ add_library(pfnav::supervisor ALIAS pfnav_supervisor)
 target_include_directories(pfnav_supervisor PUBLIC include)
 target_link_libraries(pfnav_supervisor PUBLIC pfnav::petri pfnav::navigation pfnav::perception
                                               pfnav::robot
-                                       PRIVATE yaml-cpp muparser::muparser nlohmann_json::nlohmann_json)
+                                       PRIVATE pfnav::yaml yaml-cpp muparser::muparser nlohmann_json::nlohmann_json)
 target_compile_definitions(pfnav_supervisor PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pfnav_warnings(pfnav_supervisor)

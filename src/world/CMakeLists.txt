@@ -3,7 +3,7 @@ add_library(pfnav_world src/geometry.cpp src/world.cpp src/world_file.cpp src/oc
                         src/svg.cpp)
 add_library(pfnav::world ALIAS pfnav_world)
 target_include_directories(pfnav_world PUBLIC include)
-target_link_libraries(pfnav_world PUBLIC pfnav::common PRIVATE yaml-cpp)
+target_link_libraries(pfnav_world PUBLIC pfnav::common PRIVATE pfnav::yaml yaml-cpp)
 # Shipped worlds are found by name under the source tree's worlds/.
 target_compile_definitions(pfnav_world PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pfnav_warnings(pfnav_world)

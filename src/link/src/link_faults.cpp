@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "pfnav/common/diagnostic.hpp"
-#include "pfnav/common/unique_keys.hpp"
+#include "pfnav/yaml/document.hpp"
 
 namespace pfnav::link {
 
@@ -38,18 +38,7 @@ LinkFaults parse_link_faults(const std::string& text, const std::string& file) {
   const auto fail = [&](const YAML::Node& n, const std::string& why) {
     throw InputError(Diagnostic{file, mark(n), "link faults", why, {}});
   };
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(
-        Diagnostic{file,
-                   {static_cast<int>(e.mark.line) + 1, static_cast<int>(e.mark.column) + 1},
-                   "yaml",
-                   e.msg,
-                   {}});
-  }
-  reject_duplicate_keys(root, file, "link faults");
+  const YAML::Node root = yaml::load(text, file, "link faults");
   if (!root.IsMap()) fail(root, "a link fault profile is a mapping of settings");
   LinkFaults f;
   const auto number = [&](const YAML::Node& v, const std::string& key, double lo, double hi) {

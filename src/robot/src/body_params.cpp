@@ -8,7 +8,7 @@
 #include <map>
 
 #include "pfnav/common/diagnostic.hpp"
-#include "pfnav/common/unique_keys.hpp"
+#include "pfnav/yaml/document.hpp"
 
 namespace pfnav::robot {
 
@@ -88,13 +88,7 @@ BodyParams read_body(const std::string& yaml_text, const std::string& file) {
   const auto fail = [&](const YAML::Mark& m, const std::string& message) {
     throw InputError(Diagnostic{file, {m.line + 1, m.column + 1}, "body", message, {}});
   };
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    fail(e.mark, e.msg);
-  }
-  reject_duplicate_keys(root, file, "body");
+  const YAML::Node root = yaml::load(yaml_text, file, "body");
   if (!root.IsMap())
     fail(root.Mark(), "a body file is a mapping (name, motion, noise, ir, camera)");
   BodyParams b;

@@ -1,11 +1,11 @@
 #include "pfnav/supervisor/mission.hpp"
+#include "pfnav/yaml/document.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <filesystem>
 
-#include "pfnav/common/unique_keys.hpp"
 
 namespace pfnav::supervisor {
 
@@ -21,14 +21,7 @@ class MissionReader {
   explicit MissionReader(std::string file) : file_(std::move(file)) {}
 
   MissionFile read(const std::string& text) {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::ParserException& e) {
-      throw InputError(
-          Diagnostic{file_, {e.mark.line + 1, e.mark.column + 1}, "mission", e.msg, {}});
-    }
-    reject_duplicate_keys(root, file_, "mission");
+    const YAML::Node root = yaml::load(text, file_, "mission");
     if (!root.IsMap())
       fail(root, "a mission file is a mapping (name, net, fis, places, transitions)");
     MissionFile m;

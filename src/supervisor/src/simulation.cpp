@@ -8,10 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "log_format.hpp"
-#include "pfnav/common/unique_keys.hpp"
 #include "pfnav/robot/body.hpp"
 #include "pfnav/supervisor/mission_models.hpp"
 #include "pfnav/supervisor/supervisor.hpp"
+#include "pfnav/yaml/document.hpp"
 
 namespace pfnav::supervisor {
 
@@ -82,8 +82,7 @@ FaultProfile read_fault_profile(const std::string& name_or_path) {
     throw InputError(Diagnostic{path, {n.Mark().line + 1, n.Mark().column + 1}, "faults", m, {}});
   };
   try {
-    const YAML::Node root = YAML::Load(read_text_file(path));
-    reject_duplicate_keys(root, path, "faults");
+    const YAML::Node root = yaml::load_file(path, "faults");
     if (!root.IsMap()) fail(root, "a fault profile is a mapping (name, falls)");
     for (const auto& kv : root) {
       const auto key = kv.first.as<std::string>();

@@ -8,6 +8,8 @@
 #include <map>
 #include <sstream>
 
+#include "pfnav/yaml/document.hpp"
+
 namespace pfnav::world {
 
 namespace {
@@ -69,14 +71,7 @@ Image read_pgm(const std::string& path) {
 }  // namespace
 
 OccupancyMap read_occupancy_map(const std::string& yaml_path) {
-  YAML::Node doc;
-  try {
-    doc = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    fail(yaml_path, 0, "cannot read the map file");
-  } catch (const YAML::ParserException& e) {
-    fail(yaml_path, e.mark.line + 1, e.msg);
-  }
+  const YAML::Node doc = yaml::load_file(yaml_path, "map");
   const YAML::Node& map = doc;
   for (const char* key : {"image", "resolution", "origin"}) {
     if (!map[key]) fail(yaml_path, 1, std::string("missing '") + key + "'");

@@ -12,8 +12,8 @@
 #include <set>
 
 #include "occupancy_map.hpp"
-#include "pfnav/common/unique_keys.hpp"
 #include "pfnav/world/world.hpp"
+#include "pfnav/yaml/document.hpp"
 
 namespace pfnav::world {
 
@@ -76,13 +76,7 @@ class WorldReader {
 
  private:
   YAML::Node load(const std::string& text) const {
-    try {
-      YAML::Node root = YAML::Load(text);
-      reject_duplicate_keys(root, file_, "world");
-      return root;
-    } catch (const YAML::ParserException& e) {
-      throw InputError(Diagnostic{file_, {e.mark.line + 1, e.mark.column + 1}, "world", e.msg, {}});
-    }
+    return yaml::load(text, file_, "world");
   }
   [[noreturn]] void fail(const YAML::Node& at, const std::string& message) const {
     throw InputError(Diagnostic{file_, mark(at), "world", message, {}});
