@@ -2,17 +2,26 @@
 // not depend on --jobs; --out appends one JSON line per finished run, so that --resume can skip
 // what is done after an interruption; --shard K/N runs every N-th seed only, for spreading a
 // batch over machines; `pfnav batch merge FILE...` summarises the --out files of the shards.
+// An --out file starts with the batch's parameters ({"pfnav_batch": {...}}): a resume or merge
+// of runs made with other ones is refused, saying what differs; a batch holds an exclusive
+// lock on its --out file while it writes.
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -53,22 +62,137 @@ Row row_of(const nlohmann::json& j) {
           j.at("sim_time_s").get<double>()};
 }
 
-// The rows of --out files; a line cut short by an interruption is skipped.
-std::map<std::uint64_t, Row> read_rows(const std::vector<std::string>& files) {
+bool same_result(const Row& a, const Row& b) {
+  return a.mission == b.mission && a.world == b.world && a.outcome == b.outcome &&
+         a.success == b.success && a.motions == b.motions && a.collisions == b.collisions &&
+         a.falls == b.falls && a.time_s == b.time_s;
+}
+
+// What decides a run's result besides its seed: written first in an --out file.
+nlohmann::json parameters_of(const BatchOptions& o) {
+  nlohmann::json p{{"mission", o.run.mission}, {"world", o.run.world}, {"body", o.run.body},
+                   {"faults", o.run.faults},   {"link", o.link}};
+  if (!o.link.empty()) {
+    p["link_faults"] = o.link_setup.faults;
+    p["protocol"] = o.link_setup.protocol;
+    p["speed"] = o.link_setup.speed;
+    p["watchdog_ms"] = o.link_setup.watchdog_ms;
+  }
+  return p;
+}
+
+// "world 'config2' here, 'config1' in this batch; ..." — the keys whose values differ.
+std::string differences(const nlohmann::json& file, const nlohmann::json& wanted) {
+  std::string out;
+  for (const auto& [key, value] : wanted.items()) {
+    const auto there = file.contains(key) ? file[key] : nlohmann::json();
+    if (there == value) continue;
+    if (!out.empty()) out += "; ";
+    out += key + " " + there.dump() + " there, " + value.dump() + " here";
+  }
+  for (const auto& [key, value] : file.items())
+    if (!wanted.contains(key)) out += (out.empty() ? "" : "; ") + key + " " + value.dump() + " there";
+  return out;
+}
+
+struct ResultsFile {
+  std::optional<nlohmann::json> parameters;  // none: written before pfnav recorded them
   std::map<std::uint64_t, Row> rows;
+};
+
+// An --out file; a line cut short by an interruption is skipped, a seed with two different
+// results is an error.
+ResultsFile read_results(const std::string& f) {
+  std::ifstream in(f);
+  if (!in) throw InputError(Diagnostic{f, {}, "batch", "cannot read the results file", {}});
+  ResultsFile file;
+  int number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(line);
+    } catch (const nlohmann::json::exception&) {
+      continue;
+    }
+    if (j.is_object() && j.contains("pfnav_batch")) {
+      if (!file.parameters) file.parameters = j["pfnav_batch"];
+      continue;
+    }
+    try {
+      const auto r = row_of(j);
+      const auto [it, fresh] = file.rows.emplace(r.seed, r);
+      if (!fresh && !same_result(it->second, r))
+        throw InputError(Diagnostic{f,
+                                    {number, 1},
+                                    "batch",
+                                    "seed " + std::to_string(r.seed) +
+                                        " appears again with another result (two batches wrote "
+                                        "this file at once?)",
+                                    {}});
+    } catch (const nlohmann::json::exception&) {
+    }
+  }
+  return file;
+}
+
+// The rows of several --out files, which must be of one batch (the same parameters, and the
+// same result wherever they share a seed).
+std::map<std::uint64_t, Row> merge_results(const std::vector<std::string>& files) {
+  std::map<std::uint64_t, Row> rows;
+  std::optional<nlohmann::json> parameters;
+  std::string first;
   for (const auto& f : files) {
-    std::ifstream in(f);
-    if (!in) throw InputError(Diagnostic{f, {}, "batch", "cannot read the results file", {}});
-    for (std::string line; std::getline(in, line);) {
-      try {
-        const auto r = row_of(nlohmann::json::parse(line));
-        rows[r.seed] = r;
-      } catch (const nlohmann::json::exception&) {
-      }
+    const auto file = read_results(f);
+    if (file.parameters) {
+      if (parameters && *parameters != *file.parameters)
+        throw InputError(Diagnostic{f, {}, "batch",
+                                    "its runs were made with other parameters than " + first +
+                                        "'s: " + differences(*file.parameters, *parameters),
+                                    {}});
+      if (!parameters) first = f;
+      parameters = file.parameters;
+    }
+    for (const auto& [seed, r] : file.rows) {
+      if (!rows.empty() && (rows.begin()->second.mission != r.mission ||
+                            rows.begin()->second.world != r.world))
+        throw InputError(Diagnostic{f, {}, "batch",
+                                    "mixes mission '" + r.mission + "' in world '" + r.world +
+                                        "' with '" + rows.begin()->second.mission + "' in '" +
+                                        rows.begin()->second.world + "'",
+                                    {}});
+      const auto [it, fresh] = rows.emplace(seed, r);
+      if (!fresh && !same_result(it->second, r))
+        throw InputError(Diagnostic{f, {}, "batch",
+                                    "seed " + std::to_string(seed) +
+                                        " has another result than in the files before it",
+                                    {}});
     }
   }
   return rows;
 }
+
+// An exclusive lock on the --out file for as long as the batch writes it.
+class FileLock {
+ public:
+  explicit FileLock(const std::string& path)
+      : fd_(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    if (fd_ < 0) throw InputError(Diagnostic{path, {}, "io", "cannot open the file", {}});
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw InputError(Diagnostic{path, {}, "batch",
+                                  "another pfnav batch is writing this file; wait for it, or "
+                                  "use another --out",
+                                  {}});
+    }
+  }
+  ~FileLock() { ::close(fd_); }
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+
+ private:
+  int fd_;
+};
 
 // Wilson score interval for a proportion, 95 %.
 std::pair<double, double> wilson95(int successes, int n) {
@@ -164,7 +288,7 @@ void add_batch_command(CLI::App& app, int& exit_code) {
   merge->add_option("files", *merge_files, "--out files")->required()->check(CLI::ExistingFile);
   merge->add_flag("--json", *merge_json, "print the summary as JSON");
   merge->callback([merge_files, merge_json, &exit_code] {
-    print_summary(read_rows(*merge_files), *merge_json);
+    print_summary(merge_results(*merge_files), *merge_json);
     exit_code = kExitOk;
   });
   cmd->callback([o, cmd, &exit_code] {
@@ -173,7 +297,34 @@ void add_batch_command(CLI::App& app, int& exit_code) {
       throw InputError(Diagnostic{"--resume", {}, "batch", "--resume needs --out FILE", {}});
     const auto [shard, shards] = o->shard.empty() ? std::pair{1, 1} : parse_shard(o->shard);
     std::map<std::uint64_t, Row> rows;
-    if (o->resume && std::ifstream(o->out).good()) rows = read_rows({o->out});
+    std::optional<FileLock> out_lock;
+    if (!o->out.empty()) out_lock.emplace(o->out);
+    const auto parameters = parameters_of(*o);
+    bool write_parameters = true;
+    if (!o->out.empty()) {
+      std::error_code error;
+      const bool written = std::filesystem::file_size(o->out, error) > 0 && !error;
+      if (written && !o->resume)
+        throw InputError(Diagnostic{o->out, {}, "batch",
+                                    "already has runs: --resume to go on with them, or another "
+                                    "--out",
+                                    {}});
+      if (written) {
+        auto file = read_results(o->out);
+        if (!file.parameters)
+          throw InputError(Diagnostic{o->out, {}, "batch",
+                                      "written without the batch's parameters (an older pfnav): "
+                                      "it cannot be resumed safely; start another --out",
+                                      {}});
+        if (*file.parameters != parameters)
+          throw InputError(Diagnostic{o->out, {}, "batch",
+                                      "its runs were made with other parameters: " +
+                                          differences(*file.parameters, parameters),
+                                      {}});
+        rows = std::move(file.rows);
+        write_parameters = false;
+      }
+    }
     std::vector<std::uint64_t> to_run;
     std::set<std::uint64_t> mine;
     for (int k = 0; k < o->runs; ++k) {
@@ -194,6 +345,8 @@ void add_batch_command(CLI::App& app, int& exit_code) {
       }
       out.open(o->out, std::ios::app);
       if (needs_newline) out << '\n';
+      if (write_parameters) out << nlohmann::json{{"pfnav_batch", parameters}}.dump() << '\n';
+      out << std::flush;
       if (!out) throw InputError(Diagnostic{o->out, {}, "io", "cannot append to the file", {}});
     }
     std::atomic<std::size_t> next{0};

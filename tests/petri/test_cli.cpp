@@ -1,6 +1,8 @@
 // The pfnav command as a user runs it: output, JSON contract, exit codes, diagnostics.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -231,6 +233,50 @@ TEST(Cli, BatchDoesNotDependOnJobsAndResumesAndShards) {
   ASSERT_EQ(run("batch --world config1 --runs 12 --shard 2/2 --out " + b).exit_code, 0);
   EXPECT_EQ(run("batch merge --json " + a + " " + b).out, one.out);
   EXPECT_EQ(run("batch --runs 4 --shard 3/2").exit_code, 2);
+}
+
+TEST(Cli, BatchRefusesToResumeOrMergeRunsOfAnotherBatch) {
+  const auto out = write_temp("params.jsonl", "");
+  ASSERT_EQ(run("batch --world config1 --runs 3 --out " + out).exit_code, 0);
+  // A resume with another world (or faults) is refused, saying what differs.
+  const auto other = run("batch --world config2 --runs 6 --resume --out " + out);
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find("world \"config1\" there, \"config2\" here"), std::string::npos)
+      << other.err;
+  EXPECT_NE(run("batch --world config1 --faults harsh --runs 6 --resume --out " + out).err.find(
+                "faults \"none\" there, \"harsh\" here"),
+            std::string::npos);
+  // Without --resume an --out that has runs is not appended to.
+  EXPECT_EQ(run("batch --world config1 --runs 3 --out " + out).exit_code, 2);
+  // Shards of two worlds are not merged; nor two results for one seed.
+  const auto c2 = write_temp("c2.jsonl", "");
+  ASSERT_EQ(run("batch --world config2 --runs 3 --out " + c2).exit_code, 0);
+  const auto mixed = run("batch merge " + out + " " + c2);
+  EXPECT_EQ(mixed.exit_code, 2);
+  EXPECT_NE(mixed.err.find("other parameters"), std::string::npos) << mixed.err;
+  std::ifstream in(out);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  auto changed = text;
+  const auto at = changed.find("\"motions\":");
+  ASSERT_NE(at, std::string::npos);
+  changed.insert(at + 11, "1");  // one run's motions, another number
+  const auto conflict = write_temp("conflict.jsonl", text + changed.substr(changed.find('\n') + 1));
+  const auto twice = run("batch merge " + conflict);
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_NE(twice.err.find("appears again with another result"), std::string::npos) << twice.err;
+}
+
+TEST(Cli, TwoBatchesDoNotWriteOneFileAtOnce) {
+  const auto out = write_temp("locked.jsonl", "");
+  const int fd = ::open(out.c_str(), O_RDWR);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);  // as a running batch holds it
+  const auto second = run("batch --world config1 --runs 3 --resume --out " + out);
+  EXPECT_EQ(second.exit_code, 2);
+  EXPECT_NE(second.err.find("another pfnav batch is writing this file"), std::string::npos)
+      << second.err;
+  ::close(fd);
+  EXPECT_EQ(run("batch --world config1 --runs 3 --resume --out " + out).exit_code, 0);
 }
 
 TEST(Cli, ReplayChecksALoggedRun) {
