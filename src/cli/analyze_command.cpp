@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -17,9 +18,21 @@ struct AnalyzeOptions {
   bool matrix = false;
   std::string dot;
   std::uint64_t max_states = 100'000'000;
-  std::uint64_t max_memory_mib = 16384;
+  std::uint64_t max_memory_mib = 0;  // 0: half the memory available now
   bool no_graph = false;
 };
+
+// Half of MemAvailable (/proc/meminfo): what the machine can give without swapping now, with
+// room for the rest of the process. 1 GiB when it cannot be read.
+std::uint64_t default_memory_mib() {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  std::uint64_t kib = 0;
+  std::string unit;
+  while (meminfo >> key >> kib >> unit)
+    if (key == "MemAvailable:") return std::max<std::uint64_t>(64, kib / 1024 / 2);
+  return 1024;
+}
 
 void write_file(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -32,7 +45,8 @@ int run_analyze(const AnalyzeOptions& o) {
   if (!o.dot.empty()) write_file(o.dot, petri::write_dot(net));
   petri::AnalysisOptions options;
   options.exploration.max_states = o.max_states;
-  options.exploration.max_memory_bytes = o.max_memory_mib << 20;
+  options.exploration.max_memory_bytes =
+      (o.max_memory_mib > 0 ? o.max_memory_mib : default_memory_mib()) << 20;
   options.exploration.build_graph = !o.no_graph;
   options.max_coverability_nodes = std::min(o.max_states, options.max_coverability_nodes);
   const auto report = petri::analyse(net, options);
@@ -63,8 +77,9 @@ void add_analyze_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-states", o->max_states, "stop exploring after this many markings")
       ->capture_default_str();
   cmd->add_option("--max-memory", o->max_memory_mib,
-                  "stop exploring when the state store and graph exceed this many MiB")
-      ->capture_default_str();
+                  "stop exploring when the state store and graph exceed this many MiB (default: "
+                  "half the memory available when it starts)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 30));
   cmd->add_flag("--no-graph", o->no_graph,
                 "do not keep the reachability graph (less memory; no liveness or reversibility)");
   cmd->footer(

@@ -21,15 +21,14 @@ struct Run {
   std::string out, err;
 };
 
-Run run(const std::string& args) {
+// `command` with its output in files of its own (ctest runs tests in parallel processes).
+Run run_command(const std::string& command) {
   static int run_count = 0;
-  // ctest runs tests in parallel processes: every run gets files of its own.
   const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::string stem = ::testing::TempDir() + "/pfnav_" + test->name() + "_" +
                            std::to_string(getpid()) + "_" + std::to_string(++run_count);
   const std::string out = stem + ".out", err = stem + ".err";
-  const std::string cmd = std::string(PFNAV_BINARY) + " " + args + " >" + out + " 2>" + err;
-  const int status = std::system(cmd.c_str());
+  const int status = std::system((command + " >" + out + " 2>" + err).c_str());
   const auto slurp = [](const std::string& path) {
     std::ifstream in(path);
     std::stringstream s;
@@ -37,6 +36,15 @@ Run run(const std::string& args) {
     return s.str();
   };
   return {WEXITSTATUS(status), slurp(out), slurp(err)};
+}
+
+Run run(const std::string& args) {
+  return run_command(std::string(PFNAV_BINARY) + " " + args);
+}
+
+// A shell command line of its own (a ulimit before pfnav, say).
+Run run_shell(const std::string& line) {
+  return run_command("sh -c '" + line + "'");
 }
 
 std::string write_temp(const std::string& name, const std::string& text) {
@@ -277,6 +285,32 @@ TEST(Cli, TwoBatchesDoNotWriteOneFileAtOnce) {
       << second.err;
   ::close(fd);
   EXPECT_EQ(run("batch --world config1 --runs 3 --resume --out " + out).exit_code, 0);
+}
+
+TEST(Cli, AnalyzeThatRunsOutOfMemoryReportsWhatItHasAndExits3) {
+#ifdef PFNAV_SANITIZED
+  GTEST_SKIP() << "the sanitizers reserve more address space than the limit leaves";
+#else
+  // 10^6 tokens over three places: 5·10^11 markings. With 1.5 GB of address space the default
+  // limit (half the machine's free memory) is never reached: the allocation fails first.
+  const auto net = write_temp("million.pnml", R"(<?xml version="1.0"?>
+<pnml xmlns="http://www.pnml.org/version-2009/grammar/pnml">
+ <net id="million" type="http://www.pnml.org/version-2009/grammar/ptnet"><page id="p">
+  <place id="A"><initialMarking><text>1000000</text></initialMarking></place>
+  <place id="B"/><place id="C"/><transition id="T1"/><transition id="T2"/>
+  <arc id="a1" source="A" target="T1"/><arc id="a2" source="T1" target="B"/>
+  <arc id="a3" source="B" target="T2"/><arc id="a4" source="T2" target="C"/>
+ </page></net></pnml>
+)");
+  const auto limited = run_shell("ulimit -v 1500000; exec " + std::string(PFNAV_BINARY) +
+                                 " analyze --json " + net);
+  EXPECT_EQ(limited.exit_code, 3) << limited.err;
+  const auto j = nlohmann::json::parse(limited.out);
+  EXPECT_EQ(j["reachability"]["complete"], false);
+  EXPECT_NE(j["reachability"]["incomplete_reason"].get<std::string>().find("out of memory"),
+            std::string::npos);
+  EXPECT_EQ(j["places"], 3);  // the structural part is all there
+#endif
 }
 
 TEST(Cli, ReplayChecksALoggedRun) {

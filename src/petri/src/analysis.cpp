@@ -1,5 +1,7 @@
 #include "pfnav/petri/analysis.hpp"
 
+#include <new>
+
 #include <limits>
 
 #include "pfnav/petri/marking_codec.hpp"
@@ -87,19 +89,35 @@ AnalysisReport analyse(const Net& net, const AnalysisOptions& options) {
   r.structural_bound = structural_bounds(net, r.p_invariants);
 
   LayoutHints hints = layout_from_invariants(net, r.p_invariants.vectors);
+  // The graphs are where the memory goes: when the machine has less than the limit allowed,
+  // the structural results stand and the report says the graph is incomplete (exit 3).
+  const auto out_of_memory = [&](const char* phase) {
+    r.complete = false;
+    r.incomplete_reason = std::string("out of memory while building the ") + phase +
+                          " (lower --max-memory, or --no-graph)";
+    return r;
+  };
   if (!all_bounded(r.structural_bound)) {
     // No invariant proves boundedness: let Karp–Miller decide before exploring.
-    const auto cover = coverability(net, options.max_coverability_nodes);
-    if (cover.complete && !cover.bounded) {
-      fill_from_coverability(net, cover, r);
-      return r;
-    }
-    if (cover.complete) {
-      for (std::size_t p = 0; p < net.place_count(); ++p) hints.bounds[p] = cover.place_bound[p];
+    try {
+      const auto cover = coverability(net, options.max_coverability_nodes);
+      if (cover.complete && !cover.bounded) {
+        fill_from_coverability(net, cover, r);
+        return r;
+      }
+      if (cover.complete) {
+        for (std::size_t p = 0; p < net.place_count(); ++p) hints.bounds[p] = cover.place_bound[p];
+      }
+    } catch (const std::bad_alloc&) {
+      return out_of_memory("coverability graph");
     }
   }
-  const auto space = explore(net, hints, options.exploration);
-  fill_from_state_space(net, space, r);
+  try {
+    const auto space = explore(net, hints, options.exploration);
+    fill_from_state_space(net, space, r);
+  } catch (const std::bad_alloc&) {
+    return out_of_memory("reachability graph");
+  }
   return r;
 }
 
