@@ -90,16 +90,62 @@ TEST(Fll, ErrorsNameLineAndColumn) {
   EXPECT_EQ(error_of("Engine: e\n  frobnicate: yes\n"),
             "m.fll:2:3: error: [fll] unknown key 'frobnicate' here");
   EXPECT_EQ(error_of("Engine: e\nOutputVariable: y\n  defuzzifier: WeightedAverage Foo\n"),
-            "m.fll: error: [fis] output 'y': unknown weighted defuzzifier type 'Foo'");
-  EXPECT_EQ(error_of("Engine: e\nOutputVariable: y\n  aggregation: Minimum\n"),
-            "m.fll: error: [fis] output 'y': unknown aggregation 'Minimum'");
-  EXPECT_EQ(error_of("Engine: e\nOutputVariable: y\n  defuzzifier: Centroid 0\n"),
-            "m.fll: error: [fis] output 'y': defuzzifier resolution must be 1..1000000, not 0");
+            "m.fll:3:16: error: [fis] output 'y': unknown weighted defuzzifier type 'Foo'");
+  EXPECT_NE(error_of("Engine: e\nOutputVariable: y\n  aggregation: Minimum\n")
+                .find("m.fll:3:16: error: [fll] unknown aggregation 'Minimum' (an S-norm"),
+            std::string::npos);
+  EXPECT_EQ(error_of("Engine: e\nOutputVariable: y\n  defuzzifier: Centroid -400\n"),
+            "m.fll:3:25: error: [fll] the defuzzifier's resolution is a whole number from 1 to "
+            "1000000, not -400");
+  EXPECT_EQ(error_of("Engine: e\nOutputVariable: y\n  defuzzifier: Frobnicator\n"),
+            "m.fll:3:16: error: [fis] output 'y': unknown defuzzifier 'Frobnicator'");
   const std::string deep =
       "Engine: e\nInputVariable: x\n  term: A Triangle 0 1 2\nOutputVariable: y\n"
       "  term: B Constant 1\nRuleBlock: r\n  rule: if " +
       std::string(100, '(') + "x is A";
   EXPECT_EQ(error_of(deep), "m.fll:7:76: error: [fll] rule: parentheses nested deeper than 64");
+}
+
+// What fuzzylite would accept and then compute nonsense from (or what it reads as nothing):
+// each a located error (issue 15, #13 and #14).
+TEST(Fll, ModelsThatWouldComputeNothingAreRefused) {
+  const std::string x = "Engine: e\nInputVariable: x\n  range: 0 1\n  term: A Triangle 0 0.5 1\n";
+  const std::string y = "OutputVariable: y\n  range: 0 1\n  aggregation: Maximum\n"
+                        "  defuzzifier: Centroid 100\n  term: B Triangle 0 0.5 1\n";
+  EXPECT_EQ(error_of(""), "m.fll:1:1: error: [fll] not a fuzzylite engine: no 'Engine:' line (the "
+                          "file is empty)");
+  EXPECT_EQ(error_of(x), "m.fll:1:1: error: [fll] the engine has no output variable");
+  // No implication: every output would be nan.
+  EXPECT_EQ(error_of(x + y + "RuleBlock: r\n  rule: if x is A then y is B\n"),
+            "m.fll:10:1: error: [fis] rule block 'r' has no implication operator (its outputs are "
+            "defuzzified by area: add 'implication: Minimum', say)");
+  const std::string ok = x + y + "RuleBlock: r\n  implication: Minimum\n  rule: if x is A then y is B\n";
+  EXPECT_EQ(error_of(ok), "accepted");
+  // CR-only line ends (classic Mac) read as lines, not as one empty engine.
+  std::string cr = ok;
+  for (auto& c : cr)
+    if (c == '\n') c = '\r';
+  EXPECT_EQ(error_of(cr), "accepted");
+  EXPECT_EQ(read_fll(cr, "cr.fll").inputs.size(), 1u);
+  // Values that are not numbers a model can use.
+  EXPECT_EQ(error_of("Engine: e\nInputVariable: x\n  range: nan 1\n"),
+            "m.fll:3:10: error: [fll] expected a finite number, found 'nan'");
+  EXPECT_EQ(error_of("Engine: e\nInputVariable: x\n  range: 1 1\n"),
+            "m.fll:3:12: error: [fll] the range's maximum must be greater than its minimum (1)");
+  EXPECT_EQ(error_of("Engine: e\nInputVariable: x\n  term: A Triangle 0 inf 1\n"),
+            "m.fll:3:22: error: [fll] a term's parameters are finite numbers, not inf");
+  EXPECT_EQ(error_of(x + y + "RuleBlock: r\n  implication: Minimum\n  rule: if x is A then y is B with -0.5\n"),
+            "m.fll:12:36: error: [fll] rule: a rule's weight is a number from 0 to 1, not '-0.5'");
+  // One misspelt operator is one error, where it is (it was 73 lines, none placed).
+  std::string rules;
+  for (int i = 0; i < 20; ++i) rules += "  rule: if x is A and x is A then y is B\n";
+  EXPECT_EQ(error_of(x + y + "RuleBlock: r\n  conjunction: Minimumm\n  implication: Minimum\n" + rules),
+            "m.fll:11:16: error: [fll] unknown conjunction 'Minimumm' (a T-norm: Minimum, "
+            "AlgebraicProduct, BoundedDifference, DrasticProduct, EinsteinProduct, "
+            "HamacherProduct, NilpotentMinimum, or none)");
+  // Binary garbage is escaped, not echoed.
+  EXPECT_EQ(error_of("Engine: e\nInputVariable: x\n  range: \x1b[2J 1\n"),
+            "m.fll:3:10: error: [fll] expected a number, found '\\x1B[2J'");
 }
 
 class FllExample : public ::testing::TestWithParam<std::string> {};

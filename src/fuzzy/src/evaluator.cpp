@@ -107,7 +107,7 @@ void Evaluator::compile(const std::string& file) {
   for (const auto& o : engine_.outputs) {
     Norm n;
     if (!norm_from_name(o.aggregation, n) || (n != Norm::kNone && is_tnorm(n))) {
-      problem({}, "output '" + o.name + "': unknown aggregation '" + o.aggregation + "'");
+      problem(o.aggregation_at, "output '" + o.name + "': unknown aggregation '" + o.aggregation + "'");
     }
     aggregation_.push_back(n);
     static const std::pair<const char*, Defuzz> kDefuzzifiers[] = {
@@ -123,17 +123,19 @@ void Evaluator::compile(const std::string& file) {
     const bool known = detail::lookup_name(kDefuzzifiers, o.defuzzifier.kind, kind);
     defuzzifier_.push_back(kind);
     if (!known) {
-      problem({}, "output '" + o.name + "': unknown defuzzifier '" + o.defuzzifier.kind + "'");
+      problem(o.defuzzifier_at,
+              "output '" + o.name + "': unknown defuzzifier '" + o.defuzzifier.kind + "'");
     }
     const auto& type = o.defuzzifier.type;
     weighted_type_.push_back(type == "TakagiSugeno" ? WeightedType::kTakagiSugeno
                              : type == "Tsukamoto"  ? WeightedType::kTsukamoto
                                                     : WeightedType::kAutomatic);
     if (type != "TakagiSugeno" && type != "Tsukamoto" && type != "Automatic") {
-      problem({}, "output '" + o.name + "': unknown weighted defuzzifier type '" + type + "'");
+      problem(o.defuzzifier_at,
+              "output '" + o.name + "': unknown weighted defuzzifier type '" + type + "'");
     }
     if (o.defuzzifier.resolution < 1 || o.defuzzifier.resolution > kMaxResolution) {
-      problem({}, "output '" + o.name + "': defuzzifier resolution must be 1.." +
+      problem(o.defuzzifier_at, "output '" + o.name + "': defuzzifier resolution must be 1.." +
                       std::to_string(kMaxResolution) + ", not " +
                       std::to_string(o.defuzzifier.resolution));
     }
@@ -168,19 +170,39 @@ void Evaluator::compile(const std::string& file) {
   std::vector<std::size_t> consequents_per_output(engine_.outputs.size(), 0);
   for (const auto& block : engine_.rule_blocks) {
     CompiledBlock cb{};
+    // An unknown operator is one problem: the rules that use it add none of their own.
+    bool known_conjunction = true, known_disjunction = true;
     if (!norm_from_name(block.conjunction, cb.conjunction) ||
-        (cb.conjunction != Norm::kNone && !is_tnorm(cb.conjunction)))
-      problem({},
+        (cb.conjunction != Norm::kNone && !is_tnorm(cb.conjunction))) {
+      known_conjunction = false;
+      problem(block.conjunction_at,
               "rule block '" + block.name + "': unknown conjunction '" + block.conjunction + "'");
-    if (!norm_from_name(block.disjunction, cb.disjunction) || is_tnorm(cb.disjunction))
-      problem({},
+    }
+    if (!norm_from_name(block.disjunction, cb.disjunction) || is_tnorm(cb.disjunction)) {
+      known_disjunction = false;
+      problem(block.disjunction_at,
               "rule block '" + block.name + "': unknown disjunction '" + block.disjunction + "'");
+    }
     if (!norm_from_name(block.implication, cb.implication) ||
         (cb.implication != Norm::kNone && !is_tnorm(cb.implication)))
-      problem({},
+      problem(block.implication_at,
               "rule block '" + block.name + "': unknown implication '" + block.implication + "'");
+    // fuzzylite's Engine::isReady: a block whose rules conclude on an output with an integral
+    // defuzzifier needs an implication (without one every output is nan).
+    const bool concludes_integral = std::any_of(
+        block.rules.begin(), block.rules.end(), [&](const Rule& r) {
+          return std::any_of(r.consequent.begin(), r.consequent.end(), [&](const Proposition& p) {
+            const auto& kind = engine_.outputs[p.variable].defuzzifier.kind;
+            return !kind.empty() && kind.rfind("Weighted", 0) != 0;
+          });
+        });
+    if (block.enabled && concludes_integral && block.implication.empty() &&
+        cb.implication == Norm::kNone)
+      problem(block.position, "rule block '" + block.name +
+                                  "' has no implication operator (its outputs are defuzzified "
+                                  "by area: add 'implication: Minimum', say)");
     if (!parse_activation(block.activation, cb)) {
-      problem({}, "rule block '" + block.name + "': bad activation '" + block.activation +
+      problem(block.activation_at, "rule block '" + block.name + "': bad activation '" + block.activation +
                       "' (General, First [n [threshold]], Last [n [threshold]], Highest [n], "
                       "Lowest [n], Proportional, Threshold [comparison] [value])");
     }
@@ -203,10 +225,12 @@ void Evaluator::compile(const std::string& file) {
       auto& a = ants.emplace_back();
       for (const auto& node : rule.antecedent) {
         a.push_back(compile_prop(node.proposition, rule));
-        if (node.kind == Expression::Kind::kAnd && cb.conjunction == Norm::kNone)
+        if (node.kind == Expression::Kind::kAnd && cb.conjunction == Norm::kNone &&
+            known_conjunction)
           problem(rule.position,
                   "rule '" + rule.text + "' uses 'and' but the block has no conjunction");
-        if (node.kind == Expression::Kind::kOr && cb.disjunction == Norm::kNone)
+        if (node.kind == Expression::Kind::kOr && cb.disjunction == Norm::kNone &&
+            known_disjunction)
           problem(rule.position,
                   "rule '" + rule.text + "' uses 'or' but the block has no disjunction");
       }

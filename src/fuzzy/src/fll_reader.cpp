@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "fll_grammar.hpp"
+#include "pfnav/common/text.hpp"
 #include "pfnav/fuzzy/fll.hpp"
 #include "pfnav/fuzzy/operators.hpp"
 
@@ -185,10 +186,13 @@ struct RuleParser {
       rule.consequent.push_back(proposition(true));
     }
     if (peek() == "with") {
+      const std::size_t weight_at = next + 1;
       ++next;
       if (next >= tokens.size()) fail_at(next, "expected a weight after 'with'");
       const auto w = parse_number(tokens[next].text);
       if (!w) fail_at(next, "expected a weight after 'with'" + found());
+      if (!std::isfinite(*w) || *w < 0)
+        fail_at(weight_at, "a rule's weight is a number from 0 to 1, not '" + tokens[weight_at].text + "'");
       rule.weight = *w;
       ++next;
     }
@@ -202,7 +206,24 @@ class FllReader {
   FllReader(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {}
 
   Engine read() {
-    std::istringstream lines{std::string(text_)};
+    // Windows (CR LF) and classic Mac (CR alone) line ends read as LF: a CR-only file is not
+    // one long line.
+    std::string text(text_);
+    std::size_t write = 0;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      if (text[i] == '\r') {
+        text[write++] = '\n';
+        if (i + 1 < text.size() && text[i + 1] == '\n') ++i;
+      } else {
+        text[write++] = text[i];
+      }
+    }
+    text.resize(write);
+    if (const auto bad = invalid_utf8_at(text); bad >= 0) {
+      const auto at = position_of_offset(text, bad);
+      fail(at.line, at.column, "not UTF-8 text (byte " + std::to_string(bad + 1) + ")");
+    }
+    std::istringstream lines{text};
     std::string raw;
     int line_no = 0;
     while (std::getline(lines, raw)) {
@@ -224,6 +245,12 @@ class FllReader {
                                : raw.find_first_not_of(" \t", colon + 1) + 1);
       line(key, value, {line_no, static_cast<int>(b) + 1}, value_col);
     }
+    if (!seen_engine_)
+      fail(1, 1, "not a fuzzylite engine: no 'Engine:' line" +
+                     std::string(text.find_first_not_of(" \t\n") == std::string::npos
+                                     ? " (the file is empty)"
+                                     : ""));
+    if (engine_.outputs.empty()) fail(1, 1, "the engine has no output variable");
     resolve_rules();
     if (!problems_.empty()) throw InputError(std::move(problems_));
     return std::move(engine_);
@@ -252,12 +279,18 @@ class FllReader {
 
   double number(const std::string& w, int line, int col) {
     const auto v = parse_number(w);
-    if (!v) fail(line, col, "expected a number, found '" + w + "'");
+    if (!v) fail(line, col, "expected a number, found '" + printable(w) + "'");
     return *v;
+  }
+  double finite(const std::string& w, int line, int col) {
+    const double v = number(w, line, col);
+    if (!std::isfinite(v)) fail(line, col, "expected a finite number, found '" + w + "'");
+    return v;
   }
 
   void line(const std::string& key, const std::string& value, SourcePosition at, int col) {
     if (key == "Engine") {
+      seen_engine_ = true;
       section_ = Section::kEngine;
       engine_.name = value;
       return;
@@ -266,18 +299,21 @@ class FllReader {
       section_ = Section::kInput;
       engine_.inputs.push_back({});
       engine_.inputs.back().name = value;
+      engine_.inputs.back().position = at;
       return;
     }
     if (key == "OutputVariable") {
       section_ = Section::kOutput;
       engine_.outputs.push_back({});
       engine_.outputs.back().name = value;
+      engine_.outputs.back().position = at;
       return;
     }
     if (key == "RuleBlock") {
       section_ = Section::kRuleBlock;
       engine_.rule_blocks.push_back({});
       engine_.rule_blocks.back().name = value;
+      engine_.rule_blocks.back().position = at;
       return;
     }
     switch (section_) {
@@ -311,8 +347,11 @@ class FllReader {
     } else if (key == "range") {
       const auto words = tokenize(value, col);
       if (words.size() != 2) fail(at.line, col, "range takes two numbers: minimum maximum");
-      v.minimum = number(words[0].text, at.line, words[0].column);
-      v.maximum = number(words[1].text, at.line, words[1].column);
+      v.minimum = finite(words[0].text, at.line, words[0].column);
+      v.maximum = finite(words[1].text, at.line, words[1].column);
+      if (!(v.minimum < v.maximum))
+        fail(at.line, words[1].column,
+             "the range's maximum must be greater than its minimum (" + words[0].text + ")");
     } else if (key == "lock-range") {
       v.lock_range = parse_bool(value, at, col);
     } else if (key == "term") {
@@ -328,7 +367,14 @@ class FllReader {
     if (variable_key(v, key, value, at, col)) return true;
     if (key == "aggregation" || key == "accumulation") {
       v.aggregation = value == "none" ? "" : value;
+      v.aggregation_at = {at.line, col};
+      Norm n;
+      if (!norm_from_name(v.aggregation, n) || (n != Norm::kNone && is_tnorm(n)))
+        fail(at.line, col, "unknown aggregation '" + printable(value) + "' (an S-norm: Maximum, "
+                           "AlgebraicSum, BoundedSum, DrasticSum, EinsteinSum, HamacherSum, "
+                           "NilpotentMaximum, NormalizedSum, UnboundedSum, or none)");
     } else if (key == "defuzzifier") {
+      v.defuzzifier_at = {at.line, col};
       const auto words = tokenize(value, col);
       if (words.empty()) fail(at.line, col, "defuzzifier needs a name");
       v.defuzzifier.kind = words[0].text == "none" ? "" : words[0].text;
@@ -337,11 +383,18 @@ class FllReader {
         if (v.defuzzifier.kind.rfind("Weighted", 0) == 0) {
           v.defuzzifier.type = w.text;
         } else {
-          v.defuzzifier.resolution = static_cast<int>(number(w.text, at.line, w.column));
+          const double resolution = finite(w.text, at.line, w.column);
+          if (resolution < 1 || resolution > 1e6 || resolution != std::floor(resolution))
+            fail(at.line, w.column,
+                 "the defuzzifier's resolution is a whole number from 1 to 1000000, not " +
+                     w.text);
+          v.defuzzifier.resolution = static_cast<int>(resolution);
         }
       }
     } else if (key == "default") {
-      v.default_value = number(value, at.line, col);
+      v.default_value = number(value, at.line, col);  // nan: "no value", as fuzzylite writes it
+      if (std::isinf(v.default_value))
+        fail(at.line, col, "the default is a finite number or nan, not " + value);
     } else if (key == "lock-previous" || key == "lock-valid") {
       v.lock_previous = parse_bool(value, at, col);
     } else {
@@ -353,19 +406,39 @@ class FllReader {
   bool rule_block_key(RuleBlock& b, const std::string& key, const std::string& value,
                       SourcePosition at, int col) {
     const auto norm = [](const std::string& v) { return v == "none" ? std::string() : v; };
+    // A misspelt operator is one error here, at its place (not one per rule that uses it).
+    const auto check = [&](const std::string& name, bool tnorm, const char* what) {
+      Norm n;
+      if (!norm_from_name(name, n) || (n != Norm::kNone && is_tnorm(n) != tnorm))
+        fail(at.line, col,
+             std::string("unknown ") + what + " '" + printable(value) + "' (" +
+                 (tnorm ? "a T-norm: Minimum, AlgebraicProduct, BoundedDifference, "
+                          "DrasticProduct, EinsteinProduct, HamacherProduct, NilpotentMinimum"
+                        : "an S-norm: Maximum, AlgebraicSum, BoundedSum, DrasticSum, "
+                          "EinsteinSum, HamacherSum, NilpotentMaximum, NormalizedSum, "
+                          "UnboundedSum") +
+                 ", or none)");
+    };
     if (key == "description") {
       b.description = value;
     } else if (key == "enabled") {
       b.enabled = parse_bool(value, at, col);
     } else if (key == "conjunction") {
       b.conjunction = norm(value);
+      b.conjunction_at = {at.line, col};
+      check(b.conjunction, true, "conjunction");
     } else if (key == "disjunction") {
       b.disjunction = norm(value);
+      b.disjunction_at = {at.line, col};
+      check(b.disjunction, false, "disjunction");
     } else if (key == "implication" || (key == "activation" && is_tnorm_name(value))) {
       // fuzzylite 5 called the implication "activation": a T-norm there is the implication.
       b.implication = norm(value);
+      b.implication_at = {at.line, col};
+      check(b.implication, true, "implication");
     } else if (key == "activation") {
       b.activation = norm(value);
+      b.activation_at = {at.line, col};
     } else if (key == "rule") {
       pending_.push_back({engine_.rule_blocks.size() - 1, value, {at.line, col}});
     } else {
@@ -397,6 +470,7 @@ class FllReader {
   std::string file_;
   Engine engine_;
   Section section_ = Section::kNone;
+  bool seen_engine_ = false;
   std::vector<PendingRule> pending_;
   std::vector<Diagnostic> problems_;
 };
@@ -439,7 +513,7 @@ Term parse_term(const std::string& value, const std::string& file, SourcePositio
   };
   const auto number = [&](const std::string& w, int line, int column) {
     const auto v = parse_number(w);
-    if (!v) fail(line, column, "expected a number, found '" + w + "'");
+    if (!v) fail(line, column, "expected a number, found '" + printable(w) + "'");
     return *v;
   };
   const auto words = tokenize(value, col);
@@ -457,7 +531,10 @@ Term parse_term(const std::string& value, const std::string& file, SourcePositio
     return t;
   }
   for (std::size_t i = 2; i < words.size(); ++i) {
-    t.parameters.push_back(number(words[i].text, at.line, words[i].column));
+    const double v = number(words[i].text, at.line, words[i].column);
+    if (!std::isfinite(v))
+      fail(at.line, words[i].column, "a term's parameters are finite numbers, not " + words[i].text);
+    t.parameters.push_back(v);
   }
   const int n = term_parameter_count(t.kind);
   const auto count = static_cast<int>(t.parameters.size());

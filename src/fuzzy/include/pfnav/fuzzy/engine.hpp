@@ -51,6 +51,7 @@ struct Variable {
   double maximum = std::numeric_limits<double>::infinity();
   bool lock_range = false;
   std::vector<Term> terms;
+  SourcePosition position;  // of its section's first line (0: unknown, a model built in code)
 };
 
 struct InputVariable : Variable {};
@@ -68,6 +69,7 @@ struct OutputVariable : Variable {
   Defuzzifier defuzzifier;
   double default_value = kNaN;
   bool lock_previous = false;
+  SourcePosition aggregation_at, defuzzifier_at;  // where the file set them
 };
 
 // A proposition "variable is [hedges] term"; variable indices count inputs first, then outputs.
@@ -101,6 +103,7 @@ struct RuleBlock {
   std::string conjunction, disjunction, implication;
   std::string activation = "General";
   std::vector<Rule> rules;
+  SourcePosition position, conjunction_at, disjunction_at, implication_at, activation_at;
 };
 
 struct Engine {
