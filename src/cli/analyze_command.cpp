@@ -75,7 +75,8 @@ void add_analyze_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--matrix", o->matrix, "also print the incidence matrix W = Post - Pre");
   cmd->add_option("--dot", o->dot, "write the net as Graphviz DOT to this file");
   cmd->add_option("--max-states", o->max_states, "stop exploring after this many markings")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(non_negative_integer());
   cmd->add_option("--max-memory", o->max_memory_mib,
                   "stop exploring when the state store and graph exceed this many MiB (default: "
                   "half the memory available when it starts)")

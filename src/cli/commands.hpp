@@ -2,6 +2,7 @@
 // Each subcommand registers its options on the app and stores its outcome in `exit_code`.
 
 #include <CLI/CLI.hpp>
+#include <string>
 
 namespace pfnav::cli {
 
@@ -9,6 +10,18 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitInternal = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitIncomplete = 3;
+
+// An unsigned option's text: digits only (CLI11 reads "-1" into an unsigned as 2^64 - 1).
+inline CLI::Validator non_negative_integer() {
+  return CLI::Validator(
+      [](const std::string& text) {
+        if (text.empty() || text.size() > 19 ||
+            text.find_first_not_of("0123456789") != std::string::npos)
+          return std::string("a whole number from 0 to 9999999999999999999, not '" + text + "'");
+        return std::string();
+      },
+      "UINT");
+}
 
 void add_analyze_command(CLI::App& app, int& exit_code);
 void add_fire_command(CLI::App& app, int& exit_code);

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <vector>
 
 #include "commands.hpp"
 #include "pfnav/common/diagnostic.hpp"
@@ -187,6 +188,55 @@ int run_fis_bench(const FisBenchOptions& o) {
 
 }  // namespace
 
+std::string trimmed(const std::string& s) {
+  const auto b = s.find_first_not_of(' ');
+  return b == std::string::npos ? std::string() : s.substr(b);
+}
+
+// What a conversion changes, as a diff of the canonical FLL texts (longest common
+// subsequence; "" when nothing): the lines lost ("-") and those it gets instead ("+"), at most
+// eight.
+std::string conversion_losses(const fuzzy::Engine& before, const fuzzy::Engine& after) {
+  const auto lines = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) out.push_back(trimmed(l));
+    return out;
+  };
+  const auto a = lines(fuzzy::write_fll(before)), b = lines(fuzzy::write_fll(after));
+  if (a == b) return {};
+  if (a.size() * b.size() > 25'000'000) return "\n  (too large a model to say which lines)";
+  std::vector<std::vector<int>> common(a.size() + 1, std::vector<int>(b.size() + 1, 0));
+  for (std::size_t i = a.size(); i-- > 0;)
+    for (std::size_t k = b.size(); k-- > 0;)
+      common[i][k] = a[i] == b[k] ? common[i + 1][k + 1] + 1
+                                  : std::max(common[i + 1][k], common[i][k + 1]);
+  std::vector<std::string> changes;  // what changes the computation first, descriptions last
+  int descriptions = 0;
+  const auto note = [&](char sign, const std::string& line) {
+    if (line.rfind("description:", 0) == 0)
+      ++descriptions;
+    else
+      changes.push_back(std::string("\n  ") + sign + " " + line);
+  };
+  std::size_t i = 0, k = 0;
+  while (i < a.size() || k < b.size()) {
+    if (i < a.size() && k < b.size() && a[i] == b[k]) {
+      ++i;
+      ++k;
+    } else if (k == b.size() || (i < a.size() && common[i + 1][k] >= common[i][k + 1])) {
+      note('-', a[i++]);
+    } else {
+      note('+', b[k++]);
+    }
+  }
+  std::string out;
+  for (std::size_t c = 0; c < changes.size() && c < 8; ++c) out += changes[c];
+  if (changes.size() > 8) out += "\n  ... and " + std::to_string(changes.size() - 8) + " more lines";
+  if (descriptions > 0) out += "\n  and " + std::to_string(descriptions) + " description lines";
+  return out;
+}
+
 void add_fis_command(CLI::App& app, int& exit_code) {
   auto* fis = app.add_subcommand("fis", "Fuzzy inference systems (FLL, fuzzylite 6 semantics).");
   fis->require_subcommand(1);
@@ -227,6 +277,7 @@ void add_fis_command(CLI::App& app, int& exit_code) {
   auto convert_in = std::make_shared<std::string>();
   auto convert_out = std::make_shared<std::string>();
   auto convert_to = std::make_shared<std::string>();
+  auto convert_lossy = std::make_shared<bool>(false);
   auto* convert = fis->add_subcommand(
       "convert",
       "Convert a FIS between FLL, FIS (MATLAB) and FCL, as fuzzylite 6 does (formats by "
@@ -240,11 +291,21 @@ void add_fis_command(CLI::App& app, int& exit_code) {
       ->add_option("--to", *convert_to,
                    "the format to write (default: from the output file's extension)")
       ->check(CLI::IsMember({"fll", "fis", "fcl"}));
-  convert->callback([convert_in, convert_out, convert_to, &exit_code] {
+  convert->add_flag("--lossy", *convert_lossy,
+                    "write it even when the target format cannot hold the whole model (the "
+                    "refusal says what would be lost)");
+  convert->callback([convert_in, convert_out, convert_to, convert_lossy, &exit_code] {
     const auto engine = fuzzy::read_model_file(*convert_in);
     const auto format = !convert_to->empty() ? fuzzy::model_format_of("." + *convert_to)
                                              : fuzzy::model_format_of(*convert_out);
     const auto text = fuzzy::write_model(engine, format);
+    // What the written file holds, read back: a model that differs is a lossy conversion.
+    const auto lost = conversion_losses(engine, fuzzy::read_model(text, format, *convert_out));
+    if (!lost.empty() && !*convert_lossy)
+      throw InputError(Diagnostic{*convert_out, {}, "convert",
+                                  "this format cannot hold the whole model; read back, its FLL "
+                                  "would differ (- lost, + instead):" + lost,
+                                  "--lossy writes it anyway"});
     if (*convert_out == "-") {
       std::cout << text;
     } else {

@@ -4,9 +4,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands.hpp"
 #include "pfnav/supervisor/simulation.hpp"
 
 namespace pfnav::cli {
+
+
 
 enum class MissionOptions { kAll, kBodyOnly };  // kBodyOnly: the robot's side (no --mission)
 
@@ -24,7 +27,9 @@ inline void add_mission_options(
   cmd.add_option("--faults", o.faults,
                  "a fault profile for the body: none / paper / harsh, or a file")
       ->capture_default_str();
-  cmd.add_option("--seed", o.seed, seed_help)->capture_default_str();
+  cmd.add_option("--seed", o.seed, seed_help)
+      ->capture_default_str()
+      ->check(non_negative_integer());
 }
 
 // Installs SIGINT and SIGTERM handlers (once) and tells whether either has come.

@@ -108,6 +108,16 @@ TEST(Calibration, SimulatedSamplesRecoverThePapersCurve) {
 TEST(Calibration, BadSamplesAreRefused) {
   EXPECT_THROW(fit_power_law({{100, 50}, {200, 40}}), InputError);
   EXPECT_THROW(fit_power_law({{100, 50}, {0, 40}, {300, 30}}), InputError);
+  // Constant pixel counts cannot determine three constants: no "converged" paper constants.
+  try {
+    fit_power_law({{500, 20}, {500, 60}, {500, 100}, {500, 130}}, "flat.csv");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("flat.csv: error: [calibrate] the samples have 1 "
+                                         "different pixel count(s)"),
+              std::string::npos)
+        << e.what();
+  }
   const auto path = ::testing::TempDir() + "/cal_" + std::to_string(::getpid()) + ".csv";
   std::ofstream(path) << "distance_cm,pixels\n20,3300\n30\n";
   try {

@@ -1,5 +1,7 @@
 #include "pfnav/perception/calibration.hpp"
 
+#include <set>
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -38,16 +40,33 @@ struct Residuals {
 
 }  // namespace
 
-PowerFit fit_power_law(const std::vector<std::pair<double, double>>& samples) {
+PowerFit fit_power_law(const std::vector<std::pair<double, double>>& samples,
+                       const std::string& source) {
   PowerFit fit;
   fit.samples = samples.size();
   if (samples.size() < 3)
     throw InputError(
-        Diagnostic{"<samples>", {}, "calibrate", "the fit needs 3 samples or more", {}});
+        Diagnostic{source, {}, "calibrate", "the fit needs 3 samples or more", {}});
+  std::set<double> pixel_counts;
+  for (const auto& [p, d] : samples) {
+    if (!std::isfinite(p) || !std::isfinite(d))
+      throw InputError(Diagnostic{source, {}, "calibrate", "a sample is not a finite number", {}});
+    pixel_counts.insert(p);
+  }
+  // a·p^b + c has three constants: samples at fewer pixel counts cannot tell them apart (all at
+  // one count, any curve through that point fits, and the start — the paper's — "converges").
+  if (pixel_counts.size() < 3)
+    throw InputError(Diagnostic{
+        source,
+        {},
+        "calibrate",
+        "the samples have " + std::to_string(pixel_counts.size()) +
+            " different pixel count(s): the fit needs 3 or more to determine a, b and c",
+        "measure at more distances"});
   for (const auto& [p, d] : samples) {
     if (!(p > 0))
       throw InputError(Diagnostic{
-          "<samples>",
+          source,
           {},
           "calibrate",
           "a sample has no pixels (the target was not seen at " + std::to_string(d) + " cm)",
@@ -65,6 +84,7 @@ PowerFit fit_power_law(const std::vector<std::pair<double, double>>& samples) {
   fit.a = x(0);
   fit.b = x(1);
   fit.c = x(2);
+  if (!x.allFinite()) fit.converged = false;
   double sum = 0;
   for (const auto& [p, d] : samples) {
     const double e = fit.a * std::pow(p, fit.b) + fit.c - d;

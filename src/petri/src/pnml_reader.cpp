@@ -4,6 +4,7 @@
 #include <charconv>
 #include <fstream>
 #include <limits>
+#include <cmath>
 #include <optional>
 #include <sstream>
 #include <unordered_map>
@@ -121,7 +122,13 @@ class PnmlReader {
   std::optional<Point> position_of(pugi::xml_node node) {
     const auto pos = node.child("graphics").child("position");
     if (!pos) return std::nullopt;
-    return Point{pos.attribute("x").as_double(), pos.attribute("y").as_double()};
+    const double x = pos.attribute("x").as_double(), y = pos.attribute("y").as_double();
+    // A drawing position that is no finite number (1e309, nan) would be written out as inf.
+    if (!std::isfinite(x) || !std::isfinite(y)) {
+      problem(pos, "a position's x and y are finite numbers");
+      return std::nullopt;
+    }
+    return Point{x, y};
   }
 
   // Returns the id, or empty after reporting a problem.

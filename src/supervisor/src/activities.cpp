@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <map>
 #include <set>
 
 namespace pfnav::supervisor {
@@ -13,31 +14,33 @@ namespace {
 using robot::Command;
 using robot::Motion;
 
-// Parameters of a binding with defaults; an unknown one is an error.
+// What values a parameter may take: a mission with reach_cm: 0 or a 400° pan sweep is refused
+// where it says so, not run.
+struct Range {
+  double lo, hi;
+  bool whole = false;  // a count
+  const char* unit = "";
+};
+
+// Parameters of a binding with defaults; an unknown one, or one out of its range, is an error.
 class Params {
  public:
-  Params(const ActivityBinding& b, const std::string& file, std::set<std::string> known)
-      : b_(b), file_(file) {
+  Params(const ActivityBinding& b, const std::string& file, std::map<std::string, Range> known)
+      : b_(b), file_(file), known_(std::move(known)) {
     for (const auto& [k, v] : b.parameters) {
-      if (!known.count(k)) {
+      if (!known_.count(k)) {
         std::string list;
-        for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
-        throw InputError(Diagnostic{file,
-                                    b.position,
-                                    "mission",
-                                    "place " + b.place + ": activity '" + b.activity +
-                                        "' has no parameter '" + k + "'" +
-                                        (list.empty() ? "" : " (it has " + list + ")"),
-                                    {}});
+        for (const auto& [n, r] : known_) list += (list.empty() ? "" : ", ") + n;
+        fail("activity '" + b.activity + "' has no parameter '" + k + "'" +
+             (list.empty() ? "" : " (it has " + list + ")"));
       }
+      for (const double x : v) check(k, x);
     }
   }
   double get(const std::string& k, double fallback) const {
     const auto it = b_.parameters.find(k);
     if (it == b_.parameters.end()) return fallback;
-    if (it->second.size() != 1)
-      throw InputError(Diagnostic{
-          file_, b_.position, "mission", "place " + b_.place + ": '" + k + "' is one number", {}});
+    if (it->second.size() != 1) fail("'" + k + "' is one number");
     return it->second[0];
   }
   std::vector<double> list(const std::string& k, std::vector<double> fallback) const {
@@ -46,8 +49,26 @@ class Params {
   }
 
  private:
+  void check(const std::string& k, double x) const {
+    const auto& r = known_.at(k);
+    const auto number = [](double v) {
+      std::string t = std::to_string(v);
+      t.erase(t.find_last_not_of('0') + 1);
+      if (!t.empty() && t.back() == '.') t.pop_back();
+      return t;
+    };
+    if (x < r.lo || x > r.hi || (r.whole && x != std::floor(x)))
+      fail("'" + k + "' is " + (r.whole ? "a whole number" : "a number") + " from " +
+           number(r.lo) + " to " + number(r.hi) + r.unit + ", not " + number(x));
+  }
+  [[noreturn]] void fail(const std::string& message) const {
+    throw InputError(
+        Diagnostic{file_, b_.position, "mission", "place " + b_.place + ": " + message, {}});
+  }
+
   const ActivityBinding& b_;
   const std::string& file_;
+  std::map<std::string, Range> known_;
 };
 
 // Remembered obstacle points are placed by dead reckoning: keep them this far from the body's
@@ -591,39 +612,56 @@ const char* activity_names() {
 
 std::unique_ptr<Activity> make_activity(const ActivityBinding& b, const std::string& file) {
   const auto& a = b.activity;
-  const auto with = [&](std::set<std::string> known) { return Params(b, file, std::move(known)); };
+  const auto with = [&](std::map<std::string, Range> known) {
+    return Params(b, file, std::move(known));
+  };
+  const Range count{0, 1000, true}, at_least_once{1, 1000, true};
   if (a == "wait") {
     with({});
     return std::make_unique<Wait>();
   }
   if (a == "search")
-    return std::make_unique<Search>(with({"sweep_deg"}).list("sweep_deg", {0, 40, -40, 80, -80}));
-  if (a == "turn_to_goal") return std::make_unique<TurnToGoal>(with({"min_deg"}).get("min_deg", 2));
-  if (a == "focus") return std::make_unique<Focus>(with({"tolerance_deg"}).get("tolerance_deg", 6));
+    return std::make_unique<Search>(
+        with({{"sweep_deg", {-90, 90, false, "° (the pan servo's range)"}}})
+            .list("sweep_deg", {0, 40, -40, 80, -80}));
+  if (a == "turn_to_goal")
+    return std::make_unique<TurnToGoal>(with({{"min_deg", {0, 90, false, "°"}}}).get("min_deg", 2));
+  if (a == "focus")
+    return std::make_unique<Focus>(
+        with({{"tolerance_deg", {0.1, 37, false, "° (half the camera's field)"}}})
+            .get("tolerance_deg", 6));
   if (a == "compute_distance") {
     with({});
     return std::make_unique<ComputeDistance>();
   }
   if (a == "walk_to_goal") {
-    const auto p = with({"reach_cm", "margin_cm", "explore_moves", "scan_deg"});
+    const auto p = with({{"reach_cm", {5, 100, false, " cm"}},
+                         {"margin_cm", {0, 100, false, " cm"}},
+                         {"explore_moves", count},
+                         {"scan_deg", {0, 90, false, "°"}}});
     return std::make_unique<WalkToGoal>(p.get("reach_cm", 19), p.get("margin_cm", 10),
                                         static_cast<int>(p.get("explore_moves", 4)),
                                         p.get("scan_deg", 0));
   }
   if (a == "knock_down")
-    return std::make_unique<KnockDown>(static_cast<int>(with({"attempts"}).get("attempts", 3)));
+    return std::make_unique<KnockDown>(
+        static_cast<int>(with({{"attempts", {1, 100, true}}}).get("attempts", 3)));
   if (a == "done") {
     with({});
     return std::make_unique<Done>();
   }
   if (a == "explore") {
-    const auto p = with({"search_every", "loop_visits", "escape_moves"});
+    const auto p = with(
+        {{"search_every", at_least_once}, {"loop_visits", at_least_once}, {"escape_moves", count}});
     return std::make_unique<Explore>(static_cast<int>(p.get("search_every", 4)),
                                      static_cast<int>(p.get("loop_visits", 4)),
                                      static_cast<int>(p.get("escape_moves", 0)));
   }
   if (a == "change_direction") {
-    const auto p = with({"turn_deg", "stop_cm", "scan_deg", "same_way_after"});
+    const auto p = with({{"turn_deg", {1, 180, false, "°"}},
+                         {"stop_cm", {0, 130, false, " cm"}},
+                         {"scan_deg", {0, 90, false, "°"}},
+                         {"same_way_after", count}});
     return std::make_unique<ChangeDirection>(p.get("turn_deg", 30), p.get("stop_cm", 15),
                                              p.get("scan_deg", 0),
                                              static_cast<int>(p.get("same_way_after", 0)));

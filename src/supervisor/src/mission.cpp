@@ -34,13 +34,19 @@ class MissionReader {
       else if (key == "description")
         m.description = v.as<std::string>();
       else if (key == "net")
-        m.net_path = resolve(v.as<std::string>());
+        m.net_path = resolve(v.as<std::string>()), m.net_at = mark(v);
       else if (key == "fis")
-        m.fis_path = resolve(v.as<std::string>());
-      else if (key == "time_limit_s")
+        m.fis_path = resolve(v.as<std::string>()), m.fis_at = mark(v);
+      else if (key == "time_limit_s") {
         m.time_limit_s = number(v, key);
-      else if (key == "cycle_limit")
-        m.cycle_limit = static_cast<int>(number(v, key));
+        if (!(m.time_limit_s > 0 && m.time_limit_s <= 1e6))
+          fail(v, "'time_limit_s' is a time from 0 to 1000000 s (exclusive of 0)");
+      } else if (key == "cycle_limit") {
+        const double cycles = number(v, key);
+        if (!(cycles >= 1 && cycles <= 1e8) || cycles != std::floor(cycles))
+          fail(v, "'cycle_limit' is a whole number of cycles from 1 to 100000000");
+        m.cycle_limit = static_cast<int>(cycles);
+      }
       else if (key == "obstacle_memory_motions") {
         const double motions = number(v, key);
         if (!(motions >= 0 && motions <= 1000) || motions != std::floor(motions))
@@ -59,10 +65,13 @@ class MissionReader {
         if (how != "turn_around" && how != "least_visited")
           fail(v, "'loop_break' is turn_around or least_visited");
         m.loops_to_least_visited = how == "least_visited";
-      } else if (key == "places")
+      } else if (key == "places") {
+        m.places_at = mark(kv.first);
         places(v, m);
-      else if (key == "transitions")
+      } else if (key == "transitions") {
+        m.transitions_at = mark(kv.first);
         transitions(v, m);
+      }
       else
         fail(kv.first, "unknown key '" + key +
                            "' (expected name, description, net, fis, places, transitions, "

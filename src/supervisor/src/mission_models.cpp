@@ -20,6 +20,8 @@ MissionModels::MissionModels(const std::string& mission_name_or_path)
     : mission(read_mission_file(resolve_mission(mission_name_or_path))),
       ir(perception::read_ir_calibration(shipped_model("ir-calibration.csv"))),
       fis_path(fis_of(mission)),
-      navigator(fuzzy::read_fll_file(fis_path), fis_path) {}
+      navigator(read_named_file(mission, "fis", fis_path, mission.fis_at,
+                                [](const std::string& p) { return fuzzy::read_fll_file(p); }),
+                fis_path) {}
 
 }  // namespace pfnav::supervisor

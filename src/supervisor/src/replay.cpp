@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <deque>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -62,14 +63,19 @@ class LoggedRobot final : public RobotPort {
 }  // namespace
 
 ReplayResult replay_log(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+    throw InputError(Diagnostic{path, {}, "replay", "cannot read the log (not a file)", {}});
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(Diagnostic{path, {}, "replay", "cannot read the log", {}});
   std::vector<nlohmann::json> lines;
+  std::vector<int> line_of;  // each JSON line's number in the file
   int line_no = 0;
   for (std::string text; std::getline(in, text);) {
     ++line_no;
     if (text.empty()) continue;
     try {
+      line_of.push_back(line_no);
       lines.push_back(nlohmann::json::parse(text));
     } catch (const nlohmann::json::parse_error& e) {
       throw InputError(Diagnostic{path,
@@ -82,9 +88,12 @@ ReplayResult replay_log(const std::string& path) {
   const auto fail = [&](int line, const std::string& m) {
     throw InputError(Diagnostic{path, {line, 1}, "replay", m, {}});
   };
-  if (lines.empty() || !lines[0].contains("pfnav_log"))
+  if (lines.empty() || !lines[0].is_object() || !lines[0].contains("pfnav_log"))
     fail(1, "no run-log header on the first line");
+  if (lines.size() < 2)
+    fail(line_no + 1, "the log has no cycles after its header: nothing to check");
   ReplayResult result;
+  std::size_t k = 0;  // the line being checked, for errors
   try {
     const auto& head = lines[0];
     MissionModels models(head.at("mission").get<std::string>());
@@ -99,7 +108,7 @@ ReplayResult replay_log(const std::string& path) {
     for (const auto& f : head.at("senses")) robot.frames.push_back(detail::frame_from_json(f));
     Supervisor sup(mission, ctx);
     result.mission = mission.name;
-    for (std::size_t k = 1; k < lines.size(); ++k) {
+    for (k = 1; k < lines.size(); ++k) {
       const auto& line = lines[k];
       robot.frames.clear();
       robot.commands.clear();
@@ -128,9 +137,9 @@ ReplayResult replay_log(const std::string& path) {
     }
     result.outcome = (ctx.finished ? ctx.finished : "unfinished");
   } catch (const nlohmann::json::exception& e) {
-    fail(0, std::string("malformed log: ") + e.what());
+    fail(line_of[std::min(k, line_of.size() - 1)], std::string("malformed log: ") + e.what());
   } catch (const std::out_of_range& e) {
-    fail(0, std::string("malformed log: ") + e.what());
+    fail(line_of[std::min(k, line_of.size() - 1)], std::string("malformed log: ") + e.what());
   }
   return result;
 }

@@ -10,7 +10,9 @@
 namespace pfnav::supervisor {
 
 Supervisor::Supervisor(const MissionFile& mission, Context& ctx) : mission_(mission), ctx_(ctx) {
-  net_ = std::make_unique<petri::Net>(petri::read_pnml_file(mission.net_path));
+  net_ = std::make_unique<petri::Net>(
+      read_named_file(mission, "net", mission.net_path, mission.net_at,
+                      [](const std::string& p) { return petri::read_pnml_file(p); }));
   const auto& net = *net_;
   std::vector<Diagnostic> problems;
   const auto problem = [&](SourcePosition at, std::string m) {
@@ -48,12 +50,13 @@ Supervisor::Supervisor(const MissionFile& mission, Context& ctx) : mission_(miss
   }
   for (std::size_t p = 0; p < net.place_count(); ++p) {
     if (!activity_[p])
-      problem({}, "place " + net.place(p).id + " (" + net.place(p).name + ") has no activity");
+      problem(mission.places_at,
+              "place " + net.place(p).id + " (" + net.place(p).name + ") has no activity");
   }
   for (std::size_t t = 0; t < net.transition_count(); ++t) {
     if (!guard_[t])
-      problem({}, "transition " + net.transition(t).id + " (" + net.transition(t).name +
-                      ") has no guard");
+      problem(mission.transitions_at, "transition " + net.transition(t).id + " (" +
+                                          net.transition(t).name + ") has no guard");
   }
   if (!problems.empty()) throw InputError(std::move(problems));
   order_.resize(net.transition_count());

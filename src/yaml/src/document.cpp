@@ -100,7 +100,10 @@ YAML::Node load(std::string_view text, const std::string& file, const std::strin
       Checker checker(file, category, limits.max_nodes);
       parser.HandleNextDocument(checker);
     }
-    return YAML::Load(copy);
+    auto root = YAML::Load(copy);
+    if (!root || root.IsNull())
+      throw fail({1, 1}, "the file has no YAML content (a " + category + " file is a mapping)");
+    return root;
   } catch (const YAML::Exception& e) {  // syntax, and yaml-cpp's nesting limit
     throw fail(at(e.mark), e.msg);
   }

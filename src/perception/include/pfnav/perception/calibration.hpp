@@ -17,7 +17,10 @@ struct PowerFit {
 };
 
 // samples: (pixels, distance cm); pixels must be positive. At least 3 samples.
-PowerFit fit_power_law(const std::vector<std::pair<double, double>>& samples);
+// `source` names the samples in errors (the CSV file). InputError when they cannot determine the
+// three constants: fewer than 3 samples, or fewer than 3 different pixel counts.
+PowerFit fit_power_law(const std::vector<std::pair<double, double>>& samples,
+                       const std::string& source = "<samples>");
 
 // A CSV of "distance_cm,pixels" rows ('#' comments, an optional header); InputError naming the
 // file and line.

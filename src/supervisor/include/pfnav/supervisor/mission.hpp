@@ -28,6 +28,9 @@ struct TransitionBinding {
 struct MissionFile {
   std::string name, description, file;
   std::string net_path, fis_path;  // resolved against the mission file's folder
+  // Where the file set them: errors about the files they name, or about bindings that are
+  // missing, point there.
+  SourcePosition net_at, fis_at, places_at, transitions_at;
   std::vector<ActivityBinding> activities;
   std::vector<TransitionBinding> transitions;
   double time_limit_s = 900;
@@ -49,6 +52,30 @@ struct MissionFile {
 };
 
 MissionFile read_mission_file(const std::string& path);
+
+// read(path) of a file a mission names by `key` (net, fis): an InputError about that file
+// points at the key too, and says how the relative path was resolved.
+template <class Read>
+auto read_named_file(const MissionFile& m, const char* key, const std::string& path,
+                     const SourcePosition& at, Read&& read) -> decltype(read(path)) {
+  try {
+    return read(path);
+  } catch (const InputError& e) {
+    auto diagnostics = e.diagnostics();
+    const std::string where = "named by '" + std::string(key) + ":' at " + m.file + ":" +
+                              std::to_string(at.line) + ":" + std::to_string(at.column) +
+                              " (a relative path is from the mission file's folder)";
+    if (!diagnostics.empty() && diagnostics.front().category == "io") {
+      diagnostics = {Diagnostic{m.file, at, "mission",
+                                "'" + std::string(key) + ":' names " + path +
+                                    ", which cannot be read",
+                                "a relative path is from the mission file's folder"}};
+    } else if (!diagnostics.empty()) {
+      diagnostics.front().hint = where;
+    }
+    throw InputError(std::move(diagnostics));
+  }
+}
 MissionFile read_mission(const std::string& yaml_text, const std::string& file);
 // "paper", "robust" (models/mission-NAME.yaml) or a path.
 std::string resolve_mission(const std::string& name_or_path);
