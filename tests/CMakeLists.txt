@@ -9,6 +9,7 @@ add_subdirectory(realtime)
 add_subdirectory(link)
 add_subdirectory(monitor)
 add_subdirectory(yaml)
+add_subdirectory(mutation)
 
 # The dashboard end to end in headless Chromium (web/e2e): skipped (77) without Chromium, the
 # npm packages or the dashboard build, which scripts/setup provides.

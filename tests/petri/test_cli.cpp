@@ -47,6 +47,11 @@ Run run_shell(const std::string& line) {
   return run_command("sh -c '" + line + "'");
 }
 
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
 std::string write_temp(const std::string& name, const std::string& text) {
   const auto path = ::testing::TempDir() + "/" + std::to_string(getpid()) + "_" + name;
   std::ofstream(path) << text;
@@ -311,6 +316,74 @@ TEST(Cli, AnalyzeThatRunsOutOfMemoryReportsWhatItHasAndExits3) {
             std::string::npos);
   EXPECT_EQ(j["places"], 3);  // the structural part is all there
 #endif
+}
+
+// Inputs that were accepted in silence (exit 0) or failed without a place (issue 15, #13, #14).
+TEST(Cli, OddInputsAreLocatedErrorsNotSilentSuccesses) {
+  const std::string models = std::string(PFNAV_SOURCE_DIR) + "/models/";
+  // A lossy conversion is refused, and says what it would lose.
+  const auto fis = run("fis convert " + models + "wall-follower.fll -o " +
+                       write_temp("wf.fis", ""));
+  EXPECT_EQ(fis.exit_code, 2);
+  EXPECT_NE(fis.err.find("- lock-range: true"), std::string::npos) << fis.err;
+  EXPECT_EQ(run("fis convert " + models + "wall-follower.fll --lossy -o " +
+                write_temp("wf2.fis", ""))
+                .exit_code,
+            0);
+  EXPECT_EQ(run("fis convert " + models + "wall-follower.fll -o " + write_temp("wf.fll", ""))
+                .exit_code,
+            0);
+  // An empty FLL.
+  EXPECT_NE(run("fis eval " + write_temp("empty.fll", "") + " --input front=50").err.find(
+                "empty.fll:1:1: error: [fll] not a fuzzylite engine"),
+            std::string::npos);
+  // A log with only its header.
+  const auto log = write_temp("full.log", "");
+  ASSERT_EQ(run("run --world u-trap --seed 3 --log " + log).exit_code, 0);
+  std::ifstream in(log);
+  std::string header;
+  std::getline(in, header);
+  const auto only = run("replay " + write_temp("header.log", header + "\n"));
+  EXPECT_EQ(only.exit_code, 2);
+  EXPECT_NE(only.err.find("no cycles after its header"), std::string::npos) << only.err;
+  // Mission values out of range, at their place.
+  const auto paper = read_file(models + "mission-paper.yaml");
+  const auto with = [&](const std::string& from, const std::string& to) {
+    auto text = paper;
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    for (const char* key_text : {"net: ", "fis: "})  // the models stay where they are
+      text.replace(text.find(key_text), 5, std::string(key_text) + models);
+    return write_temp("mission.yaml", text);
+  };
+  const auto mission_error = [&](const std::string& from, const std::string& to) {
+    return run("run --mission " + with(from, to)).err;
+  };
+  EXPECT_NE(mission_error("reach_cm: 19", "reach_cm: 0").find("'reach_cm' is a number from 5 to 100 cm, not 0"),
+            std::string::npos);
+  EXPECT_NE(mission_error("sweep_deg: [0, 40", "sweep_deg: [0, 400").find("'sweep_deg' is a number from -90 to 90"),
+            std::string::npos);
+  EXPECT_NE(mission_error("search_every: 4", "search_every: -4").find("'search_every' is a whole number from 1 to 1000, not -4"),
+            std::string::npos);
+  // A seed of -1 is not 2^64 - 1.
+  EXPECT_EQ(run("run --seed -1").exit_code, 2);
+  // A PNML position that is no finite number.
+  auto pnml = read_file(pfnav::testing::paper_net_path());
+  const auto x = pnml.find("x=\"");
+  ASSERT_NE(x, std::string::npos);
+  pnml.replace(x, 3, "x=\"1e309");
+  const auto dot = run("analyze " + write_temp("inf.pnml", pnml) + " --dot " + write_temp("inf.dot", ""));
+  EXPECT_EQ(dot.exit_code, 2);
+  EXPECT_NE(dot.err.find("a position's x and y are finite numbers"), std::string::npos) << dot.err;
+  // A misspelt command.
+  EXPECT_NE(run("anlyze x").err.find("did you mean 'analyze'?"), std::string::npos);
+  // A world whose name is not UTF-8: refused where it is read, not an internal error later.
+  auto world = read_file(std::string(PFNAV_SOURCE_DIR) + "/worlds/empty.yaml");
+  world.replace(world.find("name: "), 6, "name: \xff\xfe");
+  const auto bad = run("run --json --world " + write_temp("bad-name.yaml", world));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("not UTF-8 text"), std::string::npos) << bad.err;
 }
 
 TEST(Cli, ReplayChecksALoggedRun) {

@@ -212,6 +212,7 @@ class FclReader {
                       ? static_cast<Variable&>(find(engine_.inputs, name, body[0].second, "input"))
                       : find(engine_.outputs, name, body[0].second, "output");
     OutputVariable* out = input ? nullptr : static_cast<OutputVariable*>(&v);
+    if (out) out->aggregation_at = out->defuzzifier_at = {body[0].second, 1};
     for (std::size_t i = 1; i < body.size(); ++i) {
       const auto& [line, at] = body[i];
       std::istringstream words(line);
@@ -232,8 +233,10 @@ class FclReader {
         v.terms.push_back(term(line, at));
       } else if (out && key == "METHOD") {
         out->defuzzifier.kind = from_fcl(kDefuzzifiers, value_of(line, at));
+        out->defuzzifier_at = {at, 1};
       } else if (out && key == "ACCU") {
         out->aggregation = from_fcl(kNorms, value_of(line, at));
+        out->aggregation_at = {at, 1};
       } else if (out && key == "DEFAULT") {
         const std::string value = value_of(line, at);
         const auto bar = value.find('|');
@@ -286,16 +289,17 @@ class FclReader {
     RuleBlock& b = engine_.rule_blocks.emplace_back();
     b.name = name;
     b.activation = "General";
+    b.position = b.conjunction_at = b.disjunction_at = b.implication_at = {body[0].second, 1};
     const std::size_t index = engine_.rule_blocks.size() - 1;
     for (std::size_t i = 1; i < body.size(); ++i) {
       const auto& [line, at] = body[i];
       const std::string key = line.substr(0, line.find_first_of(" :"));
       if (key == "AND")
-        b.conjunction = from_fcl(kNorms, value_of(line, at));
+        b.conjunction = from_fcl(kNorms, value_of(line, at)), b.conjunction_at = {at, 1};
       else if (key == "OR")
-        b.disjunction = from_fcl(kNorms, value_of(line, at));
+        b.disjunction = from_fcl(kNorms, value_of(line, at)), b.disjunction_at = {at, 1};
       else if (key == "ACT")
-        b.implication = from_fcl(kNorms, value_of(line, at));
+        b.implication = from_fcl(kNorms, value_of(line, at)), b.implication_at = {at, 1};
       else if (key == "ENABLED")
         b.enabled = boolean(value_of(line, at), at);
       else if (key == "RULE")

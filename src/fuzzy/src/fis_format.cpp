@@ -299,6 +299,7 @@ class FisReader {
       line.erase(std::remove(line.begin(), line.end(), '\''), line.end());
       if (line.rfind("[System]", 0) == 0) {
         section_ = Section::kSystem;
+        system_at_ = {line_no, 1};
       } else if (line.rfind("[Input", 0) == 0) {
         section_ = Section::kInput;
         engine_.inputs.emplace_back();
@@ -308,6 +309,7 @@ class FisReader {
       } else if (line.rfind("[Rules]", 0) == 0) {
         section_ = Section::kRules;
         block = &engine_.rule_blocks.emplace_back();
+        block->position = {line_no, 1};
       } else if (section_ == Section::kNone) {
         fail(line_no, "line '" + line + "' is in no section ([System], [InputN], ...)");
       } else if (section_ == Section::kRules) {
@@ -316,7 +318,10 @@ class FisReader {
         property(line, line_no);
       }
     }
-    if (!block) block = &engine_.rule_blocks.emplace_back();
+    if (!block) {
+      block = &engine_.rule_blocks.emplace_back();
+      block->position = system_at_;
+    }
     configure(*block);
     for (const auto& [text, at] : rule_lines_) block->rules.push_back(rule(text, at));
     return std::move(engine_);
@@ -342,15 +347,15 @@ class FisReader {
       if (key == "Name")
         engine_.name = value;
       else if (key == "AndMethod")
-        and_ = value;
+        and_ = value, and_at_ = {at, 1};
       else if (key == "OrMethod")
-        or_ = value;
+        or_ = value, or_at_ = {at, 1};
       else if (key == "ImpMethod")
-        imp_ = value;
+        imp_ = value, imp_at_ = {at, 1};
       else if (key == "AggMethod")
-        agg_ = value;
+        agg_ = value, agg_at_ = {at, 1};
       else if (key == "DefuzzMethod")
-        defuzz_ = value;
+        defuzz_ = value, defuzz_at_ = {at, 1};
       else if (key != "Type" && key != "Version" && key != "NumInputs" && key != "NumOutputs" &&
                key != "NumRules" && key != "NumMFs")
         fail(at, "unknown [System] key '" + key + "'");
@@ -427,9 +432,14 @@ class FisReader {
     block.conjunction = from_fis(kNorms, and_);
     block.disjunction = from_fis(kNorms, or_);
     block.implication = from_fis(kNorms, imp_);
+    block.conjunction_at = and_at_.line ? and_at_ : system_at_;
+    block.disjunction_at = or_at_.line ? or_at_ : system_at_;
+    block.implication_at = imp_at_.line ? imp_at_ : system_at_;
     block.activation = "General";
     for (auto& o : engine_.outputs) {
       o.aggregation = from_fis(kNorms, agg_);
+      o.aggregation_at = agg_at_.line ? agg_at_ : system_at_;
+      o.defuzzifier_at = defuzz_at_.line ? defuzz_at_ : system_at_;
       o.defuzzifier.kind = from_fis(kDefuzzifiers, defuzz_);
       o.defuzzifier.resolution = 100;
       o.defuzzifier.type = "Automatic";
@@ -516,6 +526,7 @@ class FisReader {
   Engine engine_;
   Section section_ = Section::kNone;
   std::string and_, or_, imp_, agg_, defuzz_;
+  SourcePosition system_at_{1, 1}, and_at_, or_at_, imp_at_, agg_at_, defuzz_at_;
   std::vector<std::pair<std::string, int>> rule_lines_;
 };
 

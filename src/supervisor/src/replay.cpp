@@ -1,5 +1,6 @@
 #include "pfnav/supervisor/replay.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <filesystem>
@@ -79,10 +80,13 @@ ReplayResult replay_log(const std::string& path) {
       lines.push_back(nlohmann::json::parse(text));
     } catch (const nlohmann::json::parse_error& e) {
       throw InputError(Diagnostic{path,
-                                  {line_no, static_cast<int>(e.byte)},
+                                  {line_no, std::max(1, static_cast<int>(e.byte))},
                                   "replay",
                                   "not a JSON line (a run log is one JSON object per line)",
                                   {}});
+    } catch (const nlohmann::json::exception& e) {  // a number past a double's range, say
+      throw InputError(Diagnostic{path, {line_no, 1}, "replay",
+                                  std::string("not a line of a run log: ") + e.what(), {}});
     }
   }
   const auto fail = [&](int line, const std::string& m) {

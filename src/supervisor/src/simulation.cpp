@@ -77,12 +77,17 @@ FaultProfile read_fault_profile(const std::string& name_or_path) {
                                 "no such fault profile, and no shipped one of that name (none, "
                                 "paper, harsh)",
                                 {}});
+  yaml::load_file(path, "faults");  // refused by its size or kind before it is read whole
+  return parse_fault_profile(read_text_file(path), path);
+}
+
+FaultProfile parse_fault_profile(const std::string& text, const std::string& path) {
   FaultProfile f;
   const auto fail = [&](const YAML::Node& n, const std::string& m) {
     throw InputError(Diagnostic{path, {n.Mark().line + 1, n.Mark().column + 1}, "faults", m, {}});
   };
   try {
-    const YAML::Node root = yaml::load_file(path, "faults");
+    const YAML::Node root = yaml::load(text, path, "faults");
     if (!root.IsMap()) fail(root, "a fault profile is a mapping (name, falls)");
     for (const auto& kv : root) {
       const auto key = kv.first.as<std::string>();
@@ -92,7 +97,7 @@ FaultProfile read_fault_profile(const std::string& name_or_path) {
         for (const auto& p : kv.second) {
           const auto k = p.first.as<std::string>();
           const double v = p.second.as<double>();
-          if (v < 0 || v > 1) fail(p.second, "'falls." + k + "' is a probability (0 to 1)");
+          if (!(v >= 0 && v <= 1)) fail(p.second, "'falls." + k + "' is a probability (0 to 1)");
           if (k == "per_step")
             f.fall_per_step = v;
           else if (k == "on_bump")

@@ -94,6 +94,7 @@ struct FaultProfile {
   double fall_per_step = 0, fall_on_bump = 0;
 };
 FaultProfile read_fault_profile(const std::string& name_or_path);
+FaultProfile parse_fault_profile(const std::string& text, const std::string& file);
 
 // The run's JSON object (docs/cli.md, contract).
 std::string run_json(const RunResult& r);
