@@ -180,6 +180,13 @@ class Mutator {
 };
 
 struct Reader {
+  Reader(std::string n, std::string e, std::vector<std::string> s, std::string c,
+         std::string r = "")
+      : name(std::move(n)),
+        extension(std::move(e)),
+        seeds(std::move(s)),
+        command(std::move(c)),
+        runtime_refusal(std::move(r)) {}
   std::string name, extension;
   std::vector<std::string> seeds;  // file contents
   // The command line for a file (the file's path is appended where {} stands).
