@@ -29,9 +29,9 @@ extern "C" {
 #define PFL_MAX_REGIONS 6u /* the largest colour regions a sensor frame carries */
 
 typedef enum {
-  PFL_SENSOR = 1,   /* robot -> PC: IR, pan, flags, colour regions */
-  PFL_COMMAND = 2,  /* PC -> robot: one motion; retransmitted until its status says done */
-  PFL_STATUS = 3,   /* robot -> PC: the state and outcome of a command */
+  PFL_SENSOR = 1,    /* robot -> PC: IR, pan, flags, colour regions */
+  PFL_COMMAND = 2,   /* PC -> robot: one motion; retransmitted until its status says done */
+  PFL_STATUS = 3,    /* robot -> PC: the state and outcome of a command */
   PFL_HEARTBEAT = 4, /* either way: "still here" when there is nothing else to send */
   PFL_HELLO = 5,     /* PC -> robot, session 0: open a session (u32 nonce of the PC's) */
   PFL_WELCOME = 6    /* robot -> PC: the session opened, its id in the header (nonce echoed) */
@@ -39,7 +39,7 @@ typedef enum {
 
 typedef struct {
   uint8_t type, seq, ack, length;
-  uint32_t session; /* 0 in a HELLO; the robot's id of the session in every other frame */
+  uint32_t session;      /* 0 in a HELLO; the robot's id of the session in every other frame */
   uint8_t authenticated; /* decoded: the frame carried a tag (in tag); encode: add one */
   uint8_t tag[PFL_TAG_SIZE];
   uint8_t payload[PFL_MAX_PAYLOAD];

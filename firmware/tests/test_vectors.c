@@ -36,7 +36,7 @@ static size_t expected_bytes(const char* line, uint8_t* out, size_t cap) {
 }
 
 static const uint8_t vector_key[PFL_KEY_SIZE] = {0, 1, 2,  3,  4,  5,  6,  7,
-                                                  8, 9, 10, 11, 12, 13, 14, 15};
+                                                 8, 9, 10, 11, 12, 13, 14, 15};
 
 /* Encodes f (with the vectors' key when the line says key=1) to the expected bytes, and decodes
  * those bytes back into *decoded: one frame, with the same session, authentic under the key. */

@@ -70,8 +70,11 @@ bool same_result(const Row& a, const Row& b) {
 
 // What decides a run's result besides its seed: written first in an --out file.
 nlohmann::json parameters_of(const BatchOptions& o) {
-  nlohmann::json p{{"mission", o.run.mission}, {"world", o.run.world}, {"body", o.run.body},
-                   {"faults", o.run.faults},   {"link", o.link}};
+  nlohmann::json p{{"mission", o.run.mission},
+                   {"world", o.run.world},
+                   {"body", o.run.body},
+                   {"faults", o.run.faults},
+                   {"link", o.link}};
   if (!o.link.empty()) {
     p["link_faults"] = o.link_setup.faults;
     p["protocol"] = o.link_setup.protocol;
@@ -91,7 +94,8 @@ std::string differences(const nlohmann::json& file, const nlohmann::json& wanted
     out += key + " " + there.dump() + " there, " + value.dump() + " here";
   }
   for (const auto& [key, value] : file.items())
-    if (!wanted.contains(key)) out += (out.empty() ? "" : "; ") + key + " " + value.dump() + " there";
+    if (!wanted.contains(key))
+      out += (out.empty() ? "" : "; ") + key + " " + value.dump() + " there";
   return out;
 }
 
@@ -146,7 +150,9 @@ std::map<std::uint64_t, Row> merge_results(const std::vector<std::string>& files
     const auto file = read_results(f);
     if (file.parameters) {
       if (parameters && *parameters != *file.parameters)
-        throw InputError(Diagnostic{f, {}, "batch",
+        throw InputError(Diagnostic{f,
+                                    {},
+                                    "batch",
                                     "its runs were made with other parameters than " + first +
                                         "'s: " + differences(*file.parameters, *parameters),
                                     {}});
@@ -154,19 +160,23 @@ std::map<std::uint64_t, Row> merge_results(const std::vector<std::string>& files
       parameters = file.parameters;
     }
     for (const auto& [seed, r] : file.rows) {
-      if (!rows.empty() && (rows.begin()->second.mission != r.mission ||
-                            rows.begin()->second.world != r.world))
-        throw InputError(Diagnostic{f, {}, "batch",
+      if (!rows.empty() &&
+          (rows.begin()->second.mission != r.mission || rows.begin()->second.world != r.world))
+        throw InputError(Diagnostic{f,
+                                    {},
+                                    "batch",
                                     "mixes mission '" + r.mission + "' in world '" + r.world +
                                         "' with '" + rows.begin()->second.mission + "' in '" +
                                         rows.begin()->second.world + "'",
                                     {}});
       const auto [it, fresh] = rows.emplace(seed, r);
       if (!fresh && !same_result(it->second, r))
-        throw InputError(Diagnostic{f, {}, "batch",
-                                    "seed " + std::to_string(seed) +
-                                        " has another result than in the files before it",
-                                    {}});
+        throw InputError(Diagnostic{
+            f,
+            {},
+            "batch",
+            "seed " + std::to_string(seed) + " has another result than in the files before it",
+            {}});
     }
   }
   return rows;
@@ -180,7 +190,9 @@ class FileLock {
     if (fd_ < 0) throw InputError(Diagnostic{path, {}, "io", "cannot open the file", {}});
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
       ::close(fd_);
-      throw InputError(Diagnostic{path, {}, "batch",
+      throw InputError(Diagnostic{path,
+                                  {},
+                                  "batch",
                                   "another pfnav batch is writing this file; wait for it, or "
                                   "use another --out",
                                   {}});
@@ -305,19 +317,25 @@ void add_batch_command(CLI::App& app, int& exit_code) {
       std::error_code error;
       const bool written = std::filesystem::file_size(o->out, error) > 0 && !error;
       if (written && !o->resume)
-        throw InputError(Diagnostic{o->out, {}, "batch",
+        throw InputError(Diagnostic{o->out,
+                                    {},
+                                    "batch",
                                     "already has runs: --resume to go on with them, or another "
                                     "--out",
                                     {}});
       if (written) {
         auto file = read_results(o->out);
         if (!file.parameters)
-          throw InputError(Diagnostic{o->out, {}, "batch",
+          throw InputError(Diagnostic{o->out,
+                                      {},
+                                      "batch",
                                       "written without the batch's parameters (an older pfnav): "
                                       "it cannot be resumed safely; start another --out",
                                       {}});
         if (*file.parameters != parameters)
-          throw InputError(Diagnostic{o->out, {}, "batch",
+          throw InputError(Diagnostic{o->out,
+                                      {},
+                                      "batch",
                                       "its runs were made with other parameters: " +
                                           differences(*file.parameters, parameters),
                                       {}});

@@ -119,8 +119,7 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
   cmd->callback([o, &exit_code] {
     const auto samples =
         o->csv.empty() ? simulate(*o) : perception::read_calibration_samples(o->csv);
-    const auto fit =
-        perception::fit_power_law(samples, o->csv.empty() ? "<simulation>" : o->csv);
+    const auto fit = perception::fit_power_law(samples, o->csv.empty() ? "<simulation>" : o->csv);
     if (o->json) {
       std::printf(
           "{ \"samples\": %zu, \"source\": \"%s\", \"a\": %.4f, \"b\": %.6f, \"c\": %.4f, "

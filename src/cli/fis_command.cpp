@@ -209,8 +209,8 @@ std::string conversion_losses(const fuzzy::Engine& before, const fuzzy::Engine& 
   std::vector<std::vector<int>> common(a.size() + 1, std::vector<int>(b.size() + 1, 0));
   for (std::size_t i = a.size(); i-- > 0;)
     for (std::size_t k = b.size(); k-- > 0;)
-      common[i][k] = a[i] == b[k] ? common[i + 1][k + 1] + 1
-                                  : std::max(common[i + 1][k], common[i][k + 1]);
+      common[i][k] =
+          a[i] == b[k] ? common[i + 1][k + 1] + 1 : std::max(common[i + 1][k], common[i][k + 1]);
   std::vector<std::string> changes;  // what changes the computation first, descriptions last
   int descriptions = 0;
   const auto note = [&](char sign, const std::string& line) {
@@ -232,7 +232,8 @@ std::string conversion_losses(const fuzzy::Engine& before, const fuzzy::Engine& 
   }
   std::string out;
   for (std::size_t c = 0; c < changes.size() && c < 8; ++c) out += changes[c];
-  if (changes.size() > 8) out += "\n  ... and " + std::to_string(changes.size() - 8) + " more lines";
+  if (changes.size() > 8)
+    out += "\n  ... and " + std::to_string(changes.size() - 8) + " more lines";
   if (descriptions > 0) out += "\n  and " + std::to_string(descriptions) + " description lines";
   return out;
 }
@@ -302,9 +303,12 @@ void add_fis_command(CLI::App& app, int& exit_code) {
     // What the written file holds, read back: a model that differs is a lossy conversion.
     const auto lost = conversion_losses(engine, fuzzy::read_model(text, format, *convert_out));
     if (!lost.empty() && !*convert_lossy)
-      throw InputError(Diagnostic{*convert_out, {}, "convert",
+      throw InputError(Diagnostic{*convert_out,
+                                  {},
+                                  "convert",
                                   "this format cannot hold the whole model; read back, its FLL "
-                                  "would differ (- lost, + instead):" + lost,
+                                  "would differ (- lost, + instead):" +
+                                      lost,
                                   "--lossy writes it anyway"});
     if (*convert_out == "-") {
       std::cout << text;

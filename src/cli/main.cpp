@@ -1,8 +1,8 @@
 #include <algorithm>
 #include <exception>
+#include <iostream>
 #include <string>
 #include <vector>
-#include <iostream>
 
 #include "commands.hpp"
 #include "pfnav/common/diagnostic.hpp"
@@ -59,7 +59,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const auto known = [&](const std::string& name) {
-      const auto subs = app.get_subcommands([&](const CLI::App* sub) { return sub->check_name(name); });
+      const auto subs =
+          app.get_subcommands([&](const CLI::App* sub) { return sub->check_name(name); });
       return !subs.empty();
     };
     if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {

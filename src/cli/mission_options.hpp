@@ -9,8 +9,6 @@
 
 namespace pfnav::cli {
 
-
-
 enum class MissionOptions { kAll, kBodyOnly };  // kBodyOnly: the robot's side (no --mission)
 
 inline void add_mission_options(
@@ -27,9 +25,7 @@ inline void add_mission_options(
   cmd.add_option("--faults", o.faults,
                  "a fault profile for the body: none / paper / harsh, or a file")
       ->capture_default_str();
-  cmd.add_option("--seed", o.seed, seed_help)
-      ->capture_default_str()
-      ->check(non_negative_integer());
+  cmd.add_option("--seed", o.seed, seed_help)->capture_default_str()->check(non_negative_integer());
 }
 
 // Installs SIGINT and SIGTERM handlers (once) and tells whether either has come.

@@ -110,16 +110,19 @@ TEST(Fll, ErrorsNameLineAndColumn) {
 // each a located error (issue 15, #13 and #14).
 TEST(Fll, ModelsThatWouldComputeNothingAreRefused) {
   const std::string x = "Engine: e\nInputVariable: x\n  range: 0 1\n  term: A Triangle 0 0.5 1\n";
-  const std::string y = "OutputVariable: y\n  range: 0 1\n  aggregation: Maximum\n"
-                        "  defuzzifier: Centroid 100\n  term: B Triangle 0 0.5 1\n";
-  EXPECT_EQ(error_of(""), "m.fll:1:1: error: [fll] not a fuzzylite engine: no 'Engine:' line (the "
-                          "file is empty)");
+  const std::string y =
+      "OutputVariable: y\n  range: 0 1\n  aggregation: Maximum\n"
+      "  defuzzifier: Centroid 100\n  term: B Triangle 0 0.5 1\n";
+  EXPECT_EQ(error_of(""),
+            "m.fll:1:1: error: [fll] not a fuzzylite engine: no 'Engine:' line (the "
+            "file is empty)");
   EXPECT_EQ(error_of(x), "m.fll:1:1: error: [fll] the engine has no output variable");
   // No implication: every output would be nan.
   EXPECT_EQ(error_of(x + y + "RuleBlock: r\n  rule: if x is A then y is B\n"),
             "m.fll:10:1: error: [fis] rule block 'r' has no implication operator (its outputs are "
             "defuzzified by area: add 'implication: Minimum', say)");
-  const std::string ok = x + y + "RuleBlock: r\n  implication: Minimum\n  rule: if x is A then y is B\n";
+  const std::string ok =
+      x + y + "RuleBlock: r\n  implication: Minimum\n  rule: if x is A then y is B\n";
   EXPECT_EQ(error_of(ok), "accepted");
   // CR-only line ends (classic Mac) read as lines, not as one empty engine.
   std::string cr = ok;
@@ -134,15 +137,18 @@ TEST(Fll, ModelsThatWouldComputeNothingAreRefused) {
             "m.fll:3:12: error: [fll] the range's maximum must be greater than its minimum (1)");
   EXPECT_EQ(error_of("Engine: e\nInputVariable: x\n  term: A Triangle 0 inf 1\n"),
             "m.fll:3:22: error: [fll] a term's parameters are finite numbers, not inf");
-  EXPECT_EQ(error_of(x + y + "RuleBlock: r\n  implication: Minimum\n  rule: if x is A then y is B with -0.5\n"),
-            "m.fll:12:36: error: [fll] rule: a rule's weight is a number from 0 to 1, not '-0.5'");
+  EXPECT_EQ(
+      error_of(x + y +
+               "RuleBlock: r\n  implication: Minimum\n  rule: if x is A then y is B with -0.5\n"),
+      "m.fll:12:36: error: [fll] rule: a rule's weight is a number from 0 to 1, not '-0.5'");
   // One misspelt operator is one error, where it is (it was 73 lines, none placed).
   std::string rules;
   for (int i = 0; i < 20; ++i) rules += "  rule: if x is A and x is A then y is B\n";
-  EXPECT_EQ(error_of(x + y + "RuleBlock: r\n  conjunction: Minimumm\n  implication: Minimum\n" + rules),
-            "m.fll:11:16: error: [fll] unknown conjunction 'Minimumm' (a T-norm: Minimum, "
-            "AlgebraicProduct, BoundedDifference, DrasticProduct, EinsteinProduct, "
-            "HamacherProduct, NilpotentMinimum, or none)");
+  EXPECT_EQ(
+      error_of(x + y + "RuleBlock: r\n  conjunction: Minimumm\n  implication: Minimum\n" + rules),
+      "m.fll:11:16: error: [fll] unknown conjunction 'Minimumm' (a T-norm: Minimum, "
+      "AlgebraicProduct, BoundedDifference, DrasticProduct, EinsteinProduct, "
+      "HamacherProduct, NilpotentMinimum, or none)");
   // Binary garbage is escaped, not echoed.
   EXPECT_EQ(error_of("Engine: e\nInputVariable: x\n  range: \x1b[2J 1\n"),
             "m.fll:3:10: error: [fll] expected a number, found '\\x1B[2J'");

@@ -89,8 +89,8 @@ void pc_that_dies(Transport& pc, int commands, std::optional<LinkKey> key = std:
   LinkedRobot linked(pc, options);
   ASSERT_TRUE(linked.connect(milliseconds(2000)));
   for (int i = 0; i < commands; ++i)
-    linked.execute(robot::Command{i % 2 ? robot::Motion::kTurnLeft : robot::Motion::kWalkShort,
-                                  30});
+    linked.execute(
+        robot::Command{i % 2 ? robot::Motion::kTurnLeft : robot::Motion::kWalkShort, 30});
 }
 
 // The case: a second PC after the first was interrupted is obeyed, and finds the robot
@@ -286,8 +286,8 @@ TEST(LinkSessions, ASecondUdpSenderNeitherSteersTheRobotNorReachesThePc) {
       const auto wire = encode(f, bytes);
       s.send_to("127.0.0.1:" + std::to_string(port), {wire.begin(), wire.end()});
       // To the PC: a status "fell" for its command and a sensor frame saying it lies down.
-      pfl_status st{static_cast<std::uint8_t>(linked.stats().commands), PFL_DONE, 1, 0, 0,
-                    PFL_OUT_FELL};
+      pfl_status st{
+          static_cast<std::uint8_t>(linked.stats().commands), PFL_DONE, 1, 0, 0, PFL_OUT_FELL};
       pfl_pack_status(&st, &f);
       f.session = linked.session();
       const auto status = encode(f, bytes);

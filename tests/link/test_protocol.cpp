@@ -397,8 +397,8 @@ TEST(RobotSession, FramesOfAnotherSessionOrOutsideTheWindowNeverExecute) {
   Session s;
   ASSERT_EQ(s.hello(5), PFL_ROBOT_SESSION);
   const auto old = s.r.session;
-  for (int q = 1; q <= 255; ++q) ASSERT_EQ(s.command(static_cast<std::uint8_t>(q), old),
-                                           PFL_ROBOT_EXECUTE);
+  for (int q = 1; q <= 255; ++q)
+    ASSERT_EQ(s.command(static_cast<std::uint8_t>(q), old), PFL_ROBOT_EXECUTE);
   s.now += 500;
   pfl_robot_watchdog(&s.r, s.now);
   ASSERT_EQ(s.hello(9, 1234), PFL_ROBOT_SESSION);

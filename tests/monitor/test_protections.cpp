@@ -68,7 +68,8 @@ struct Raw {
   Raw(const Raw&) = delete;
   Raw& operator=(const Raw&) = delete;
   bool send(const std::string& bytes) const {
-    return ::send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(bytes.size());
+    return ::send(fd, bytes.data(), bytes.size(), MSG_NOSIGNAL) ==
+           static_cast<ssize_t>(bytes.size());
   }
   // Until the server closes, or `want` shows up, or the timeout.
   std::string read(const std::string& want = "") const {
@@ -101,8 +102,8 @@ TEST(MonitorProtections, NoPathAClientNamesIsReadOrEchoed) {
   auto c = s.client();
   c.set_bearer_token_auth("t0ken");
   for (const std::string& name : {secret_file, std::string("/etc/passwd"), std::string("/dev/zero"),
-                                 std::string("/dev/stdin"), std::string("../worlds/config2"),
-                                 std::string("config2.yaml"), std::string("%2Fetc%2Fshadow")}) {
+                                  std::string("/dev/stdin"), std::string("../worlds/config2"),
+                                  std::string("config2.yaml"), std::string("%2Fetc%2Fshadow")}) {
     const auto r = c.Get("/api/world?name=" + httplib::detail::encode_query_param(name));
     ASSERT_TRUE(r) << name;
     EXPECT_EQ(r->status, 404) << name;
@@ -166,8 +167,9 @@ TEST(MonitorProtections, ForeignHostsAndCrossOriginWritesAreRefused) {
   EXPECT_EQ(post("Content-Type: application/json\r\n", step), 200);
   // A preflight gets no CORS permission.
   Raw options(s.port);
-  options.send("OPTIONS /api/control HTTP/1.1\r\nHost: 127.0.0.1\r\nOrigin: http://evil.example"
-               "\r\nAccess-Control-Request-Method: POST\r\nConnection: close\r\n\r\n");
+  options.send(
+      "OPTIONS /api/control HTTP/1.1\r\nHost: 127.0.0.1\r\nOrigin: http://evil.example"
+      "\r\nAccess-Control-Request-Method: POST\r\nConnection: close\r\n\r\n");
   const auto answer = options.read();
   EXPECT_NE(answer.find("HTTP/1.1 204"), std::string::npos) << answer;
   EXPECT_EQ(answer.find("Access-Control-Allow-Origin"), std::string::npos) << answer;
@@ -180,8 +182,9 @@ TEST(MonitorProtections, BodiesAreCappedBeforeTheyAreReadAndAuthenticatedFirst) 
   // A chunked body of 50 MB: refused at the headers, nothing of it read.
   {
     Raw r(s.port);
-    r.send("POST /api/control HTTP/1.1\r\nHost: 127.0.0.1\r\nAuthorization: Bearer t0ken\r\n"
-           "Content-Type: application/json\r\nTransfer-Encoding: chunked\r\n\r\n");
+    r.send(
+        "POST /api/control HTTP/1.1\r\nHost: 127.0.0.1\r\nAuthorization: Bearer t0ken\r\n"
+        "Content-Type: application/json\r\nTransfer-Encoding: chunked\r\n\r\n");
     std::string chunk = "100000\r\n" + std::string(0x100000, 'x') + "\r\n";
     for (int i = 0; i < 3; ++i) r.send(chunk);  // the answer is already there
     EXPECT_EQ(r.status(), 411);
@@ -189,21 +192,23 @@ TEST(MonitorProtections, BodiesAreCappedBeforeTheyAreReadAndAuthenticatedFirst) 
   // A 30 MB body without the token: 401 before a byte of it is read.
   {
     Raw r(s.port);
-    r.send("POST /api/control HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
-           "Content-Length: 31457280\r\n\r\n");
+    r.send(
+        "POST /api/control HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+        "Content-Length: 31457280\r\n\r\n");
     EXPECT_EQ(r.status(), 401);
   }
   {
     Raw r(s.port);
-    r.send("POST /api/control HTTP/1.1\r\nHost: 127.0.0.1\r\nAuthorization: Bearer t0ken\r\n"
-           "Content-Type: application/json\r\nContent-Length: 31457280\r\n\r\n");
+    r.send(
+        "POST /api/control HTTP/1.1\r\nHost: 127.0.0.1\r\nAuthorization: Bearer t0ken\r\n"
+        "Content-Type: application/json\r\nContent-Length: 31457280\r\n\r\n");
     EXPECT_EQ(r.status(), 413);
   }
   // Invalid UTF-8 in a body: a 400 that says where, not a 500.
   auto c = s.client();
   c.set_bearer_token_auth("t0ken");
-  const auto r = c.Post("/api/control", std::string("{\"command\": \"st\xff\xfe\"}"),
-                        "application/json");
+  const auto r =
+      c.Post("/api/control", std::string("{\"command\": \"st\xff\xfe\"}"), "application/json");
   EXPECT_EQ(r->status, 400);
   EXPECT_NE(r->body.find("not UTF-8 (byte 16)"), std::string::npos) << r->body;
 }

@@ -54,8 +54,8 @@ void write(const std::string& path, const std::string& text) {
 }
 
 fs::path work_dir(const std::string& name) {
-  const auto dir = fs::path(::testing::TempDir()) /
-                   ("pfnav-mutants-" + name + "-" + std::to_string(::getpid()));
+  const auto dir =
+      fs::path(::testing::TempDir()) / ("pfnav-mutants-" + name + "-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
 }
@@ -67,8 +67,7 @@ struct Outcome {
 
 Outcome run(const std::string& command, const fs::path& stem) {
   const auto err = stem.string() + ".err";
-  const std::string line =
-      "timeout -s KILL 10 " + command + " >/dev/null 2>" + err + " </dev/null";
+  const std::string line = "timeout -s KILL 10 " + command + " >/dev/null 2>" + err + " </dev/null";
   const int raw = std::system(line.c_str());
   Outcome o;
   o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
@@ -108,13 +107,43 @@ class Mutator {
 
   std::string once(std::string text) {
     static const std::vector<std::string> numbers = {
-        "-1", "0", "1e309", "nan", "-inf", "inf", "99999999999999999999", "1e-320", "0x10",
-        "-0", "4294967296", "2147483648", "1.5", "-999999"};
+        "-1",     "0",    "1e309", "nan",        "-inf",       "inf", "99999999999999999999",
+        "1e-320", "0x10", "-0",    "4294967296", "2147483648", "1.5", "-999999"};
     static const std::vector<std::string> nasties = {
-        "&a ", "*a", "&b [*a, *a, *a]", "\xff\xfe", std::string(1, '\0'), "\x1b[2J", "{", "[",
-        "]]]]", "<", "&amp;", "&x;", "<!DOCTYPE x [<!ENTITY x SYSTEM \"file:///etc/passwd\">]>",
-        "\r", "\t", ": :", "- ", "\"", "'", "#", "%", "!!binary", "? ", "\xc3\x28",
-        "\xed\xa0\x80", "if", "then", "and", "or", "with", "is", "very", "(", ")"};
+        "&a ",
+        "*a",
+        "&b [*a, *a, *a]",
+        "\xff\xfe",
+        std::string(1, '\0'),
+        "\x1b[2J",
+        "{",
+        "[",
+        "]]]]",
+        "<",
+        "&amp;",
+        "&x;",
+        "<!DOCTYPE x [<!ENTITY x SYSTEM \"file:///etc/passwd\">]>",
+        "\r",
+        "\t",
+        ": :",
+        "- ",
+        "\"",
+        "'",
+        "#",
+        "%",
+        "!!binary",
+        "? ",
+        "\xc3\x28",
+        "\xed\xa0\x80",
+        "if",
+        "then",
+        "and",
+        "or",
+        "with",
+        "is",
+        "very",
+        "(",
+        ")"};
     auto ls = lines(text);
     switch (pick(0, 9)) {
       case 0:  // a byte changed
@@ -143,12 +172,16 @@ class Mutator {
           found.emplace_back(static_cast<std::size_t>(it->position()),
                              static_cast<std::size_t>(it->length()));
         if (found.empty()) return text;
-        const auto [p, n] = found[static_cast<std::size_t>(pick(0, static_cast<int>(found.size()) - 1))];
-        text.replace(p, n, numbers[static_cast<std::size_t>(pick(0, static_cast<int>(numbers.size()) - 1))]);
+        const auto [p, n] =
+            found[static_cast<std::size_t>(pick(0, static_cast<int>(found.size()) - 1))];
+        text.replace(
+            p, n, numbers[static_cast<std::size_t>(pick(0, static_cast<int>(numbers.size()) - 1))]);
         return text;
       }
       case 6:  // something nasty inserted
-        text.insert(at(text), nasties[static_cast<std::size_t>(pick(0, static_cast<int>(nasties.size()) - 1))]);
+        text.insert(
+            at(text),
+            nasties[static_cast<std::size_t>(pick(0, static_cast<int>(nasties.size()) - 1))]);
         return text;
       case 7:  // cut short
         text.resize(at(text));
@@ -216,7 +249,8 @@ std::vector<std::string> check(const Reader& reader, const fs::path& dir) {
       const auto o = run(command, stem);
       std::string problem;
       if (o.status >= 124)
-        problem = o.status == 137 ? "hung (killed after 10 s)" : "signal " + std::to_string(o.status - 128);
+        problem = o.status == 137 ? "hung (killed after 10 s)"
+                                  : "signal " + std::to_string(o.status - 128);
       else if (o.status == 1 || o.err.find("internal error") != std::string::npos)
         problem = "internal error: " + o.err.substr(0, 300);
       else if (o.status == 2 && !std::regex_search(o.err, located) &&
@@ -263,14 +297,16 @@ std::string mission_seed(const std::string& name) {
 }
 
 TEST(Mutants, Pnml) {
-  expect_no_failures({"pnml", ".pnml",
+  expect_no_failures({"pnml",
+                      ".pnml",
                       {read(kSource + "/models/supervisor-paper.pnml"),
                        read(kSource + "/models/supervisor-robust.pnml")},
                       kBinary + " analyze {} --max-states 20000 --dot /dev/null"});
 }
 
 TEST(Mutants, Fll) {
-  expect_no_failures({"fll", ".fll",
+  expect_no_failures({"fll",
+                      ".fll",
                       {read(kSource + "/models/wall-follower.fll"),
                        read(kSource + "/models/wall-follower-near.fll")},
                       kBinary + " fis eval {} --fld " + kSource + "/models/wall-follower.fld"});
@@ -280,61 +316,73 @@ TEST(Mutants, Fll) {
 // would have).
 std::string converted(const std::string& extension) {
   const auto out = work_dir("seeds") / ("wall-follower" + extension);
-  const auto r = std::system((kBinary + " fis convert --lossy " + kSource +
-                              "/models/wall-follower.fll -o " + out.string())
-                                 .c_str());
+  const auto r = std::system(
+      (kBinary + " fis convert --lossy " + kSource + "/models/wall-follower.fll -o " + out.string())
+          .c_str());
   EXPECT_EQ(r, 0);
   return read(out.string());
 }
 
 TEST(Mutants, Fis) {
-  expect_no_failures({"fis", ".fis", {converted(".fis")},
+  expect_no_failures({"fis",
+                      ".fis",
+                      {converted(".fis")},
                       kBinary + " fis eval {} --fld " + kSource + "/models/wall-follower.fld"});
 }
 
 TEST(Mutants, Fcl) {
-  expect_no_failures({"fcl", ".fcl", {converted(".fcl")},
+  expect_no_failures({"fcl",
+                      ".fcl",
+                      {converted(".fcl")},
                       kBinary + " fis eval {} --fld " + kSource + "/models/wall-follower.fld"});
 }
 
 TEST(Mutants, World) {
-  expect_no_failures({"world", ".yaml",
-                      {read(kSource + "/worlds/config1.yaml"), read(kSource + "/worlds/config2.yaml"),
-                       read(kSource + "/worlds/corridor.yaml")},
-                      kBinary + " world show {} --svg /dev/null"});
+  expect_no_failures(
+      {"world",
+       ".yaml",
+       {read(kSource + "/worlds/config1.yaml"), read(kSource + "/worlds/config2.yaml"),
+        read(kSource + "/worlds/corridor.yaml")},
+       kBinary + " world show {} --svg /dev/null"});
 }
 
 TEST(Mutants, Mission) {
-  expect_no_failures({"mission", ".yaml", {mission_seed("paper"), mission_seed("robust")},
+  expect_no_failures({"mission",
+                      ".yaml",
+                      {mission_seed("paper"), mission_seed("robust")},
                       kBinary + " run --world empty --mission {}"});
 }
 
 TEST(Mutants, Body) {
-  expect_no_failures({"body", ".yaml", {read(kSource + "/models/bioloid.yaml")},
+  expect_no_failures({"body",
+                      ".yaml",
+                      {read(kSource + "/models/bioloid.yaml")},
                       kBinary + " run --world empty --body {}"});
 }
 
 TEST(Mutants, Faults) {
-  expect_no_failures({"faults", ".yaml",
-                      {read(kSource + "/models/faults-paper.yaml"),
-                       read(kSource + "/models/faults-harsh.yaml")},
-                      kBinary + " run --world empty --faults {}"});
+  expect_no_failures(
+      {"faults",
+       ".yaml",
+       {read(kSource + "/models/faults-paper.yaml"), read(kSource + "/models/faults-harsh.yaml")},
+       kBinary + " run --world empty --faults {}"});
 }
 
 TEST(Mutants, LinkFaults) {
-  expect_no_failures({"link-faults", ".yaml",
-                      {read(kSource + "/models/link-flaky.yaml"),
-                       read(kSource + "/models/link-harsh.yaml")},
-                      kBinary + " run --world empty --link inproc --speed 1000 --link-faults {}",
-                      "[link] no robot opened a session"});
+  expect_no_failures(
+      {"link-faults",
+       ".yaml",
+       {read(kSource + "/models/link-flaky.yaml"), read(kSource + "/models/link-harsh.yaml")},
+       kBinary + " run --world empty --link inproc --speed 1000 --link-faults {}",
+       "[link] no robot opened a session"});
 }
 
 TEST(Mutants, RunLog) {
   const auto log = work_dir("seeds") / "u-trap.log";
-  ASSERT_EQ(std::system((kBinary + " run --world u-trap --seed 3 --log " + log.string() +
-                         " >/dev/null")
-                            .c_str()),
-            0);
+  ASSERT_EQ(
+      std::system(
+          (kBinary + " run --world u-trap --seed 3 --log " + log.string() + " >/dev/null").c_str()),
+      0);
   expect_no_failures({"log", ".log", {read(log.string())}, kBinary + " replay {}"});
 }
 

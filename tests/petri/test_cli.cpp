@@ -256,8 +256,8 @@ TEST(Cli, BatchRefusesToResumeOrMergeRunsOfAnotherBatch) {
   EXPECT_EQ(other.exit_code, 2);
   EXPECT_NE(other.err.find("world \"config1\" there, \"config2\" here"), std::string::npos)
       << other.err;
-  EXPECT_NE(run("batch --world config1 --faults harsh --runs 6 --resume --out " + out).err.find(
-                "faults \"none\" there, \"harsh\" here"),
+  EXPECT_NE(run("batch --world config1 --faults harsh --runs 6 --resume --out " + out)
+                .err.find("faults \"none\" there, \"harsh\" here"),
             std::string::npos);
   // Without --resume an --out that has runs is not appended to.
   EXPECT_EQ(run("batch --world config1 --runs 3 --out " + out).exit_code, 2);
@@ -307,8 +307,8 @@ TEST(Cli, AnalyzeThatRunsOutOfMemoryReportsWhatItHasAndExits3) {
   <arc id="a3" source="B" target="T2"/><arc id="a4" source="T2" target="C"/>
  </page></net></pnml>
 )");
-  const auto limited = run_shell("ulimit -v 1500000; exec " + std::string(PFNAV_BINARY) +
-                                 " analyze --json " + net);
+  const auto limited =
+      run_shell("ulimit -v 1500000; exec " + std::string(PFNAV_BINARY) + " analyze --json " + net);
   EXPECT_EQ(limited.exit_code, 3) << limited.err;
   const auto j = nlohmann::json::parse(limited.out);
   EXPECT_EQ(j["reachability"]["complete"], false);
@@ -322,20 +322,20 @@ TEST(Cli, AnalyzeThatRunsOutOfMemoryReportsWhatItHasAndExits3) {
 TEST(Cli, OddInputsAreLocatedErrorsNotSilentSuccesses) {
   const std::string models = std::string(PFNAV_SOURCE_DIR) + "/models/";
   // A lossy conversion is refused, and says what it would lose.
-  const auto fis = run("fis convert " + models + "wall-follower.fll -o " +
-                       write_temp("wf.fis", ""));
+  const auto fis =
+      run("fis convert " + models + "wall-follower.fll -o " + write_temp("wf.fis", ""));
   EXPECT_EQ(fis.exit_code, 2);
   EXPECT_NE(fis.err.find("- lock-range: true"), std::string::npos) << fis.err;
-  EXPECT_EQ(run("fis convert " + models + "wall-follower.fll --lossy -o " +
-                write_temp("wf2.fis", ""))
-                .exit_code,
-            0);
-  EXPECT_EQ(run("fis convert " + models + "wall-follower.fll -o " + write_temp("wf.fll", ""))
-                .exit_code,
-            0);
+  EXPECT_EQ(
+      run("fis convert " + models + "wall-follower.fll --lossy -o " + write_temp("wf2.fis", ""))
+          .exit_code,
+      0);
+  EXPECT_EQ(
+      run("fis convert " + models + "wall-follower.fll -o " + write_temp("wf.fll", "")).exit_code,
+      0);
   // An empty FLL.
-  EXPECT_NE(run("fis eval " + write_temp("empty.fll", "") + " --input front=50").err.find(
-                "empty.fll:1:1: error: [fll] not a fuzzylite engine"),
+  EXPECT_NE(run("fis eval " + write_temp("empty.fll", "") + " --input front=50")
+                .err.find("empty.fll:1:1: error: [fll] not a fuzzylite engine"),
             std::string::npos);
   // A log with only its header.
   const auto log = write_temp("full.log", "");
@@ -360,11 +360,14 @@ TEST(Cli, OddInputsAreLocatedErrorsNotSilentSuccesses) {
   const auto mission_error = [&](const std::string& from, const std::string& to) {
     return run("run --mission " + with(from, to)).err;
   };
-  EXPECT_NE(mission_error("reach_cm: 19", "reach_cm: 0").find("'reach_cm' is a number from 5 to 100 cm, not 0"),
+  EXPECT_NE(mission_error("reach_cm: 19", "reach_cm: 0")
+                .find("'reach_cm' is a number from 5 to 100 cm, not 0"),
             std::string::npos);
-  EXPECT_NE(mission_error("sweep_deg: [0, 40", "sweep_deg: [0, 400").find("'sweep_deg' is a number from -90 to 90"),
+  EXPECT_NE(mission_error("sweep_deg: [0, 40", "sweep_deg: [0, 400")
+                .find("'sweep_deg' is a number from -90 to 90"),
             std::string::npos);
-  EXPECT_NE(mission_error("search_every: 4", "search_every: -4").find("'search_every' is a whole number from 1 to 1000, not -4"),
+  EXPECT_NE(mission_error("search_every: 4", "search_every: -4")
+                .find("'search_every' is a whole number from 1 to 1000, not -4"),
             std::string::npos);
   // A seed of -1 is not 2^64 - 1.
   EXPECT_EQ(run("run --seed -1").exit_code, 2);
@@ -373,7 +376,8 @@ TEST(Cli, OddInputsAreLocatedErrorsNotSilentSuccesses) {
   const auto x = pnml.find("x=\"");
   ASSERT_NE(x, std::string::npos);
   pnml.replace(x, 3, "x=\"1e309");
-  const auto dot = run("analyze " + write_temp("inf.pnml", pnml) + " --dot " + write_temp("inf.dot", ""));
+  const auto dot =
+      run("analyze " + write_temp("inf.pnml", pnml) + " --dot " + write_temp("inf.dot", ""));
   EXPECT_EQ(dot.exit_code, 2);
   EXPECT_NE(dot.err.find("a position's x and y are finite numbers"), std::string::npos) << dot.err;
   // A misspelt command.

@@ -29,8 +29,9 @@ TEST(YamlDocument, AnAliasBombIsRefusedAtItsFirstAlias) {
     for (int k = 0; k < 9; ++k) bomb += std::string(k ? ", " : "") + "*" + previous;
     bomb += "]\n";
   }
-  EXPECT_EQ(error_of(bomb), "f.yaml:2:8: error: [world] aliases (*name) are not accepted: write "
-                            "the value out");
+  EXPECT_EQ(error_of(bomb),
+            "f.yaml:2:8: error: [world] aliases (*name) are not accepted: write "
+            "the value out");
   // An anchor alone is harmless.
   EXPECT_EQ(error_of("a: &x 1\nb: 2\n"), "no error");
 }

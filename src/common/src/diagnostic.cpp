@@ -1,20 +1,25 @@
 #include "pfnav/common/diagnostic.hpp"
 
+#include "pfnav/common/text.hpp"
+
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace pfnav {
 
 std::string Diagnostic::to_string() const {
-  std::string out = file.empty() ? std::string("<input>") : file;
+  // Whatever a message quotes of a user's bytes, the terminal gets no control sequence.
+  constexpr std::size_t kLimit = 4000;
+  std::string out = file.empty() ? std::string("<input>") : printable(file, kLimit);
   if (position.line > 0) {
     out += ':' + std::to_string(position.line) + ':' + std::to_string(position.column);
   }
   out += ": error: ";
   if (!category.empty()) out += '[' + category + "] ";
-  out += message;
-  if (!hint.empty()) out += "\n  hint: " + hint;
+  out += printable(message, kLimit, true);
+  if (!hint.empty()) out += "\n  hint: " + printable(hint, kLimit, true);
   return out;
 }
 
@@ -36,6 +41,15 @@ InputError::InputError(Diagnostic diagnostic)
     : InputError(std::vector<Diagnostic>{std::move(diagnostic)}) {}
 
 std::string read_text_file(const std::string& path) {
+  // A device or a pipe (/dev/zero, /dev/stdin) never ends, or blocks: only regular files.
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (!error && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw InputError(Diagnostic{path, {}, "io", "not a regular file", {}});
+  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{2} << 30;
+  if (!error && std::filesystem::exists(status) &&
+      std::filesystem::file_size(path, error) > kMaxBytes)
+    throw InputError(Diagnostic{path, {}, "io", "larger than 2 GiB: not a file pfnav reads", {}});
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(Diagnostic{path, {}, "io", "cannot open file", {}});
   std::ostringstream buffer;

@@ -44,13 +44,13 @@ std::ptrdiff_t invalid_utf8_at(std::string_view text) {
   return -1;
 }
 
-std::string printable(std::string_view text, std::size_t limit) {
+std::string printable(std::string_view text, std::size_t limit, bool keep_newlines) {
   std::string out;
   for (std::size_t i = 0; i < text.size();) {
     if (out.size() >= limit) return out + "...";
     const auto n = sequence_at(text, i);
     const auto c = static_cast<unsigned char>(text[i]);
-    if (n == 0 || (n == 1 && (c < 0x20 || c == 0x7F))) {
+    if (n == 0 || (n == 1 && (c < 0x20 || c == 0x7F) && !(keep_newlines && c == '\n'))) {
       char hex[5];
       std::snprintf(hex, sizeof hex, "\\x%02X", c);
       out += hex;

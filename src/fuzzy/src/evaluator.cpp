@@ -107,7 +107,8 @@ void Evaluator::compile(const std::string& file) {
   for (const auto& o : engine_.outputs) {
     Norm n;
     if (!norm_from_name(o.aggregation, n) || (n != Norm::kNone && is_tnorm(n))) {
-      problem(o.aggregation_at, "output '" + o.name + "': unknown aggregation '" + o.aggregation + "'");
+      problem(o.aggregation_at,
+              "output '" + o.name + "': unknown aggregation '" + o.aggregation + "'");
     }
     aggregation_.push_back(n);
     static const std::pair<const char*, Defuzz> kDefuzzifiers[] = {
@@ -136,8 +137,8 @@ void Evaluator::compile(const std::string& file) {
     }
     if (o.defuzzifier.resolution < 1 || o.defuzzifier.resolution > kMaxResolution) {
       problem(o.defuzzifier_at, "output '" + o.name + "': defuzzifier resolution must be 1.." +
-                      std::to_string(kMaxResolution) + ", not " +
-                      std::to_string(o.defuzzifier.resolution));
+                                    std::to_string(kMaxResolution) + ", not " +
+                                    std::to_string(o.defuzzifier.resolution));
     }
   }
   // Function terms: one muparser each, over x and every variable by name.
@@ -189,8 +190,8 @@ void Evaluator::compile(const std::string& file) {
               "rule block '" + block.name + "': unknown implication '" + block.implication + "'");
     // fuzzylite's Engine::isReady: a block whose rules conclude on an output with an integral
     // defuzzifier needs an implication (without one every output is nan).
-    const bool concludes_integral = std::any_of(
-        block.rules.begin(), block.rules.end(), [&](const Rule& r) {
+    const bool concludes_integral =
+        std::any_of(block.rules.begin(), block.rules.end(), [&](const Rule& r) {
           return std::any_of(r.consequent.begin(), r.consequent.end(), [&](const Proposition& p) {
             const auto& kind = engine_.outputs[p.variable].defuzzifier.kind;
             return !kind.empty() && kind.rfind("Weighted", 0) != 0;
@@ -202,9 +203,10 @@ void Evaluator::compile(const std::string& file) {
                                   "' has no implication operator (its outputs are defuzzified "
                                   "by area: add 'implication: Minimum', say)");
     if (!parse_activation(block.activation, cb)) {
-      problem(block.activation_at, "rule block '" + block.name + "': bad activation '" + block.activation +
-                      "' (General, First [n [threshold]], Last [n [threshold]], Highest [n], "
-                      "Lowest [n], Proportional, Threshold [comparison] [value])");
+      problem(block.activation_at,
+              "rule block '" + block.name + "': bad activation '" + block.activation +
+                  "' (General, First [n [threshold]], Last [n [threshold]], Highest [n], "
+                  "Lowest [n], Proportional, Threshold [comparison] [value])");
     }
     blocks_.push_back(cb);
     rule_log_.emplace_back(block.rules.size(), 0.0);

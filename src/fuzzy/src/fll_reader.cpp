@@ -192,7 +192,8 @@ struct RuleParser {
       const auto w = parse_number(tokens[next].text);
       if (!w) fail_at(next, "expected a weight after 'with'" + found());
       if (!std::isfinite(*w) || *w < 0)
-        fail_at(weight_at, "a rule's weight is a number from 0 to 1, not '" + tokens[weight_at].text + "'");
+        fail_at(weight_at,
+                "a rule's weight is a number from 0 to 1, not '" + tokens[weight_at].text + "'");
       rule.weight = *w;
       ++next;
     }
@@ -246,10 +247,11 @@ class FllReader {
       line(key, value, {line_no, static_cast<int>(b) + 1}, value_col);
     }
     if (!seen_engine_)
-      fail(1, 1, "not a fuzzylite engine: no 'Engine:' line" +
-                     std::string(text.find_first_not_of(" \t\n") == std::string::npos
-                                     ? " (the file is empty)"
-                                     : ""));
+      fail(1, 1,
+           "not a fuzzylite engine: no 'Engine:' line" +
+               std::string(text.find_first_not_of(" \t\n") == std::string::npos
+                               ? " (the file is empty)"
+                               : ""));
     if (engine_.outputs.empty()) fail(1, 1, "the engine has no output variable");
     resolve_rules();
     if (!problems_.empty()) throw InputError(std::move(problems_));
@@ -370,9 +372,11 @@ class FllReader {
       v.aggregation_at = {at.line, col};
       Norm n;
       if (!norm_from_name(v.aggregation, n) || (n != Norm::kNone && is_tnorm(n)))
-        fail(at.line, col, "unknown aggregation '" + printable(value) + "' (an S-norm: Maximum, "
-                           "AlgebraicSum, BoundedSum, DrasticSum, EinsteinSum, HamacherSum, "
-                           "NilpotentMaximum, NormalizedSum, UnboundedSum, or none)");
+        fail(at.line, col,
+             "unknown aggregation '" + printable(value) +
+                 "' (an S-norm: Maximum, "
+                 "AlgebraicSum, BoundedSum, DrasticSum, EinsteinSum, HamacherSum, "
+                 "NilpotentMaximum, NormalizedSum, UnboundedSum, or none)");
     } else if (key == "defuzzifier") {
       v.defuzzifier_at = {at.line, col};
       const auto words = tokenize(value, col);
@@ -386,8 +390,7 @@ class FllReader {
           const double resolution = finite(w.text, at.line, w.column);
           if (resolution < 1 || resolution > 1e6 || resolution != std::floor(resolution))
             fail(at.line, w.column,
-                 "the defuzzifier's resolution is a whole number from 1 to 1000000, not " +
-                     w.text);
+                 "the defuzzifier's resolution is a whole number from 1 to 1000000, not " + w.text);
           v.defuzzifier.resolution = static_cast<int>(resolution);
         }
       }
@@ -533,7 +536,8 @@ Term parse_term(const std::string& value, const std::string& file, SourcePositio
   for (std::size_t i = 2; i < words.size(); ++i) {
     const double v = number(words[i].text, at.line, words[i].column);
     if (!std::isfinite(v))
-      fail(at.line, words[i].column, "a term's parameters are finite numbers, not " + words[i].text);
+      fail(at.line, words[i].column,
+           "a term's parameters are finite numbers, not " + words[i].text);
     t.parameters.push_back(v);
   }
   const int n = term_parameter_count(t.kind);

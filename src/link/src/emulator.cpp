@@ -68,7 +68,8 @@ void RobotEmulator::receive(const pfl_frame& f, bool from_peer) {
     return;
   }
   pfl_command c{};
-  const auto action = pfl_robot_receive(&session_, &f, now_ms(), static_cast<std::uint32_t>(random_()), &c);
+  const auto action =
+      pfl_robot_receive(&session_, &f, now_ms(), static_cast<std::uint32_t>(random_()), &c);
   if (!from_peer && action != PFL_ROBOT_SESSION) {
     ++foreign_sources_;
     return;
@@ -90,8 +91,9 @@ void RobotEmulator::receive(const pfl_frame& f, bool from_peer) {
       const auto command = from_wire(c);
       outcome_ = body_.execute(*command);
       running_ = true;
-      motion_end_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                       std::chrono::duration<double>(outcome_.duration_s / o_.speed));
+      motion_end_ =
+          Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                             std::chrono::duration<double>(outcome_.duration_s / o_.speed));
       pfl_frame s{};
       pfl_robot_status_frame(&session_, &s);
       send(s);

@@ -13,8 +13,8 @@ LinkOptions LinkOptions::scaled(double speed) const {
     return std::max(std::chrono::milliseconds(1),
                     std::chrono::milliseconds(std::lround(static_cast<double>(t.count()) / speed)));
   };
-  return {scale(retransmit), scale(poll),    scale(heartbeat),        scale(lost_after),
-          scale(give_up),    scale(fresh_frame), key};
+  return {scale(retransmit),  scale(poll), scale(heartbeat), scale(lost_after), scale(give_up),
+          scale(fresh_frame), key};
 }
 
 std::vector<std::pair<std::string, double>> LinkStats::named() const {
@@ -182,7 +182,8 @@ void LinkedRobot::pump(std::chrono::milliseconds wait) {
 bool LinkedRobot::connect(std::chrono::milliseconds timeout) {
   // A fresh nonce per PC start: an old WELCOME (captured, or late) cannot answer this HELLO.
   std::random_device entropy;
-  do nonce_ = entropy(); while (nonce_ == 0);
+  do nonce_ = entropy();
+  while (nonce_ == 0);
   session_ = 0;
   const auto end = Clock::now() + timeout;
   while (Clock::now() < end) {

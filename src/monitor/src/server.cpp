@@ -70,8 +70,7 @@ bool is_ip_literal(const std::string& host) {
 // "name:port" → "name" ("[::1]:8080" → "[::1]"); lower case.
 std::string host_name(std::string host) {
   const auto colon = host.rfind(':');
-  if (colon != std::string::npos && host.find(']', colon) == std::string::npos)
-    host.resize(colon);
+  if (colon != std::string::npos && host.find(']', colon) == std::string::npos) host.resize(colon);
   for (auto& c : host) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return host;
 }
@@ -119,7 +118,8 @@ bool MonitorServer::host_allowed(const std::string& header) const {
 
 bool MonitorServer::authorized(const std::string& header, const std::string& query) const {
   if (o_.token.empty()) return true;
-  return same_secret(header, "Bearer " + o_.token) || (!query.empty() && same_secret(query, o_.token));
+  return same_secret(header, "Bearer " + o_.token) ||
+         (!query.empty() && same_secret(query, o_.token));
 }
 
 std::optional<std::string> MonitorServer::world_file(const std::string& name) const {
@@ -137,8 +137,9 @@ void MonitorServer::protections() {
     using Result = httplib::Server::HandlerResponse;
     // DNS rebinding: a page of evil.example resolved to 127.0.0.1 still says Host: evil.example.
     if (!host_allowed(req.get_header_value("Host"))) {
-      reply_error(res, 421, "this server answers to localhost names and IP addresses only "
-                            "(pfnav serve --allow-host NAME for another)");
+      reply_error(res, 421,
+                  "this server answers to localhost names and IP addresses only "
+                  "(pfnav serve --allow-host NAME for another)");
       return Result::Handled;
     }
     const bool api = req.path.rfind("/api/", 0) == 0;
@@ -237,8 +238,9 @@ void MonitorServer::routes() {
     if (streams_.fetch_add(1) >= o_.max_streams) {
       streams_.fetch_sub(1);
       res.set_header("Retry-After", "5");
-      return reply_error(res, 503, "too many event streams open (" +
-                                       std::to_string(o_.max_streams) + "); try again later");
+      return reply_error(
+          res, 503,
+          "too many event streams open (" + std::to_string(o_.max_streams) + "); try again later");
     }
     res.set_header("Cache-Control", "no-cache");
     auto last = std::make_shared<std::uint64_t>(0);
@@ -265,8 +267,7 @@ void MonitorServer::routes() {
   });
   s.Post("/api/control", [this](const httplib::Request& req, httplib::Response& res) {
     if (const auto bad = invalid_utf8_at(req.body); bad >= 0)
-      return reply_error(res, 400,
-                         "the body is not UTF-8 (byte " + std::to_string(bad + 1) + ")");
+      return reply_error(res, 400, "the body is not UTF-8 (byte " + std::to_string(bad + 1) + ")");
     nlohmann::json body;
     try {
       body = nlohmann::json::parse(req.body);

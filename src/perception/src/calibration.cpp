@@ -45,8 +45,7 @@ PowerFit fit_power_law(const std::vector<std::pair<double, double>>& samples,
   PowerFit fit;
   fit.samples = samples.size();
   if (samples.size() < 3)
-    throw InputError(
-        Diagnostic{source, {}, "calibrate", "the fit needs 3 samples or more", {}});
+    throw InputError(Diagnostic{source, {}, "calibrate", "the fit needs 3 samples or more", {}});
   std::set<double> pixel_counts;
   for (const auto& [p, d] : samples) {
     if (!std::isfinite(p) || !std::isfinite(d))
@@ -56,13 +55,13 @@ PowerFit fit_power_law(const std::vector<std::pair<double, double>>& samples,
   // a·p^b + c has three constants: samples at fewer pixel counts cannot tell them apart (all at
   // one count, any curve through that point fits, and the start — the paper's — "converges").
   if (pixel_counts.size() < 3)
-    throw InputError(Diagnostic{
-        source,
-        {},
-        "calibrate",
-        "the samples have " + std::to_string(pixel_counts.size()) +
-            " different pixel count(s): the fit needs 3 or more to determine a, b and c",
-        "measure at more distances"});
+    throw InputError(
+        Diagnostic{source,
+                   {},
+                   "calibrate",
+                   "the samples have " + std::to_string(pixel_counts.size()) +
+                       " different pixel count(s): the fit needs 3 or more to determine a, b and c",
+                   "measure at more distances"});
   for (const auto& [p, d] : samples) {
     if (!(p > 0))
       throw InputError(Diagnostic{

@@ -2,14 +2,15 @@
 
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <limits>
-#include <cmath>
 #include <optional>
 #include <sstream>
 #include <unordered_map>
 
 #include "pfnav/common/diagnostic.hpp"
+#include "pfnav/common/text.hpp"
 #include "pfnav/petri/pnml.hpp"
 
 namespace pfnav::petri {
@@ -25,6 +26,13 @@ class PnmlReader {
   PnmlReader(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {}
 
   Net read() {
+    // XML in UTF-8 must be UTF-8 (a UTF-16 file, with its byte order mark, pugixml converts).
+    const bool utf16 = text_.size() >= 2 && ((static_cast<unsigned char>(text_[0]) == 0xFF &&
+                                              static_cast<unsigned char>(text_[1]) == 0xFE) ||
+                                             (static_cast<unsigned char>(text_[0]) == 0xFE &&
+                                              static_cast<unsigned char>(text_[1]) == 0xFF));
+    if (const auto bad = utf16 ? -1 : invalid_utf8_at(text_); bad >= 0)
+      throw InputError(diag(bad, "xml", "not UTF-8 text (byte " + std::to_string(bad + 1) + ")"));
     pugi::xml_document doc;
     const auto parsed = doc.load_buffer(text_.data(), text_.size(),
                                         pugi::parse_default | pugi::parse_ws_pcdata_single);

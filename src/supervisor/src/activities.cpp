@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <optional>
-#include <map>
 #include <set>
 
 namespace pfnav::supervisor {
@@ -58,8 +58,8 @@ class Params {
       return t;
     };
     if (x < r.lo || x > r.hi || (r.whole && x != std::floor(x)))
-      fail("'" + k + "' is " + (r.whole ? "a whole number" : "a number") + " from " +
-           number(r.lo) + " to " + number(r.hi) + r.unit + ", not " + number(x));
+      fail("'" + k + "' is " + (r.whole ? "a whole number" : "a number") + " from " + number(r.lo) +
+           " to " + number(r.hi) + r.unit + ", not " + number(x));
   }
   [[noreturn]] void fail(const std::string& message) const {
     throw InputError(

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <filesystem>
 
-
 namespace pfnav::supervisor {
 
 namespace {
@@ -46,8 +45,7 @@ class MissionReader {
         if (!(cycles >= 1 && cycles <= 1e8) || cycles != std::floor(cycles))
           fail(v, "'cycle_limit' is a whole number of cycles from 1 to 100000000");
         m.cycle_limit = static_cast<int>(cycles);
-      }
-      else if (key == "obstacle_memory_motions") {
+      } else if (key == "obstacle_memory_motions") {
         const double motions = number(v, key);
         if (!(motions >= 0 && motions <= 1000) || motions != std::floor(motions))
           fail(v, "'obstacle_memory_motions' is a whole number of motions from 0 to 1000");
@@ -71,8 +69,7 @@ class MissionReader {
       } else if (key == "transitions") {
         m.transitions_at = mark(kv.first);
         transitions(v, m);
-      }
-      else
+      } else
         fail(kv.first, "unknown key '" + key +
                            "' (expected name, description, net, fis, places, transitions, "
                            "time_limit_s, cycle_limit, obstacle_memory_motions, "

@@ -85,8 +85,8 @@ ReplayResult replay_log(const std::string& path) {
                                   "not a JSON line (a run log is one JSON object per line)",
                                   {}});
     } catch (const nlohmann::json::exception& e) {  // a number past a double's range, say
-      throw InputError(Diagnostic{path, {line_no, 1}, "replay",
-                                  std::string("not a line of a run log: ") + e.what(), {}});
+      throw InputError(Diagnostic{
+          path, {line_no, 1}, "replay", std::string("not a line of a run log: ") + e.what(), {}});
     }
   }
   const auto fail = [&](int line, const std::string& m) {

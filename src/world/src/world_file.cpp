@@ -75,9 +75,7 @@ class WorldReader {
   }
 
  private:
-  YAML::Node load(const std::string& text) const {
-    return yaml::load(text, file_, "world");
-  }
+  YAML::Node load(const std::string& text) const { return yaml::load(text, file_, "world"); }
   [[noreturn]] void fail(const YAML::Node& at, const std::string& message) const {
     throw InputError(Diagnostic{file_, mark(at), "world", message, {}});
   }
@@ -257,10 +255,10 @@ World read_world_file(const std::string& path, double clearance) {
 }
 
 std::string shipped_world(const std::string& name) {
-  const bool plain = !name.empty() && name.size() <= 64 &&
-                     std::all_of(name.begin(), name.end(), [](char c) {
-                       return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
-                     });
+  const bool plain =
+      !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+      });
   if (!plain) return {};
   for (const std::string& root : {std::string("."), std::string(PFNAV_SOURCE_DIR)}) {
     const auto candidate = std::filesystem::path(root) / "worlds" / (name + ".yaml");

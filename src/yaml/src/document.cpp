@@ -117,10 +117,12 @@ YAML::Node load_file(const std::string& path, const std::string& category, Limit
   if (!std::filesystem::is_regular_file(status))
     throw InputError(Diagnostic{path, {}, category, "not a regular file", {}});
   if (std::filesystem::file_size(path, error) > limits.max_bytes)
-    throw InputError(Diagnostic{path, {}, category,
-                                "larger than " + std::to_string(limits.max_bytes >> 20) +
-                                    " MiB: not a file pfnav reads",
-                                {}});
+    throw InputError(Diagnostic{
+        path,
+        {},
+        category,
+        "larger than " + std::to_string(limits.max_bytes >> 20) + " MiB: not a file pfnav reads",
+        {}});
   return load(read_text_file(path), path, category, limits);
 }
 

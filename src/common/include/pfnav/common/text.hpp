@@ -13,6 +13,7 @@ std::ptrdiff_t invalid_utf8_at(std::string_view text);
 
 // `text` fit for a message: control bytes and invalid UTF-8 as \xNN, at most `limit` bytes of
 // it (then "..."). What a user typed is shown as typed; binary garbage is not echoed raw.
-std::string printable(std::string_view text, std::size_t limit = 80);
+// `keep_newlines`: a message's own line breaks stay.
+std::string printable(std::string_view text, std::size_t limit = 80, bool keep_newlines = false);
 
 }  // namespace pfnav

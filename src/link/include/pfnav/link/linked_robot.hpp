@@ -44,7 +44,7 @@ struct LinkStats {
   std::uint64_t commands = 0, retransmissions = 0, frames_sent = 0, frames_received = 0,
                 crc_errors = 0, header_errors = 0, dropped_bytes = 0, rejected = 0,
                 duplicate_statuses = 0, link_losses = 0, given_up = 0, stale_frames = 0,
-                frames_missed = 0;  // gaps in the robot's sequence numbers: its frames lost
+                frames_missed = 0;    // gaps in the robot's sequence numbers: its frames lost
   std::uint64_t foreign_frames = 0;   // of another session: a replay, an earlier robot session
   std::uint64_t unauthenticated = 0;  // with a key: frames without a right tag
   double rtt_sum_ms = 0, rtt_max_ms = 0;

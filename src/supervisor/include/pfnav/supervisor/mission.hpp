@@ -66,10 +66,10 @@ auto read_named_file(const MissionFile& m, const char* key, const std::string& p
                               std::to_string(at.line) + ":" + std::to_string(at.column) +
                               " (a relative path is from the mission file's folder)";
     if (!diagnostics.empty() && diagnostics.front().category == "io") {
-      diagnostics = {Diagnostic{m.file, at, "mission",
-                                "'" + std::string(key) + ":' names " + path +
-                                    ", which cannot be read",
-                                "a relative path is from the mission file's folder"}};
+      diagnostics = {
+          Diagnostic{m.file, at, "mission",
+                     "'" + std::string(key) + ":' names " + path + ", which cannot be read",
+                     "a relative path is from the mission file's folder"}};
     } else if (!diagnostics.empty()) {
       diagnostics.front().hint = where;
     }
