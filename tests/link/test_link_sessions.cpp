@@ -305,6 +305,47 @@ TEST(LinkSessions, ASecondUdpSenderNeitherSteersTheRobotNorReachesThePc) {
   EXPECT_GT(s.foreign_sources, 100u);
 }
 
+// On a serial line (one radio channel) a second sender cannot be told apart by its address:
+// with a key, its forged frames of the live session are refused by their tags.
+TEST(LinkSessions, ASecondSenderOnTheSerialLineIsRefusedByTheKey) {
+  const LinkKey key{7, 7, 7, 7, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+  test::Pty pty;
+  auto robot_end = open_transport("serial://" + pty.slave_path + "?baud=57600", Role::kRobot);
+  Emulator robot(*robot_end, key);
+  test::FdTransport pc(pty.master);
+  auto options = LinkOptions{}.scaled(kSpeed);
+  options.key = key;
+  LinkedRobot linked(pc, options);
+  ASSERT_TRUE(linked.connect(milliseconds(2000)));
+  std::atomic<bool> stop{false};
+  std::thread spoofer([&] {
+    test::FdTransport line(pty.master);
+    std::uint8_t k = 0;
+    while (!stop.load()) {
+      // Turn around, numbered just ahead of the PC, in the live session, tagged with no key or
+      // another one.
+      pfl_frame f{};
+      const pfl_command turn{5, 18000};
+      pfl_pack_command(&turn, &f);
+      f.session = linked.session();
+      f.seq = static_cast<std::uint8_t>(linked.stats().commands + 1 + k % 4);
+      LinkKey other = key;
+      other[0] = static_cast<std::uint8_t>(other[0] ^ (k | 1));
+      FrameBytes bytes;
+      line.send(encode(f, bytes, k % 2 ? &other : nullptr));
+      ++k;
+      std::this_thread::sleep_for(milliseconds(3));
+    }
+  });
+  const auto r = mission(linked);
+  stop.store(true);
+  spoofer.join();
+  EXPECT_TRUE(r.success) << r.outcome;
+  const auto s = robot.emulator.stats();
+  EXPECT_EQ(s.commands, linked.stats().commands);
+  EXPECT_GT(s.unauthenticated, 100u);
+}
+
 TEST(LinkSessions, TheAuthenticatedModeRunsAMissionAndRefusesAnotherKey) {
   const LinkKey key{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
   LinkKey wrong = key;

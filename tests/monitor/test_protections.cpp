@@ -15,42 +15,13 @@
 #include <thread>
 #include <vector>
 
-#include "pfnav/monitor/server.hpp"
+#include "served.hpp"
 
 namespace pfnav::monitor {
 namespace {
 
 using nlohmann::json;
 using std::chrono::milliseconds;
-
-struct Served {
-  LiveMission mission;
-  MonitorServer server;
-  int port;
-  std::thread thread;
-  explicit Served(ServerOptions o = {})
-      : mission(options(), 1000), server(mission, with_port0(std::move(o))), port(server.bind()) {
-    thread = std::thread([this] { server.serve(); });
-  }
-  ~Served() {
-    server.stop();
-    thread.join();
-  }
-  static supervisor::RunOptions options() {
-    supervisor::RunOptions o;
-    o.body = "bioloid-ideal";
-    return o;
-  }
-  static ServerOptions with_port0(ServerOptions o) {
-    o.port = 0;
-    return o;
-  }
-  httplib::Client client() const {
-    httplib::Client c("127.0.0.1", port);
-    c.set_read_timeout(5, 0);
-    return c;
-  }
-};
 
 // A connection that sends exactly the bytes given (httplib's client would fix them up).
 struct Raw {

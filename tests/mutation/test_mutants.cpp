@@ -89,6 +89,20 @@ class Mutator {
 
  private:
   int pick(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
+  template <class T>
+  const T& any_of(const std::vector<T>& items) {
+    return items[static_cast<std::size_t>(pick(0, static_cast<int>(items.size()) - 1))];
+  }
+  // (offset, length) of every match of `pattern` in `text`.
+  static std::vector<std::pair<std::size_t, std::size_t>> matches(const std::string& text,
+                                                                  const std::regex& pattern) {
+    std::vector<std::pair<std::size_t, std::size_t>> found;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), pattern);
+         it != std::sregex_iterator(); ++it)
+      found.emplace_back(static_cast<std::size_t>(it->position()),
+                         static_cast<std::size_t>(it->length()));
+    return found;
+  }
   std::size_t at(const std::string& s) {
     return s.empty() ? 0 : static_cast<std::size_t>(pick(0, static_cast<int>(s.size()) - 1));
   }
@@ -166,22 +180,14 @@ class Mutator {
       case 4:
       case 5: {  // a number made extreme
         static const std::regex number(R"(-?[0-9]+(\.[0-9]+)?)");
-        std::vector<std::pair<std::size_t, std::size_t>> found;
-        for (auto it = std::sregex_iterator(text.begin(), text.end(), number);
-             it != std::sregex_iterator(); ++it)
-          found.emplace_back(static_cast<std::size_t>(it->position()),
-                             static_cast<std::size_t>(it->length()));
+        const auto found = matches(text, number);
         if (found.empty()) return text;
-        const auto [p, n] =
-            found[static_cast<std::size_t>(pick(0, static_cast<int>(found.size()) - 1))];
-        text.replace(
-            p, n, numbers[static_cast<std::size_t>(pick(0, static_cast<int>(numbers.size()) - 1))]);
+        const auto [p, n] = any_of(found);
+        text.replace(p, n, any_of(numbers));
         return text;
       }
       case 6:  // something nasty inserted
-        text.insert(
-            at(text),
-            nasties[static_cast<std::size_t>(pick(0, static_cast<int>(nasties.size()) - 1))]);
+        text.insert(at(text), any_of(nasties));
         return text;
       case 7:  // cut short
         text.resize(at(text));
@@ -194,14 +200,10 @@ class Mutator {
       }
       default: {  // a word replaced by another word of the file
         static const std::regex word(R"([A-Za-z_][A-Za-z_0-9]*)");
-        std::vector<std::pair<std::size_t, std::size_t>> found;
-        for (auto it = std::sregex_iterator(text.begin(), text.end(), word);
-             it != std::sregex_iterator(); ++it)
-          found.emplace_back(static_cast<std::size_t>(it->position()),
-                             static_cast<std::size_t>(it->length()));
+        const auto found = matches(text, word);
         if (found.size() < 2) return text;
-        const auto a = found[static_cast<std::size_t>(pick(0, static_cast<int>(found.size()) - 1))];
-        const auto b = found[static_cast<std::size_t>(pick(0, static_cast<int>(found.size()) - 1))];
+        const auto a = any_of(found);
+        const auto b = any_of(found);
         const auto replacement = text.substr(b.first, b.second);
         text.replace(a.first, a.second, replacement);
         return text;

@@ -43,7 +43,7 @@ Run run(const std::string& args) {
 }
 
 // A shell command line of its own (a ulimit before pfnav, say).
-Run run_shell(const std::string& line) {
+[[maybe_unused]] Run run_shell(const std::string& line) {
   return run_command("sh -c '" + line + "'");
 }
 
