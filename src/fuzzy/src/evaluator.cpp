@@ -67,7 +67,7 @@ bool Evaluator::parse_activation(const std::string& text, CompiledBlock& cb) {
     case Activation::kLast:
       if (args.size() > 2) return false;
       if (args.size() >= 1) {
-        if (!number(0, v) || v < 0) return false;
+        if (!number(0, v) || !(v >= 0 && v <= 1e9)) return false;  // a count of rules
         cb.count = static_cast<int>(v);
       }
       if (args.size() == 2 && !number(1, cb.threshold)) return false;
@@ -76,7 +76,7 @@ bool Evaluator::parse_activation(const std::string& text, CompiledBlock& cb) {
     case Activation::kLowest:
       if (args.size() > 1) return false;
       if (args.size() == 1) {
-        if (!number(0, v) || v < 0) return false;
+        if (!number(0, v) || !(v >= 0 && v <= 1e9)) return false;
         cb.count = static_cast<int>(v);
       }
       return true;

@@ -448,6 +448,10 @@ class FisReader {
 
   std::string proposition(double code, const Variable& v, int at) {
     const double magnitude = std::fabs(code);
+    // A code past the terms (1e309, 3e9) is refused before it becomes an int.
+    if (!(magnitude < static_cast<double>(v.terms.size()) + 1))
+      fail(at, "rule code " + format_number(code) + " names no term of '" + v.name +
+                   "', which has " + std::to_string(v.terms.size()));
     const int index = static_cast<int>(std::floor(magnitude)) - 1;
     const double fraction = std::fmod(magnitude, 1.0);
     if (index >= static_cast<int>(v.terms.size()))

@@ -151,9 +151,13 @@ class MissionReader {
           const auto key = p.first.as<std::string>();
           if (key == "guard")
             b.guard = p.second.as<std::string>();
-          else if (key == "priority")
-            b.priority = static_cast<int>(number(p.second, "priority"));
-          else
+          else if (key == "priority") {
+            const double priority = number(p.second, "priority");
+            if (!(priority >= -1e6 && priority <= 1e6) || priority != std::floor(priority))
+              fail(p.second, "transition " + b.transition +
+                                 ": 'priority' is a whole number from -1000000 to 1000000");
+            b.priority = static_cast<int>(priority);
+          } else
             fail(p.first, "transition " + b.transition + ": unknown key '" + key +
                               "' (expected guard, priority)");
         }
