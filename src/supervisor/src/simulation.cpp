@@ -77,7 +77,7 @@ FaultProfile read_fault_profile(const std::string& name_or_path) {
                                 "no such fault profile, and no shipped one of that name (none, "
                                 "paper, harsh)",
                                 {}});
-  yaml::load_file(path, "faults");  // refused by its size or kind before it is read whole
+  // read_text_file refuses devices and pipes; yaml::load the rest of what is not a profile.
   return parse_fault_profile(read_text_file(path), path);
 }
 

@@ -62,16 +62,15 @@ auto read_named_file(const MissionFile& m, const char* key, const std::string& p
     return read(path);
   } catch (const InputError& e) {
     auto diagnostics = e.diagnostics();
-    const std::string where = "named by '" + std::string(key) + ":' at " + m.file + ":" +
-                              std::to_string(at.line) + ":" + std::to_string(at.column) +
-                              " (a relative path is from the mission file's folder)";
     if (!diagnostics.empty() && diagnostics.front().category == "io") {
       diagnostics = {
           Diagnostic{m.file, at, "mission",
                      "'" + std::string(key) + ":' names " + path + ", which cannot be read",
                      "a relative path is from the mission file's folder"}};
     } else if (!diagnostics.empty()) {
-      diagnostics.front().hint = where;
+      diagnostics.front().hint = "named by '" + std::string(key) + ":' at " + m.file + ":" +
+                                 std::to_string(at.line) + ":" + std::to_string(at.column) +
+                                 " (a relative path is from the mission file's folder)";
     }
     throw InputError(std::move(diagnostics));
   }
