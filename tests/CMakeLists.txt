@@ -1,6 +1,7 @@
 add_subdirectory(petri)
 add_subdirectory(fuzzy)
 add_subdirectory(navigation)
+add_subdirectory(mapping)
 add_subdirectory(world)
 add_subdirectory(robot)
 add_subdirectory(perception)

@@ -52,6 +52,7 @@ struct Row {
   bool success = false;
   int motions = 0, collisions = 0, falls = 0;
   double time_s = 0;
+  double pose_error_m = -1;  // absent over a link (and in files of older versions)
 };
 
 Row row_of(const nlohmann::json& j) {
@@ -59,7 +60,7 @@ Row row_of(const nlohmann::json& j) {
           j.at("world").get<std::string>(),  j.at("outcome").get<std::string>(),
           j.at("success").get<bool>(),       j.at("motions").get<int>(),
           j.at("collisions").get<int>(),     j.at("falls").get<int>(),
-          j.at("sim_time_s").get<double>()};
+          j.at("sim_time_s").get<double>(),  j.value("pose_error_m", -1.0)};
 }
 
 bool same_result(const Row& a, const Row& b) {
@@ -75,6 +76,7 @@ nlohmann::json parameters_of(const BatchOptions& o) {
                    {"body", o.run.body},
                    {"faults", o.run.faults},
                    {"link", o.link}};
+  if (o.run.oracle_map) p["oracle_map"] = true;  // (absent: the files of older versions match)
   if (!o.link.empty()) {
     p["link_faults"] = o.link_setup.faults;
     p["protocol"] = o.link_setup.protocol;
@@ -222,8 +224,9 @@ void print_summary(const std::map<std::uint64_t, Row>& rows, bool json) {
   int successes = 0, collisions = 0, falls = 0, collision_free = 0;
   std::map<std::string, int> outcomes;
   std::vector<int> motions;
-  std::vector<double> times;
+  std::vector<double> times, pose_errors;
   for (const auto& [seed, r] : rows) {
+    if (r.pose_error_m >= 0) pose_errors.push_back(r.pose_error_m);
     successes += r.success;
     collision_free += r.success && r.collisions == 0;
     collisions += r.collisions;
@@ -234,6 +237,12 @@ void print_summary(const std::map<std::uint64_t, Row>& rows, bool json) {
   }
   std::sort(motions.begin(), motions.end());
   std::sort(times.begin(), times.end());
+  std::sort(pose_errors.begin(), pose_errors.end());
+  // The nearest-rank percentile of the end-of-mission pose errors.
+  const auto pose_error = [&](double q) {
+    const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(pose_errors.size())));
+    return pose_errors[std::clamp<std::size_t>(k, 1, pose_errors.size()) - 1];
+  };
   const int n = static_cast<int>(rows.size());
   const auto [lo, hi] = wilson95(successes, n);
   const double rate = static_cast<double>(successes) / n;
@@ -251,6 +260,10 @@ void print_summary(const std::map<std::uint64_t, Row>& rows, bool json) {
     j["falls"] = falls;
     j["median_motions"] = motions[motions.size() / 2];
     j["median_time_s"] = times[times.size() / 2];
+    if (!pose_errors.empty()) {
+      j["median_pose_error_m"] = std::round(pose_error(0.5) * 1000) / 1000;
+      j["p95_pose_error_m"] = std::round(pose_error(0.95) * 1000) / 1000;
+    }
     j["outcomes"] = outcomes;
     std::cout << j.dump() << "\n";
     return;
@@ -260,6 +273,9 @@ void print_summary(const std::map<std::uint64_t, Row>& rows, bool json) {
       "collision; %d collisions, %d falls; median %d motions, %.1f s\n",
       first.mission.c_str(), first.world.c_str(), successes, n, 100 * rate, 100 * lo, 100 * hi,
       collision_free, collisions, falls, motions[motions.size() / 2], times[times.size() / 2]);
+  if (!pose_errors.empty())
+    std::printf("  pose error at the end: median %.3f m, p95 %.3f m\n", pose_error(0.5),
+                pose_error(0.95));
   for (const auto& [k, v] : outcomes) std::printf("  %-22s %d\n", k.c_str(), v);
 }
 

@@ -26,6 +26,10 @@ inline void add_mission_options(
                  "a fault profile for the body: none / paper / harsh, or a file")
       ->capture_default_str();
   cmd.add_option("--seed", o.seed, seed_help)->capture_default_str()->check(non_negative_integer());
+  if (which == MissionOptions::kAll)
+    cmd.add_flag("--oracle-map", o.oracle_map,
+                 "give the mission's map the world's true obstacles from the start (the oracle "
+                 "that navigation is compared against; a mission with a 'map:' block)");
 }
 
 // Installs SIGINT and SIGTERM handlers (once) and tells whether either has come.

@@ -6,7 +6,7 @@ add_library(pfnav_supervisor src/guards.cpp src/mission.cpp src/context.cpp src/
                              src/mission_models.cpp)
 add_library(pfnav::supervisor ALIAS pfnav_supervisor)
 target_include_directories(pfnav_supervisor PUBLIC include)
-target_link_libraries(pfnav_supervisor PUBLIC pfnav::petri pfnav::navigation pfnav::perception
+target_link_libraries(pfnav_supervisor PUBLIC pfnav::petri pfnav::navigation pfnav::mapping pfnav::perception
                                               pfnav::robot
                                        PRIVATE pfnav::yaml yaml-cpp muparser::muparser nlohmann_json::nlohmann_json)
 target_compile_definitions(pfnav_supervisor PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -771,12 +771,23 @@ TEST(MissionFile, EveryPlaceAndTransitionMustBeBound) {
   EXPECT_TRUE(careful.obstacle_memory_edges);
   EXPECT_NE(careful.fis_path.find("wall-follower-near.fll"), std::string::npos);
   EXPECT_TRUE(read_mission(head + "obstacle_memory_edges: true\n", "m.yaml").obstacle_memory_edges);
+  const auto mapped =
+      read_mission(head + "map: { cell_cm: 5, extent_m: 6, particles: 80 }\n", "m.yaml");
+  EXPECT_TRUE(mapped.map.enabled);
+  EXPECT_EQ(mapped.map.cell_cm, 5);
+  EXPECT_EQ(mapped.map.extent_m, 6);
+  EXPECT_EQ(mapped.map.particles, 80);
+  EXPECT_TRUE(read_mission(head + "map: true\n", "m.yaml").map.enabled);
+  EXPECT_FALSE(read_mission(head + "map: false\n", "m.yaml").map.enabled);
   const auto paper = read_mission_file(kModels + "mission-paper.yaml");
+  EXPECT_FALSE(paper.map.enabled);
   EXPECT_FALSE(paper.walk_in_steps);
   EXPECT_FALSE(paper.loops_to_least_visited);
   EXPECT_EQ(paper.obstacle_memory_margin_cm, 3);
-  for (const char* bad : {"walk_in_steps: often\n", "obstacle_memory_margin_cm: -1\n",
-                          "loop_break: spin\n", "obstacle_memory_edges: maybe\n"}) {
+  for (const char* bad :
+       {"walk_in_steps: often\n", "obstacle_memory_margin_cm: -1\n", "loop_break: spin\n",
+        "obstacle_memory_edges: maybe\n", "map: { cell_cm: 0.1 }\n", "map: { particles: 2.5 }\n",
+        "map: { zoom: 2 }\n", "map: [1, 2]\n", "map: { cell_cm: 1, extent_m: 40 }\n"}) {
     try {
       read_mission(head + bad, "m.yaml");
       ADD_FAILURE() << bad;

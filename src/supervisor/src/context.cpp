@@ -38,14 +38,27 @@ void Context::set_body(const robot::BodyParams& body) {
   ir_deg = {body.ir.front_deg, body.ir.left_deg, body.ir.right_deg};
   edge_cm = 100 * (radius_m - ir_offset_m);
   knock_reach_cm = 100 * body.motion.knock_reach_m;
+  noise = {body.noise.step_sigma, body.noise.drift_sigma_m, body.noise.heading_sigma_deg,
+           body.noise.heading_bias_sigma_deg, body.noise.turn_sigma};
+  half_fov_rad = body.camera.fov_deg / 2 * kDeg;
 }
 
-void Context::set_mission(const MissionFile& mission) {
+void Context::set_mission(const MissionFile& mission, std::uint64_t seed) {
   memory = navigation::ObstacleMemory(mission.obstacle_memory_motions);
   memory_margin_m = mission.obstacle_memory_margin_cm / 100;
   memory_edges = mission.obstacle_memory_edges;
   walk_in_steps = mission.walk_in_steps;
   loops_to_least_visited = mission.loops_to_least_visited;
+  map.reset();
+  if (!mission.map.enabled) return;
+  mapping::MapSpec spec;
+  spec.grid = {mission.map.cell_cm / 100, mission.map.extent_m};
+  spec.particles = mission.map.particles;
+  spec.ranger.blind_m = radius_m - ir_offset_m;
+  spec.cost.lethal_m = radius_m + 0.03;
+  spec.cost.inflate_m = radius_m + 0.15;
+  map = std::make_unique<mapping::Mapper>(spec, noise, seed ^ 0x6d6170u);
+  map->start(radius_m);
 }
 
 void Context::perceive(const robot::SensorFrame& f) {
@@ -74,6 +87,12 @@ void Context::perceive(const robot::SensorFrame& f) {
     last_readings[i] = reading;
   }
   last_readings_valid = !f.fallen;
+  if (map && !f.fallen) {
+    std::array<mapping::Beam, 3> beams{};
+    for (std::size_t i = 0; i < 3; ++i)
+      beams[i] = {ir_deg[i] * kDeg, ir_offset_m, vars[kBeams[i]] / 100};
+    map->sensed(beams);
+  }
   vars[Var::kFallen] = f.fallen ? 1.0 : 0.0;
   vars[Var::kLinkOk] = robot.link_ok() ? 1.0 : 0.0;
   pan_deg = f.pan_deg;
@@ -97,6 +116,8 @@ void Context::perceive(const robot::SensorFrame& f) {
     vars[Var::kTargetBearing] = target_bearing_deg;
     vars[Var::kTargetDistance] = target_distance_cm;
   }
+  if (map && !f.fallen)
+    map->viewed(f.pan_deg * kDeg, half_fov_rad, t.visible, t.bearing_rad, t.distance_cm / 100);
 }
 
 robot::Outcome Context::command(const robot::Command& c) {
@@ -119,6 +140,18 @@ robot::Outcome Context::execute(const robot::Command& c, bool counts_as_motion) 
   const auto o = robot.execute(c);
   if (counts_as_motion && !o.refused && c.motion != robot::Motion::kPanCamera) ++stats.motions;
   if (o.fell) ++stats.falls;
+  if (map && !o.refused) {
+    if (c.motion == robot::Motion::kTurnLeft)
+      map->turned(std::fabs(c.angle_deg) * kDeg);
+    else if (c.motion == robot::Motion::kTurnRight)
+      map->turned(-std::fabs(c.angle_deg) * kDeg);
+    else if (c.motion == robot::Motion::kTurnAround)
+      map->turned(std::numbers::pi);
+    else if (o.steps > 0)
+      map->walked(o.moved_m, o.steps);
+    if (o.bumped) map->bumped();
+    if (c.motion == robot::Motion::kGetUp && o.duration_s > 0) map->fell();
+  }
   // Dead reckoning: what was asked for, not what happened.
   switch (c.motion) {
     case robot::Motion::kTurnLeft:

@@ -63,6 +63,8 @@ class MissionReader {
         if (how != "turn_around" && how != "least_visited")
           fail(v, "'loop_break' is turn_around or least_visited");
         m.loops_to_least_visited = how == "least_visited";
+      } else if (key == "map") {
+        map_block(v, m.map);
       } else if (key == "places") {
         m.places_at = mark(kv.first);
         places(v, m);
@@ -74,7 +76,7 @@ class MissionReader {
                            "' (expected name, description, net, fis, places, transitions, "
                            "time_limit_s, cycle_limit, obstacle_memory_motions, "
                            "obstacle_memory_margin_cm, obstacle_memory_edges, walk_in_steps, "
-                           "loop_break)");
+                           "loop_break, map)");
     }
     for (const char* key : {"net", "places", "transitions"}) {
       if (!root[key]) fail(root, std::string("missing '") + key + "'");
@@ -84,6 +86,37 @@ class MissionReader {
   }
 
  private:
+  // map: { cell_cm, extent_m, particles } (each optional; {} or true: the defaults).
+  void map_block(const YAML::Node& v, MissionFile::Map& map) const {
+    map.enabled = true;
+    if (v.IsScalar() && boolean(v, "map")) return;
+    if (v.IsScalar()) {
+      map.enabled = false;
+      return;
+    }
+    if (!v.IsMap()) fail(v, "'map' is a mapping (cell_cm, extent_m, particles) or true/false");
+    for (const auto& kv : v) {
+      const auto key = kv.first.as<std::string>();
+      const double x = number(kv.second, "map." + key);
+      if (key == "cell_cm") {
+        if (!(x >= 1 && x <= 20)) fail(kv.second, "'map.cell_cm' is a size from 1 to 20 cm");
+        map.cell_cm = x;
+      } else if (key == "extent_m") {
+        if (!(x >= 2 && x <= 40)) fail(kv.second, "'map.extent_m' is a size from 2 to 40 m");
+        map.extent_m = x;
+      } else if (key == "particles") {
+        if (!(x >= 1 && x <= 5000) || x != std::floor(x))
+          fail(kv.second, "'map.particles' is a whole number from 1 to 5000");
+        map.particles = static_cast<int>(x);
+      } else {
+        fail(kv.first, "unknown key 'map." + key + "' (expected cell_cm, extent_m, particles)");
+      }
+    }
+    if (map.extent_m / (map.cell_cm / 100) > 2000)
+      fail(v,
+           "the map would have more than 2000 cells a side (a larger cell_cm or a smaller "
+           "extent_m)");
+  }
   [[noreturn]] void fail(const YAML::Node& at, const std::string& message) const {
     throw InputError(Diagnostic{file_, mark(at), "mission", message, {}});
   }

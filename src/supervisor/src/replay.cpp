@@ -108,7 +108,7 @@ ReplayResult replay_log(const std::string& path) {
     const robot::Camera camera(params.camera);
     Context ctx(robot, vars, models.navigator, models.ir, params.camera, camera.focal_px());
     ctx.set_body(params);
-    ctx.set_mission(mission);
+    ctx.set_mission(mission, head.value("seed", std::uint64_t{1}));
     for (const auto& f : head.at("senses")) robot.frames.push_back(detail::frame_from_json(f));
     Supervisor sup(mission, ctx);
     result.mission = mission.name;

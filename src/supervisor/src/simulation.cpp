@@ -140,11 +140,32 @@ struct MissionRun::Impl {
     result.world = setup.world.name();
     result.seed = o.seed;
     ctx.set_body(setup.body);
-    ctx.set_mission(models.mission);
+    ctx.set_mission(models.mission, o.seed);
+    if (o.oracle_map) give_true_map();
     supervisor = std::make_unique<Supervisor>(models.mission, ctx);
     if (!o.log_path.empty()) open_log();
     result.trajectory.push_back({where(), place_id()});
     state_place = supervisor->current_place();  // cycle 0: the initial marking, the first frame
+  }
+
+  // The world's obstacles and walls (and what lies beyond them) in the map's frame: a cell is
+  // occupied when anything solid is within half a cell of its centre.
+  void give_true_map() {
+    if (!ctx.map)
+      throw InputError(Diagnostic{options.mission,
+                                  {},
+                                  "mission",
+                                  "--oracle-map needs a mission that keeps a map (a 'map:' block)",
+                                  {}});
+    const auto& w = setup.world;
+    const auto& s = w.start();
+    const double half = ctx.map->grid().cell_m() / 2;
+    ctx.map->set_truth([&](double x, double y) {
+      const world::Vec2 p{s.x + x * std::cos(s.heading) - y * std::sin(s.heading),
+                          s.y + x * std::sin(s.heading) + y * std::cos(s.heading)};
+      return p.x < 0 || p.y < 0 || p.x > w.width() || p.y > w.height() ||
+             w.disk_collides(p, half, false);
+    });
   }
 
   std::string place_id() const { return supervisor->net().place(supervisor->current_place()).id; }
@@ -185,6 +206,12 @@ struct MissionRun::Impl {
     line["place"] = sup.net().place(state_place).id;
     if (truth) line["true_pose"] = {body.pose().x, body.pose().y, body.pose().heading};
     line["believed_pose"] = {ctx.x, ctx.y, ctx.heading};
+    if (ctx.map) {
+      const auto e = ctx.map->pose();
+      line["map"] = {{"pose", {e.x, e.y, e.heading}},
+                     {"spread", {e.spread_m, e.spread_rad}},
+                     {"updates", ctx.map->updates()}};
+    }
     line["senses"] = nlohmann::json::array();
     for (const auto& f : robot.senses()) line["senses"].push_back(detail::frame_json(f));
     for (std::size_t v = 0; v < kVarNames.size(); ++v)
@@ -234,6 +261,16 @@ struct MissionRun::Impl {
     r.cycles = supervisor->cycles();
     r.loops_broken = ctx.loops_broken;
     r.sim_time_s = robot.time_s();
+    if (truth) {
+      // The true pose in the start's frame (the supervisor's).
+      const auto& s = setup.world.start();
+      const double dx = body.pose().x - s.x, dy = body.pose().y - s.y;
+      const double tx = dx * std::cos(s.heading) + dy * std::sin(s.heading);
+      const double ty = -dx * std::sin(s.heading) + dy * std::cos(s.heading);
+      const double ex = ctx.map ? ctx.map->pose().x : ctx.x;
+      const double ey = ctx.map ? ctx.map->pose().y : ctx.y;
+      r.pose_error_m = std::hypot(tx - ex, ty - ey);
+    }
     r.link = robot.link_statistics();
     for (const auto t : supervisor->fired()) r.fired.push_back(supervisor->net().transition(t).id);
     return r;
@@ -324,6 +361,7 @@ std::string run_json(const RunResult& r) {
   j["path_m"] = std::round(r.path_m * 100) / 100;
   j["cycles"] = r.cycles;
   j["loops_broken"] = r.loops_broken;
+  if (r.pose_error_m >= 0) j["pose_error_m"] = std::round(r.pose_error_m * 1000) / 1000;
   j["fired"] = r.fired;
   for (const auto& [name, value] : r.link) j["link"][name] = value;
   return j.dump();

@@ -7,6 +7,9 @@
 #include <optional>
 #include <string>
 
+#include <memory>
+
+#include "pfnav/mapping/mapper.hpp"
 #include "pfnav/navigation/beam_edges.hpp"
 #include "pfnav/navigation/obstacle_memory.hpp"
 #include "pfnav/navigation/wall_follower.hpp"
@@ -82,6 +85,11 @@ struct Context {
   int loops_broken = 0;
   // Dead reckoning from the commanded motions (the supervisor does not know the true pose).
   double x = 0, y = 0, heading = 0;
+  // The robot's map and its pose on it, when the mission keeps one (mission `map:`); its frame
+  // is the dead-reckoned one's (the start at the origin, heading 0).
+  std::unique_ptr<mapping::Mapper> map;
+  mapping::MotionNoiseModel noise;
+  double half_fov_rad = 0.65;
   Stats stats;
   const char* finished = nullptr;  // the outcome, once the mission has ended (a literal: no
                                    // allocation in the control cycle)
@@ -90,7 +98,8 @@ struct Context {
   // The body's footprint and IR mounts.
   void set_body(const robot::BodyParams& body);
   // What the mission says about navigating: the obstacle memory, walks in steps, loops.
-  void set_mission(const MissionFile& mission);
+  // (After set_body: the map's localizer uses the body's noise.)
+  void set_mission(const MissionFile& mission, std::uint64_t seed = 1);
   // Executes a motion, counts it, integrates it, and senses afterwards.
   robot::Outcome command(const robot::Command& c);
   // A fresh frame without moving.

@@ -49,6 +49,13 @@ struct MissionFile {
   // where the exploration has been least ("least_visited").
   bool loops_to_least_visited = false;
   int cycle_limit = 20000;
+  // The robot's map (docs/navigation.md): with a `map:` block the supervisor keeps an occupancy
+  // grid and estimates its pose on it (a particle filter), whatever navigates.
+  struct Map {
+    bool enabled = false;
+    double cell_cm = 4, extent_m = 8;
+    int particles = 150;
+  } map;
 };
 
 MissionFile read_mission_file(const std::string& path);

@@ -26,6 +26,9 @@ struct RunOptions {
   // then the world and body files give only the geometry the supervisor needs, the faults are
   // the robot's business, and the trajectory is the dead-reckoned one.
   RobotPort* robot = nullptr;
+  // The mission's map is the world's true one from the start (it still estimates its pose on
+  // it): the oracle that navigation is compared against. Needs a mission with a `map:`.
+  bool oracle_map = false;
 };
 
 struct TrajectoryPoint {
@@ -40,6 +43,9 @@ struct RunResult {
   std::string outcome;  // target_knocked_down, timeout, safe_stop, knock_failed
   int motions = 0, collisions = 0, falls = 0, cycles = 0, loops_broken = 0;
   double sim_time_s = 0, path_m = 0;
+  // How far the supervisor's pose (the map's estimate when it keeps one, else dead reckoning)
+  // is from the true one at the end, m; -1 when the truth is unknown (over a link).
+  double pose_error_m = -1;
   std::vector<std::string> fired;
   std::vector<TrajectoryPoint> trajectory;
   std::vector<world::SvgMark> marks;  // collisions and falls where they happened

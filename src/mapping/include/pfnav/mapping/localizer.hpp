@@ -1,0 +1,66 @@
+#pragma once
+// Where the robot is, on its own map: a particle filter (Probabilistic Robotics ch. 4, 8.3) over
+// the pose and the body's constant heading bias per step (the servos' asymmetry: the body
+// file's heading_bias_sigma_deg), moved by the odometry of each motion with the body's noise and
+// weighed by the IR readings against the map's obstacle distances (the likelihood field, §6.4).
+// The particles are allocated once; a step allocates nothing.
+
+#include <array>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "pfnav/mapping/planner.hpp"
+
+namespace pfnav::mapping {
+
+struct MotionNoiseModel {
+  double step_sigma = 0.15;  // unused when the odometry reports the distance
+  double drift_sigma_m = 0.01;
+  double heading_sigma_deg = 3.0;
+  double heading_bias_sigma_deg = 0.8;
+  double turn_sigma = 0.12;
+};
+
+struct Estimate {
+  double x = 0, y = 0, heading = 0;
+  double spread_m = 0, spread_rad = 0;  // the particles' standard deviations
+};
+
+struct Beam {
+  double angle = 0;     // relative to the heading
+  double offset_m = 0;  // the sensor from the body's centre along its beam
+  double range_m = -1;  // < 0: no reading
+};
+
+class Localizer {
+ public:
+  Localizer(int particles, MotionNoiseModel noise, std::uint64_t seed);
+
+  void reset(double x, double y, double heading);
+  // A walk that moved `moved_m` (odometry) in `steps` steps; a turn commanded by `angle`.
+  void walk(double moved_m, int steps);
+  void turn(double angle);
+  // A fall: the heading is unknown within `sigma` more.
+  void scatter_heading(double sigma);
+  // Weighs the particles by the readings against the map (the planner's obstacle distances)
+  // and resamples when the weights have become uneven.
+  void weigh(const OccupancyGrid& grid, const Planner& planner, const std::array<Beam, 3>& beams,
+             const RangerModel& model);
+  Estimate estimate() const;
+  int size() const { return static_cast<int>(particles_.size()); }
+
+ private:
+  struct Particle {
+    double x, y, heading, bias, weight;
+  };
+  double gauss() { return normal_(rng_); }
+  void resample();
+
+  MotionNoiseModel noise_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  std::vector<Particle> particles_, scratch_;
+};
+
+}  // namespace pfnav::mapping

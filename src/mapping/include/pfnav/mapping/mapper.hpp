@@ -1,0 +1,69 @@
+#pragma once
+// The robot's map and its place on it, kept together (scan-to-map SLAM with one map): each
+// motion moves the localizer's particles, each frame weighs them against the map and then adds
+// the frame to the map from the estimated pose. With a given map (the oracle) the map stays as
+// given and only the pose is estimated. Built once at a mission's start; nothing allocates after.
+
+#include <array>
+#include <cstdint>
+
+#include "pfnav/mapping/localizer.hpp"
+#include "pfnav/mapping/occupancy_grid.hpp"
+#include "pfnav/mapping/planner.hpp"
+
+namespace pfnav::mapping {
+
+struct MapSpec {
+  GridSpec grid;
+  CostSpec cost;
+  RangerModel ranger;
+  int particles = 150;
+  double view_range_m = 1.2;  // how far the camera is trusted to find the target
+};
+
+class Mapper {
+ public:
+  Mapper(const MapSpec& spec, const MotionNoiseModel& noise, std::uint64_t seed);
+
+  // The start: the pose is (0, 0, 0) in the map's frame, the footprint free.
+  void start(double footprint_radius_m);
+  void walked(double moved_m, int steps);
+  void turned(double angle);
+  void fell();
+  // A frame's three readings (the localizer weighs them, then the map takes them).
+  void sensed(const std::array<Beam, 3>& beams);
+  // A camera frame: the floor in view has no target (or the ray to it is free).
+  void viewed(double pan_rad, double half_fov, bool target_seen, double bearing_rad,
+              double distance_m);
+  void bumped();
+  // The map is given: it no longer learns from the readings.
+  template <class Occupied>
+  void set_truth(Occupied&& occupied_at) {
+    grid_.set_all(occupied_at);
+    oracle_ = true;
+    refresh();
+  }
+
+  Estimate pose() const { return pose_; }
+  const OccupancyGrid& grid() const { return grid_; }
+  Planner& planner() { return planner_; }
+  const Planner& planner() const { return planner_; }
+  const MapSpec& spec() const { return spec_; }
+  bool oracle() const { return oracle_; }
+  // Cells whose class changed (free, unknown, occupied) since the run began: the log's count.
+  long updates() const { return updates_; }
+
+ private:
+  void refresh();
+
+  MapSpec spec_;
+  OccupancyGrid grid_;
+  Planner planner_;
+  Localizer localizer_;
+  Estimate pose_;
+  double radius_ = 0.10;
+  bool oracle_ = false, moved_ = true;
+  long updates_ = 0;
+};
+
+}  // namespace pfnav::mapping

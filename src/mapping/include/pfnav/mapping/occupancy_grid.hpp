@@ -1,0 +1,93 @@
+#pragma once
+// A log-odds occupancy grid (Moravec & Elfes; Thrun, Burgard & Fox, Probabilistic Robotics §9.2)
+// in the robot's own frame (the start at the centre, heading 0 along +x): the robot does not
+// know the world file, so the grid's extent is the mission's, allocated once. Every IR reading,
+// every camera frame and every bump updates it; nothing allocates after construction.
+
+#include <cstdint>
+#include <vector>
+
+namespace pfnav::mapping {
+
+struct GridSpec {
+  double cell_m = 0.04;
+  double extent_m = 8.0;  // side of the square the grid covers, centred on the start
+};
+
+// The Sharp ranger as the body simulates it (inverse sensor model, §9.2): readings from
+// `min_m` to `max_m` place an obstacle at the reading and free space before it; a reading at
+// or beyond `max_m` is "nothing within": it only clears free space up to `clear_m`. Below
+// `min_m` the Sharp's curve folds back (a very close object reads far): a far reading says
+// nothing about the first `min_m` of the beam unless the body covers it (`blind_m`, the sensor
+// to the body's edge, is inside the footprint, free anyway).
+struct RangerModel {
+  double min_m = 0.20, max_m = 1.30, clear_m = 1.0;
+  double blind_m = 0.16;      // sensor to the body's edge along the beam
+  double hit_log_odds = 0.9;  // evidence of one reading for the cell it ends in
+  double free_log_odds = -0.4;
+  double hit_depth_m = 0.04;  // how far behind the reading the cell counts as hit
+};
+
+class OccupancyGrid {
+ public:
+  explicit OccupancyGrid(GridSpec spec);
+
+  int side() const { return side_; }
+  double cell_m() const { return cell_; }
+  // The cell of a point (robot frame), or -1 outside the grid.
+  int index(double x, double y) const;
+  int at(int i, int j) const { return j * side_ + i; }
+  double x_of(int i) const { return (i + 0.5) * cell_ - half_; }
+  double y_of(int j) const { return (j + 0.5) * cell_ - half_; }
+  int column(int cell) const { return cell % side_; }
+  int row(int cell) const { return cell / side_; }
+  std::size_t cells() const { return log_odds_.size(); }
+
+  float log_odds(int cell) const { return log_odds_[static_cast<std::size_t>(cell)]; }
+  bool occupied(int cell) const { return log_odds(cell) > kOccupied; }
+  bool free(int cell) const { return log_odds(cell) < kFree; }
+  bool known(int cell) const { return occupied(cell) || free(cell); }
+  // Whether the camera has looked at the cell's floor without seeing the target there.
+  bool looked(int cell) const { return looked_[static_cast<std::size_t>(cell)] != 0; }
+  // Changes since the last take_changes(): the costmap recomputes only then.
+  bool take_changes();
+
+  // One IR reading of `range_m` from a sensor at (x, y) looking along `angle`.
+  void add_reading(double x, double y, double angle, double range_m, const RangerModel& m);
+  // The body stands here: its footprint is free.
+  void add_footprint(double x, double y, double radius_m);
+  // A bump: something at this point the beams did not see.
+  void add_contact(double x, double y);
+  // A camera frame from (x, y) looking along `angle` with half its field `half_fov`: the floor
+  // it saw up to `range_m` (stopping at known obstacles) has no target; with `target_at`,
+  // the ray to the target is free up to it.
+  void add_view(double x, double y, double angle, double half_fov, double range_m);
+  void add_target_ray(double x, double y, double angle, double distance_m);
+  // Everything set from a truth (the oracle map): each cell occupied or free as `occupied`
+  // says; all looked at but what `occupied` leaves for the camera to find.
+  template <class Occupied>
+  void set_all(Occupied&& occupied_at) {
+    for (int j = 0; j < side_; ++j)
+      for (int i = 0; i < side_; ++i)
+        log_odds_[static_cast<std::size_t>(at(i, j))] =
+            occupied_at(x_of(i), y_of(j)) ? kClamp : -kClamp;
+    changed_ = true;
+  }
+
+  static constexpr float kOccupied = 0.6f, kFree = -0.6f, kClamp = 4.0f;
+
+ private:
+  // Adds `delta` to every cell the segment from (x0, y0) runs through for `length` along
+  // `angle`, starting `skip` from its origin; stops early at an occupied cell when asked.
+  void trace(double x, double y, double angle, double skip, double length, float delta,
+             bool stop_at_obstacle, bool look);
+  void add(int cell, float delta);
+
+  double cell_, half_;
+  int side_;
+  std::vector<float> log_odds_;
+  std::vector<std::uint8_t> looked_;
+  bool changed_ = true;
+};
+
+}  // namespace pfnav::mapping

@@ -1,0 +1,78 @@
+#pragma once
+// Planning on the occupancy grid: a costmap (the distance from each cell to the nearest
+// obstacle, by a two-pass chamfer transform; cells nearer than the body's radius plus a margin
+// are lethal, nearer than the inflation radius cost more, as nav2's inflation layer), Dijkstra
+// from the robot over it (unknown cells passable at a higher cost: optimistic planning), and
+// the exploration goals (Yamauchi 1997): free, reachable cells next to unknown space or whose
+// floor the camera has not searched, clustered, chosen by gain against path cost. Every array
+// is allocated once, for the grid's size.
+
+#include <cstdint>
+#include <vector>
+
+#include "pfnav/mapping/occupancy_grid.hpp"
+
+namespace pfnav::mapping {
+
+struct CostSpec {
+  double lethal_m = 0.13;     // the body's radius and a margin: a centre nearer than this collides
+  double inflate_m = 0.25;    // cells nearer than this to an obstacle cost more
+  double inflation_cost = 3;  // the extra cost factor at the lethal distance
+  double unknown_cost = 0.5;  // the extra cost factor of an unknown cell
+  double gain_weight = 0.6;   // metres of path a cell of goal is worth (√ of the cluster size)
+};
+
+struct Goal {
+  int cell = -1;    // where to go (the cluster's cheapest reachable cell)
+  double cost = 0;  // path cost to it, metres (inflated)
+  int size = 0;     // cells in its cluster
+};
+
+class Planner {
+ public:
+  Planner(const OccupancyGrid& grid, CostSpec spec);
+
+  // Recomputes the obstacle distances (after the grid changed).
+  void update_costmap();
+  // Dijkstra from the cell of (x, y); the start cell is passable even if lethal (the robot is
+  // there). Afterwards cost_to() and path_to() answer for any cell.
+  void plan_from(double x, double y);
+  double cost_to(int cell) const { return cost_[static_cast<std::size_t>(cell)]; }
+  bool reachable(int cell) const { return cell >= 0 && cost_to(cell) < kInfinity; }
+  // The distance from a cell's centre to the nearest occupied cell's centre, metres.
+  double clearance(int cell) const;
+  bool lethal(int cell) const { return clearance(cell) < spec_.lethal_m; }
+  // Whether the straight walk from (x0, y0) to (x1, y1) keeps every cell it crosses clear of
+  // lethal (unknown cells pass when `unknown_ok`).
+  bool straight_clear(double x0, double y0, double x1, double y1, bool unknown_ok) const;
+  // The path's cells from the goal back towards the start: the next cell after `from` along it.
+  int parent(int cell) const { return parent_[static_cast<std::size_t>(cell)]; }
+  int start() const { return start_; }
+  // The farthest cell along the path to `goal` (within `reach_m` of the start) that a straight
+  // walk reaches safely: the next waypoint. -1 without a path.
+  int waypoint(int goal, double x, double y, double reach_m) const;
+  // The best exploration goal: reachable free cells next to unknown ones or not yet looked at,
+  // clustered (8-neighbours); clusters whose goal is blacklisted are left out. cell -1: none.
+  Goal best_goal();
+  // A goal that could not be reached: it and its neighbourhood are left out from now on.
+  void blacklist(int cell, double radius_m);
+  const CostSpec& spec() const { return spec_; }
+
+  static constexpr double kInfinity = 1e18;
+
+ private:
+  bool goal_cell(int cell) const;
+
+  const OccupancyGrid& grid_;
+  CostSpec spec_;
+  int side_;
+  std::vector<float> distance_;  // cells to the nearest obstacle
+  std::vector<double> cost_;
+  std::vector<int> parent_;
+  std::vector<int> heap_, heap_at_;  // an indexed binary heap over cells
+  std::vector<int> cluster_, queue_;
+  std::vector<std::uint8_t> blacklisted_;
+  int start_ = -1;
+};
+
+}  // namespace pfnav::mapping

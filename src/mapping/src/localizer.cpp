@@ -1,0 +1,136 @@
+#include "pfnav/mapping/localizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace pfnav::mapping {
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180;
+// The likelihood field: a reading's end point this far from the nearest obstacle is 1σ off; a
+// share of readings are noise whatever the map says; an end point in unknown space is as
+// likely as one 1σ off.
+constexpr double kHitSigmaM = 0.04, kRandomShare = 0.1, kUnknownLikelihood = 0.6;
+// What counts as the heaviest particle's mode.
+constexpr double kModeRadiusM = 0.15, kModeRad = 15 * kDeg;
+}  // namespace
+
+Localizer::Localizer(int particles, MotionNoiseModel noise, std::uint64_t seed)
+    : noise_(noise),
+      rng_(seed),
+      particles_(static_cast<std::size_t>(std::max(1, particles))),
+      scratch_(particles_.size()) {
+  reset(0, 0, 0);
+}
+
+void Localizer::reset(double x, double y, double heading) {
+  const double w = 1.0 / static_cast<double>(particles_.size());
+  for (auto& p : particles_) p = {x, y, heading, gauss() * noise_.heading_bias_sigma_deg * kDeg, w};
+}
+
+void Localizer::walk(double moved_m, int steps) {
+  if (steps <= 0) return;
+  const double n = steps;
+  for (auto& p : particles_) {
+    // The heading turns by the bias and a random walk each step; the walk goes along the mean
+    // of its start and end headings, and drifts sideways.
+    const double turn = n * p.bias + gauss() * noise_.heading_sigma_deg * kDeg * std::sqrt(n);
+    const double mid = p.heading + turn / 2;
+    const double drift = gauss() * noise_.drift_sigma_m * std::sqrt(n);
+    p.x += moved_m * std::cos(mid) - drift * std::sin(mid);
+    p.y += moved_m * std::sin(mid) + drift * std::cos(mid);
+    p.heading += turn;
+  }
+}
+
+void Localizer::turn(double angle) {
+  for (auto& p : particles_) p.heading += angle * (1 + gauss() * noise_.turn_sigma);
+}
+
+void Localizer::scatter_heading(double sigma) {
+  for (auto& p : particles_) p.heading += gauss() * sigma;
+}
+
+void Localizer::weigh(const OccupancyGrid& grid, const Planner& planner,
+                      const std::array<Beam, 3>& beams, const RangerModel& model) {
+  double total = 0;
+  for (auto& p : particles_) {
+    double likelihood = 1;
+    for (const auto& b : beams) {
+      if (b.range_m < model.min_m || b.range_m >= model.max_m) continue;
+      const double a = p.heading + b.angle, along = b.offset_m + b.range_m;
+      const int k = grid.index(p.x + along * std::cos(a), p.y + along * std::sin(a));
+      double l = kUnknownLikelihood;
+      if (k < 0) {
+        l = 0;
+      } else if (grid.known(k)) {
+        const double d = planner.clearance(k) / kHitSigmaM;
+        l = std::exp(-0.5 * d * d);
+      }
+      likelihood *= kRandomShare + (1 - kRandomShare) * l;
+    }
+    p.weight *= likelihood;
+    total += p.weight;
+  }
+  if (!(total > 0)) {  // every particle impossible: start the weights again
+    for (auto& p : particles_) p.weight = 1.0 / static_cast<double>(particles_.size());
+    return;
+  }
+  double squares = 0;
+  for (auto& p : particles_) {
+    p.weight /= total;
+    squares += p.weight * p.weight;
+  }
+  if (1 / squares < 0.5 * static_cast<double>(particles_.size())) resample();
+}
+
+void Localizer::resample() {
+  // Low-variance resampling (Probabilistic Robotics, table 4.4).
+  const double n = static_cast<double>(particles_.size());
+  const double r = std::uniform_real_distribution<double>(0.0, 1.0 / n)(rng_);
+  double c = particles_[0].weight;
+  std::size_t i = 0;
+  for (std::size_t m = 0; m < particles_.size(); ++m) {
+    const double u = r + static_cast<double>(m) / n;
+    while (u > c && i + 1 < particles_.size()) c += particles_[++i].weight;
+    scratch_[m] = particles_[i];
+    scratch_[m].weight = 1 / n;
+  }
+  std::swap(particles_, scratch_);
+}
+
+Estimate Localizer::estimate() const {
+  // The weighted mean of the particles near the heaviest one: the readings of three beams often
+  // leave two mirror-image modes, and the mean of both is neither.
+  const auto& top =
+      *std::max_element(particles_.begin(), particles_.end(),
+                        [](const auto& a, const auto& b) { return a.weight < b.weight; });
+  const auto near = [&](const Particle& p) {
+    return std::hypot(p.x - top.x, p.y - top.y) < kModeRadiusM &&
+           std::fabs(std::remainder(p.heading - top.heading, 2 * std::numbers::pi)) < kModeRad;
+  };
+  Estimate e;
+  double s = 0, c = 0, total = 0;
+  for (const auto& p : particles_) {
+    if (!near(p)) continue;
+    total += p.weight;
+    e.x += p.weight * p.x;
+    e.y += p.weight * p.y;
+    s += p.weight * std::sin(p.heading);
+    c += p.weight * std::cos(p.heading);
+  }
+  e.x /= total;
+  e.y /= total;
+  e.heading = std::atan2(s, c);
+  double spread = 0, turn = 0;
+  for (const auto& p : particles_) {
+    spread += p.weight * (std::pow(p.x - e.x, 2) + std::pow(p.y - e.y, 2));
+    turn += p.weight * std::pow(std::remainder(p.heading - e.heading, 2 * std::numbers::pi), 2);
+  }
+  e.spread_m = std::sqrt(spread);
+  e.spread_rad = std::sqrt(turn);
+  return e;
+}
+
+}  // namespace pfnav::mapping

@@ -1,0 +1,80 @@
+#include "pfnav/mapping/mapper.hpp"
+
+#include <cmath>
+
+namespace pfnav::mapping {
+
+Mapper::Mapper(const MapSpec& spec, const MotionNoiseModel& noise, std::uint64_t seed)
+    : spec_(spec),
+      grid_(spec.grid),
+      planner_(grid_, spec.cost),
+      localizer_(spec.particles, noise, seed) {}
+
+void Mapper::start(double footprint_radius_m) {
+  radius_ = footprint_radius_m;
+  localizer_.reset(0, 0, 0);
+  pose_ = localizer_.estimate();
+  if (!oracle_) grid_.add_footprint(0, 0, radius_);
+  refresh();
+}
+
+void Mapper::refresh() {
+  if (grid_.take_changes()) {
+    planner_.update_costmap();
+    ++updates_;
+  }
+}
+
+void Mapper::walked(double moved_m, int steps) {
+  localizer_.walk(moved_m, steps);
+  pose_ = localizer_.estimate();
+  moved_ = true;
+}
+
+void Mapper::turned(double angle) {
+  localizer_.turn(angle);
+  pose_ = localizer_.estimate();
+  moved_ = true;
+}
+
+void Mapper::fell() {
+  localizer_.scatter_heading(0.35);  // the body file's 20° after getting up
+  pose_ = localizer_.estimate();
+}
+
+void Mapper::sensed(const std::array<Beam, 3>& beams) {
+  // Only a frame after a motion says something new (a held frame repeats the last).
+  if (!moved_) return;
+  moved_ = false;
+  localizer_.weigh(grid_, planner_, beams, spec_.ranger);
+  pose_ = localizer_.estimate();
+  if (oracle_) return;
+  grid_.add_footprint(pose_.x, pose_.y, radius_);
+  for (const auto& b : beams) {
+    if (b.range_m < 0) continue;
+    const double a = pose_.heading + b.angle;
+    grid_.add_reading(pose_.x + b.offset_m * std::cos(a), pose_.y + b.offset_m * std::sin(a), a,
+                      b.range_m, spec_.ranger);
+  }
+  refresh();
+}
+
+void Mapper::viewed(double pan_rad, double half_fov, bool target_seen, double bearing_rad,
+                    double distance_m) {
+  const double a = pose_.heading + pan_rad;
+  grid_.add_view(pose_.x, pose_.y, a, half_fov, spec_.view_range_m);
+  if (target_seen && !oracle_)
+    grid_.add_target_ray(pose_.x, pose_.y, pose_.heading + bearing_rad, distance_m);
+  refresh();
+}
+
+void Mapper::bumped() {
+  if (oracle_) return;
+  for (const double deg : {0.0, 35.0, -35.0}) {
+    const double at = pose_.heading + deg * 3.14159265358979 / 180, along = radius_ + 0.02;
+    grid_.add_contact(pose_.x + along * std::cos(at), pose_.y + along * std::sin(at));
+  }
+  refresh();
+}
+
+}  // namespace pfnav::mapping

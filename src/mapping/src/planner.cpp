@@ -1,0 +1,219 @@
+#include "pfnav/mapping/planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pfnav::mapping {
+
+namespace {
+constexpr float kFar = 1e6f;
+constexpr double kDiagonal = 1.41421356237309515;
+}  // namespace
+
+Planner::Planner(const OccupancyGrid& grid, CostSpec spec)
+    : grid_(grid),
+      spec_(spec),
+      side_(grid.side()),
+      distance_(grid.cells(), kFar),
+      cost_(grid.cells(), kInfinity),
+      parent_(grid.cells(), -1),
+      heap_at_(grid.cells(), -1),
+      cluster_(grid.cells(), -1),
+      blacklisted_(grid.cells(), 0) {
+  heap_.reserve(grid.cells());
+  queue_.reserve(grid.cells());
+}
+
+void Planner::update_costmap() {
+  // Two passes of the 3-4 chamfer mask (in units of a third of a cell), then to cells.
+  const auto at = [&](int i, int j) -> float& {
+    return distance_[static_cast<std::size_t>(j * side_ + i)];
+  };
+  for (int c = 0; c < side_ * side_; ++c)
+    distance_[static_cast<std::size_t>(c)] = grid_.occupied(c) ? 0.0f : kFar;
+  for (int j = 0; j < side_; ++j) {
+    for (int i = 0; i < side_; ++i) {
+      float& d = at(i, j);
+      if (i > 0) d = std::min(d, at(i - 1, j) + 3);
+      if (j > 0) {
+        d = std::min(d, at(i, j - 1) + 3);
+        if (i > 0) d = std::min(d, at(i - 1, j - 1) + 4);
+        if (i + 1 < side_) d = std::min(d, at(i + 1, j - 1) + 4);
+      }
+    }
+  }
+  for (int j = side_ - 1; j >= 0; --j) {
+    for (int i = side_ - 1; i >= 0; --i) {
+      float& d = at(i, j);
+      if (i + 1 < side_) d = std::min(d, at(i + 1, j) + 3);
+      if (j + 1 < side_) {
+        d = std::min(d, at(i, j + 1) + 3);
+        if (i + 1 < side_) d = std::min(d, at(i + 1, j + 1) + 4);
+        if (i > 0) d = std::min(d, at(i - 1, j + 1) + 4);
+      }
+    }
+  }
+}
+
+double Planner::clearance(int cell) const {
+  return distance_[static_cast<std::size_t>(cell)] / 3.0 * grid_.cell_m();
+}
+
+void Planner::plan_from(double x, double y) {
+  std::fill(cost_.begin(), cost_.end(), kInfinity);
+  std::fill(parent_.begin(), parent_.end(), -1);
+  std::fill(heap_at_.begin(), heap_at_.end(), -1);
+  heap_.clear();
+  start_ = grid_.index(x, y);
+  if (start_ < 0) return;
+  const auto less = [&](int a, int b) { return cost_to(a) < cost_to(b); };
+  const auto place = [&](std::size_t k, int c) {
+    heap_[k] = c;
+    heap_at_[static_cast<std::size_t>(c)] = static_cast<int>(k);
+  };
+  const auto up = [&](std::size_t k) {
+    const int c = heap_[k];
+    while (k > 0 && less(c, heap_[(k - 1) / 2])) {
+      place(k, heap_[(k - 1) / 2]);
+      k = (k - 1) / 2;
+    }
+    place(k, c);
+  };
+  const auto down = [&](std::size_t k) {
+    const int c = heap_[k];
+    for (;;) {
+      std::size_t child = 2 * k + 1;
+      if (child >= heap_.size()) break;
+      if (child + 1 < heap_.size() && less(heap_[child + 1], heap_[child])) ++child;
+      if (!less(heap_[child], c)) break;
+      place(k, heap_[child]);
+      k = child;
+    }
+    place(k, c);
+  };
+  cost_[static_cast<std::size_t>(start_)] = 0;
+  heap_.push_back(start_);
+  heap_at_[static_cast<std::size_t>(start_)] = 0;
+  const double cell = grid_.cell_m();
+  const double band = std::max(1e-9, spec_.inflate_m - spec_.lethal_m);
+  while (!heap_.empty()) {
+    const int c = heap_[0];
+    heap_at_[static_cast<std::size_t>(c)] = -2;  // settled
+    const int last = heap_.back();
+    heap_.pop_back();
+    if (!heap_.empty()) {
+      heap_[0] = last;
+      down(0);
+    }
+    const int i = grid_.column(c), j = grid_.row(c);
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        if (di == 0 && dj == 0) continue;
+        const int a = i + di, b = j + dj;
+        if (a < 0 || b < 0 || a >= side_ || b >= side_) continue;
+        const int n = grid_.at(a, b);
+        if (heap_at_[static_cast<std::size_t>(n)] == -2) continue;
+        const double room = clearance(n);
+        if (room < spec_.lethal_m) continue;
+        double factor = 1;
+        if (room < spec_.inflate_m)
+          factor += spec_.inflation_cost * (spec_.inflate_m - room) / band;
+        if (!grid_.known(n)) factor += spec_.unknown_cost;
+        const double through = cost_to(c) + factor * cell * (di != 0 && dj != 0 ? kDiagonal : 1);
+        if (through >= cost_to(n)) continue;
+        cost_[static_cast<std::size_t>(n)] = through;
+        parent_[static_cast<std::size_t>(n)] = c;
+        if (heap_at_[static_cast<std::size_t>(n)] < 0) {
+          heap_.push_back(n);
+          up(heap_.size() - 1);
+        } else {
+          up(static_cast<std::size_t>(heap_at_[static_cast<std::size_t>(n)]));
+        }
+      }
+    }
+  }
+}
+
+bool Planner::straight_clear(double x0, double y0, double x1, double y1, bool unknown_ok) const {
+  const double length = std::hypot(x1 - x0, y1 - y0), step = grid_.cell_m() / 2;
+  for (double t = 0; t <= length; t += step) {
+    const double f = length > 0 ? t / length : 0;
+    const int k = grid_.index(x0 + f * (x1 - x0), y0 + f * (y1 - y0));
+    if (k < 0) return false;
+    if (k == start_) continue;
+    if (lethal(k) || (!unknown_ok && !grid_.known(k))) return false;
+  }
+  return true;
+}
+
+int Planner::waypoint(int goal, double x, double y, double reach_m) const {
+  if (!reachable(goal)) return -1;
+  int best = -1;
+  for (int c = goal; c >= 0 && c != start_; c = parent(c)) {
+    const double dx = grid_.x_of(grid_.column(c)) - x, dy = grid_.y_of(grid_.row(c)) - y;
+    if (std::hypot(dx, dy) > reach_m) continue;
+    if (straight_clear(x, y, x + dx, y + dy, true)) return c;  // the farthest such, from the goal
+    best = c;
+  }
+  return best;  // the first cell of the path (a short walk), if nothing better
+}
+
+bool Planner::goal_cell(int c) const {
+  if (!grid_.free(c) || !reachable(c) || blacklisted_[static_cast<std::size_t>(c)]) return false;
+  if (!grid_.looked(c)) return true;
+  const int i = grid_.column(c), j = grid_.row(c);
+  for (const auto& [di, dj] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+    const int a = i + di, b = j + dj;
+    if (a < 0 || b < 0 || a >= side_ || b >= side_) continue;
+    if (!grid_.known(grid_.at(a, b))) return true;
+  }
+  return false;
+}
+
+Goal Planner::best_goal() {
+  std::fill(cluster_.begin(), cluster_.end(), -1);
+  Goal best;
+  double best_score = -kInfinity;
+  const double cell = grid_.cell_m();
+  for (int c = 0; c < side_ * side_; ++c) {
+    if (cluster_[static_cast<std::size_t>(c)] != -1 || !goal_cell(c)) continue;
+    // One cluster by breadth-first search over 8-neighbours.
+    queue_.clear();
+    queue_.push_back(c);
+    cluster_[static_cast<std::size_t>(c)] = c;
+    Goal g{c, cost_to(c), 0};
+    for (std::size_t q = 0; q < queue_.size(); ++q) {
+      const int k = queue_[q];
+      ++g.size;
+      if (cost_to(k) < g.cost) g = {k, cost_to(k), g.size};
+      const int i = grid_.column(k), j = grid_.row(k);
+      for (int dj = -1; dj <= 1; ++dj) {
+        for (int di = -1; di <= 1; ++di) {
+          const int a = i + di, b = j + dj;
+          if (a < 0 || b < 0 || a >= side_ || b >= side_) continue;
+          const int n = grid_.at(a, b);
+          if (cluster_[static_cast<std::size_t>(n)] != -1 || !goal_cell(n)) continue;
+          cluster_[static_cast<std::size_t>(n)] = c;
+          queue_.push_back(n);
+        }
+      }
+    }
+    const double score = spec_.gain_weight * std::sqrt(g.size * cell * cell) * 10 - g.cost;
+    if (score > best_score) {
+      best_score = score;
+      best = g;
+    }
+  }
+  return best;
+}
+
+void Planner::blacklist(int cell, double radius_m) {
+  if (cell < 0) return;
+  const int n = static_cast<int>(std::ceil(radius_m / grid_.cell_m()));
+  const int i = grid_.column(cell), j = grid_.row(cell);
+  for (int b = std::max(0, j - n); b <= std::min(side_ - 1, j + n); ++b)
+    for (int a = std::max(0, i - n); a <= std::min(side_ - 1, i + n); ++a)
+      blacklisted_[static_cast<std::size_t>(grid_.at(a, b))] = 1;
+}
+
+}  // namespace pfnav::mapping

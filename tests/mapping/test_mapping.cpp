@@ -1,0 +1,196 @@
+// The mapping module against hand-made cases: the inverse sensor model (a reading frees the
+// beam and marks its end; a far reading only frees; a fold-back gap is left unknown), the
+// costmap's obstacle distances, Dijkstra round a wall, waypoints that cut no corner, exploration
+// goals at the edge of the known, blacklisting, and the localizer (exact without noise, pulled
+// back to the map's truth with it).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "pfnav/mapping/localizer.hpp"
+#include "pfnav/mapping/mapper.hpp"
+#include "pfnav/mapping/occupancy_grid.hpp"
+#include "pfnav/mapping/planner.hpp"
+
+namespace pfnav::mapping {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(OccupancyGrid, AReadingFreesItsBeamAndMarksItsEnd) {
+  OccupancyGrid g({0.05, 4});
+  RangerModel m;
+  for (int k = 0; k < 3; ++k) g.add_reading(0, 0, 0, 0.80, m);
+  EXPECT_TRUE(g.free(g.index(0.40, 0.0)));
+  EXPECT_TRUE(g.free(g.index(0.70, 0.0)));
+  EXPECT_TRUE(g.occupied(g.index(0.81, 0.0)));
+  EXPECT_FALSE(g.known(g.index(1.00, 0.0)));   // behind the hit
+  EXPECT_FALSE(g.known(g.index(0.40, 0.30)));  // beside the beam
+}
+
+TEST(OccupancyGrid, AFarReadingOnlyClears) {
+  OccupancyGrid g({0.05, 6});
+  RangerModel m;
+  m.blind_m = 0.30;  // the body covers the fold-back: a far reading frees from the sensor on
+  for (int k = 0; k < 3; ++k) g.add_reading(0, 0, kPi / 2, 2.5, m);
+  EXPECT_TRUE(g.free(g.index(0.0, 0.05)));
+  EXPECT_TRUE(g.free(g.index(0.0, 0.95)));
+  for (double y = 0.0; y < 3.0; y += 0.05) EXPECT_FALSE(g.occupied(g.index(0.0, y))) << y;
+  EXPECT_FALSE(g.known(g.index(0.0, 1.2)));  // beyond what a far reading vouches for
+  // Without the body over it, a far reading may be an object folded back below 20 cm.
+  OccupancyGrid h({0.05, 6});
+  m.blind_m = 0.10;
+  for (int k = 0; k < 3; ++k) h.add_reading(0, 0, kPi / 2, 2.5, m);
+  EXPECT_FALSE(h.known(h.index(0.0, 0.12)));
+  EXPECT_TRUE(h.free(h.index(0.0, 0.5)));
+}
+
+TEST(OccupancyGrid, OutsideTheExtentIsIgnored) {
+  OccupancyGrid g({0.05, 2});
+  EXPECT_EQ(g.index(1.5, 0.0), -1);
+  EXPECT_EQ(g.index(std::nan(""), 0.0), -1);
+  g.add_reading(0.9, 0, 0, 1.0, RangerModel{});  // runs off the grid: no crash
+  g.add_contact(5, 5);
+  g.add_reading(0, 0, 0, std::nan(""), RangerModel{});
+  SUCCEED();
+}
+
+// A 3 m square room with a wall across x = 0 from y = -1.5 up to y = 0.6 (a gap above).
+OccupancyGrid walled_room() {
+  OccupancyGrid g({0.05, 3.2});
+  g.set_all([](double x, double y) {
+    return std::fabs(x) > 1.45 || std::fabs(y) > 1.45 || (std::fabs(x) < 0.05 && y < 0.6);
+  });
+  return g;
+}
+
+TEST(Planner, ClearanceIsTheDistanceToTheNearestObstacle) {
+  const auto g = walled_room();
+  Planner p(g, {});
+  p.update_costmap();
+  EXPECT_EQ(p.clearance(g.index(0.0, -1.0)), 0);
+  EXPECT_NEAR(p.clearance(g.index(0.52, -1.0)), 0.50, 0.06);
+  EXPECT_NEAR(p.clearance(g.index(-1.0, -1.0)), 0.47, 0.06);  // wall at x = -1.45
+}
+
+TEST(Planner, GoesRoundTheWallThroughTheGap) {
+  const auto g = walled_room();
+  Planner p(g, {});
+  p.update_costmap();
+  p.plan_from(-0.8, -1.0);
+  const int goal = g.index(0.8, -1.0);
+  ASSERT_TRUE(p.reachable(goal));
+  // Up to the gap (y ≥ 0.6 + lethal) and down again: far longer than the 1.6 m straight line.
+  EXPECT_GT(p.cost_to(goal), 2 * (0.6 + 1.0) + 1.0);
+  double highest = -10;
+  for (int c = goal; c >= 0; c = p.parent(c)) highest = std::max(highest, g.y_of(g.row(c)));
+  EXPECT_GT(highest, 0.6 + p.spec().lethal_m - 0.05);
+  EXPECT_FALSE(p.straight_clear(-0.8, -1.0, 0.8, -1.0, true));
+  // The first waypoint is a straight walk that does not cross the wall.
+  const int w = p.waypoint(goal, -0.8, -1.0, 0.30);
+  ASSERT_GE(w, 0);
+  EXPECT_LT(g.x_of(g.column(w)), -0.05);
+  EXPECT_TRUE(p.straight_clear(-0.8, -1.0, g.x_of(g.column(w)), g.y_of(g.row(w)), true));
+}
+
+TEST(Planner, AClosedWallLeavesTheOtherSideUnreachable) {
+  OccupancyGrid g({0.05, 3.2});
+  g.set_all([](double x, double y) {
+    return std::fabs(x) > 1.45 || std::fabs(y) > 1.45 || std::fabs(x) < 0.05;
+  });
+  Planner p(g, {});
+  p.update_costmap();
+  p.plan_from(-0.8, 0.0);
+  EXPECT_FALSE(p.reachable(g.index(0.8, 0.0)));
+  EXPECT_TRUE(p.reachable(g.index(-0.8, 1.0)));
+}
+
+TEST(Planner, ExplorationGoesToTheEdgeOfTheKnownAndSkipsTheBlacklisted) {
+  // Known free: x < 0; unknown beyond; everything looked at where it is known.
+  OccupancyGrid g({0.05, 3});
+  g.set_all([](double, double) { return false; });
+  OccupancyGrid partial({0.05, 3});
+  for (int k = 0; k < 4; ++k)
+    for (double y = -1.2; y <= 1.2; y += 0.05) {
+      partial.add_reading(-1.4, y, 0, 1.6, RangerModel{});  // frees x up to 0.15
+      partial.add_view(-1.4, y, 0, 0.01, 1.3);
+    }
+  Planner p(partial, {});
+  p.update_costmap();
+  p.plan_from(-1.0, 0.0);
+  const Goal goal = p.best_goal();
+  ASSERT_GE(goal.cell, 0);
+  // A free cell at the edge of the known (next to unknown space), not where the robot stands.
+  EXPECT_TRUE(partial.free(goal.cell));
+  const int i = partial.column(goal.cell), j = partial.row(goal.cell);
+  bool edge = false;
+  for (const auto& [di, dj] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+    edge = edge || !partial.known(partial.at(i + di, j + dj));
+  EXPECT_TRUE(edge);
+  EXPECT_NE(goal.cell, partial.index(-1.0, 0.0));
+  EXPECT_GT(goal.size, 10);
+  p.blacklist(goal.cell, 3.0);  // all of it
+  EXPECT_EQ(p.best_goal().cell, -1);
+  // A known, looked-at world has no goal at all.
+  Planner known(g, {});
+  known.update_costmap();
+  known.plan_from(0.0, 0.0);
+  EXPECT_GE(known.best_goal().cell, 0);  // known but never looked at by the camera
+}
+
+TEST(Localizer, WithoutNoiseItFollowsTheOdometryExactly) {
+  Localizer l(20, {0, 0, 0, 0, 0}, 3);
+  l.walk(0.30, 8);
+  l.turn(kPi / 2);
+  l.walk(0.15, 4);
+  const auto e = l.estimate();
+  EXPECT_NEAR(e.x, 0.30, 1e-9);
+  EXPECT_NEAR(e.y, 0.15, 1e-9);
+  EXPECT_NEAR(e.heading, kPi / 2, 1e-9);
+  EXPECT_NEAR(e.spread_m, 0, 1e-9);
+}
+
+TEST(Localizer, ReadingsOfAKnownWallPullTheEstimateBack) {
+  // A wall 0.8 m ahead (x = 0.8) and one 0.5 m to the left (y = 0.5); the robot at the origin,
+  // facing +x. Noisy turns spread the heading; the readings of both walls bring it back.
+  OccupancyGrid g({0.04, 3});
+  g.set_all([](double x, double y) { return x > 0.8 || y > 0.5 || x < -1.2 || y < -1.2; });
+  Planner p(g, {});
+  p.update_costmap();
+  Localizer l(300, {0.15, 0.01, 3.0, 0.0, 0.3}, 11);
+  RangerModel m;
+  const std::array<Beam, 3> beams{Beam{0, -0.06, 0.86}, Beam{kPi / 2, -0.06, 0.56},
+                                  Beam{-kPi / 2, -0.06, -1}};
+  double spread_before = 0;
+  for (int k = 0; k < 6; ++k) {
+    l.turn(kPi / 4);
+    l.turn(-kPi / 4);
+    if (k == 0) spread_before = l.estimate().spread_rad;
+    l.weigh(g, p, beams, m);
+  }
+  const auto e = l.estimate();
+  EXPECT_NEAR(e.heading, 0, 5 * kPi / 180);
+  EXPECT_NEAR(e.x, 0, 0.05);
+  EXPECT_LT(e.spread_rad, spread_before);
+}
+
+TEST(Mapper, TheStartIsFreeAndReadingsBuildTheMap) {
+  MapSpec spec;
+  spec.grid = {0.04, 4};
+  Mapper m(spec, {0, 0, 0, 0, 0}, 1);
+  m.start(0.10);
+  EXPECT_TRUE(m.grid().free(m.grid().index(0.05, 0.05)));
+  for (int k = 0; k < 3; ++k) {
+    m.walked(0.0, 1);
+    m.sensed({Beam{0, -0.06, 0.66}, Beam{kPi / 2, -0.06, -1}, Beam{-kPi / 2, -0.06, 0.40}});
+  }
+  EXPECT_TRUE(m.grid().occupied(m.grid().index(0.61, 0.0)));
+  EXPECT_TRUE(m.grid().occupied(m.grid().index(0.0, -0.35)));
+  EXPECT_GT(m.updates(), 0);
+  EXPECT_LT(m.planner().clearance(m.grid().index(0.45, 0.0)), 0.2);
+}
+
+}  // namespace
+}  // namespace pfnav::mapping
