@@ -52,27 +52,79 @@ void Localizer::scatter_heading(double sigma) {
   for (auto& p : particles_) p.heading += gauss() * sigma;
 }
 
-void Localizer::weigh(const OccupancyGrid& grid, const Planner& planner,
-                      const std::array<Beam, 3>& beams, const RangerModel& model) {
+namespace {
+
+// What the map says a beam from (x, y) along `angle` should read: the distance to the first
+// occupied cell (or `max_m` when none is within it), or, negative, minus the distance at which
+// the ray enters unknown space first.
+double expected_range(const OccupancyGrid& grid, double x, double y, double angle, double max_m) {
+  const double step = grid.cell_m() / 2, c = std::cos(angle), s = std::sin(angle);
+  for (double t = 0; t < max_m; t += step) {
+    const int k = grid.index(x + t * c, y + t * s);
+    if (k < 0 || grid.occupied(k)) return t;
+    if (!grid.known(k)) return -std::max(t, step);
+  }
+  return max_m;
+}
+
+// The beam model (Probabilistic Robotics §6.3) on the map as known so far: a reading near the
+// expected range is likely, one far from it unlikely; a far reading where the map has a wall
+// within range is unlikely; where the ray runs into unknown space, a reading beyond the known
+// free part is neutral and one inside it unlikely.
+double beam_likelihood(double expected, double reading, const RangerModel& m) {
+  const bool far = reading >= m.max_m;
+  const double sigma = kHitSigmaM * (1 + reading);  // the Sharp's error grows with range
+  if (expected >= 0) {
+    if (far) return expected >= m.max_m - 2 * kHitSigmaM ? 1.0 : 0.0;
+    if (expected >= m.max_m) return 0.0;  // a hit where the map sees nothing within range
+    const double d = (reading - expected) / sigma;
+    return std::exp(-0.5 * d * d);
+  }
+  const double unknown_from = -expected;
+  if (far || reading >= unknown_from - sigma) return kUnknownLikelihood;
+  const double d = (unknown_from - reading) / sigma;
+  return std::exp(-0.5 * d * d);
+}
+
+}  // namespace
+
+void Localizer::weigh(const OccupancyGrid& grid, const Planner&, const std::array<Beam, 3>& beams,
+                      const RangerModel& model) {
   double total = 0;
   for (auto& p : particles_) {
     double likelihood = 1;
     for (const auto& b : beams) {
-      if (b.range_m < model.min_m || b.range_m >= model.max_m) continue;
-      const double a = p.heading + b.angle, along = b.offset_m + b.range_m;
-      const int k = grid.index(p.x + along * std::cos(a), p.y + along * std::sin(a));
-      double l = kUnknownLikelihood;
-      if (k < 0) {
-        l = 0;
-      } else if (grid.known(k)) {
-        const double d = planner.clearance(k) / kHitSigmaM;
-        l = std::exp(-0.5 * d * d);
-      }
-      likelihood *= kRandomShare + (1 - kRandomShare) * l;
+      if (b.range_m < model.min_m) continue;  // no reading (or the fold-back, never here)
+      const double a = p.heading + b.angle;
+      const double e = expected_range(grid, p.x + b.offset_m * std::cos(a),
+                                      p.y + b.offset_m * std::sin(a), a, model.max_m);
+      const double reading = std::min(b.range_m, model.max_m);
+      likelihood *= kRandomShare + (1 - kRandomShare) * beam_likelihood(e, reading, model);
     }
     p.weight *= likelihood;
     total += p.weight;
   }
+  normalise(total);
+}
+
+void Localizer::weigh_contact(const OccupancyGrid& grid, const Planner& planner, double radius_m) {
+  constexpr double kContactSigmaM = 0.04, kContactNoise = 0.05;
+  double total = 0;
+  for (auto& p : particles_) {
+    double nearest = 1e9;
+    for (const double side : {0.0, 0.6, -0.6}) {  // the front half: ahead and ±35°
+      const double a = p.heading + side, along = radius_m + grid.cell_m() / 2;
+      const int k = grid.index(p.x + along * std::cos(a), p.y + along * std::sin(a));
+      nearest = std::min(nearest, k < 0 ? 0.0 : planner.clearance(k));
+    }
+    const double d = nearest / kContactSigmaM;
+    p.weight *= kContactNoise + (1 - kContactNoise) * std::exp(-0.5 * d * d);
+    total += p.weight;
+  }
+  normalise(total);
+}
+
+void Localizer::normalise(double total) {
   if (!(total > 0)) {  // every particle impossible: start the weights again
     for (auto& p : particles_) p.weight = 1.0 / static_cast<double>(particles_.size());
     return;

@@ -4,6 +4,10 @@
 
 namespace pfnav::mapping {
 
+namespace {
+constexpr double kMapSpreadRad = 0.12, kMapSpreadM = 0.10, kMapRangeM = 0.9;
+}  // namespace
+
 Mapper::Mapper(const MapSpec& spec, const MotionNoiseModel& noise, std::uint64_t seed)
     : spec_(spec),
       grid_(spec.grid),
@@ -50,8 +54,12 @@ void Mapper::sensed(const std::array<Beam, 3>& beams) {
   pose_ = localizer_.estimate();
   if (oracle_) return;
   grid_.add_footprint(pose_.x, pose_.y, radius_);
+  // A reading placed from an uncertain heading would draw walls where there are none: the map
+  // learns only while the pose is known well enough, and only from readings near enough that a
+  // heading error of that size moves their end by little.
+  if (pose_.spread_rad > kMapSpreadRad || pose_.spread_m > kMapSpreadM) return;
   for (const auto& b : beams) {
-    if (b.range_m < 0) continue;
+    if (b.range_m < 0 || (b.range_m > kMapRangeM && b.range_m < spec_.ranger.max_m)) continue;
     const double a = pose_.heading + b.angle;
     grid_.add_reading(pose_.x + b.offset_m * std::cos(a), pose_.y + b.offset_m * std::sin(a), a,
                       b.range_m, spec_.ranger);
@@ -68,7 +76,14 @@ void Mapper::viewed(double pan_rad, double half_fov, bool target_seen, double be
   refresh();
 }
 
+void Mapper::search_again() {
+  grid_.forget_looks();
+  planner_.clear_blacklist();
+}
+
 void Mapper::bumped() {
+  localizer_.weigh_contact(grid_, planner_, radius_);
+  pose_ = localizer_.estimate();
   if (oracle_) return;
   for (const double deg : {0.0, 35.0, -35.0}) {
     const double at = pose_.heading + deg * 3.14159265358979 / 180, along = radius_ + 0.02;

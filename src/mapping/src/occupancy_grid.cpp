@@ -48,7 +48,8 @@ void OccupancyGrid::trace(double x, double y, double angle, double skip, double 
     last = k;
     if (stop_at_obstacle && occupied(k)) return;
     if (look) {
-      looked_[static_cast<std::size_t>(k)] = 1;
+      auto& n = looked_[static_cast<std::size_t>(k)];
+      if (n < 255) ++n;
     } else {
       add(k, delta);
     }
@@ -74,6 +75,10 @@ void OccupancyGrid::add_reading(double x, double y, double angle, double range_m
     last = k;
     add(k, static_cast<float>(m.hit_log_odds));
   }
+}
+
+void OccupancyGrid::forget_looks() {
+  std::fill(looked_.begin(), looked_.end(), std::uint8_t{0});
 }
 
 void OccupancyGrid::add_footprint(double x, double y, double radius_m) {

@@ -114,7 +114,9 @@ void Planner::plan_from(double x, double y) {
         const int n = grid_.at(a, b);
         if (heap_at_[static_cast<std::size_t>(n)] == -2) continue;
         const double room = clearance(n);
-        if (room < spec_.lethal_m) continue;
+        // A lethal cell is passable only on the way out of the lethal band (the robot may
+        // stand in it: dead reckoning drifts, a bump pushes it there), never deeper in.
+        if (room < spec_.lethal_m && !(room > 0 && room >= clearance(c))) continue;
         double factor = 1;
         if (room < spec_.inflate_m)
           factor += spec_.inflation_cost * (spec_.inflate_m - room) / band;
@@ -205,6 +207,10 @@ Goal Planner::best_goal() {
     }
   }
   return best;
+}
+
+void Planner::clear_blacklist() {
+  std::fill(blacklisted_.begin(), blacklisted_.end(), std::uint8_t{0});
 }
 
 void Planner::blacklist(int cell, double radius_m) {

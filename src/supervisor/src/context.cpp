@@ -50,13 +50,16 @@ void Context::set_mission(const MissionFile& mission, std::uint64_t seed) {
   walk_in_steps = mission.walk_in_steps;
   loops_to_least_visited = mission.loops_to_least_visited;
   map.reset();
+  navigate_by_map = mission.navigate_by_map;
   if (!mission.map.enabled) return;
   mapping::MapSpec spec;
   spec.grid = {mission.map.cell_cm / 100, mission.map.extent_m};
   spec.particles = mission.map.particles;
   spec.ranger.blind_m = radius_m - ir_offset_m;
-  spec.cost.lethal_m = radius_m + 0.03;
-  spec.cost.inflate_m = radius_m + 0.15;
+  // The lethal band: the body's radius, the sideways error of a long walk (±4 cm) and a little.
+  spec.cost.lethal_m = radius_m + 0.05;
+  spec.cost.inflate_m = radius_m + 0.30;
+  spec.cost.inflation_cost = 8;
   map = std::make_unique<mapping::Mapper>(spec, noise, seed ^ 0x6d6170u);
   map->start(radius_m);
 }
@@ -178,6 +181,12 @@ robot::Outcome Context::execute(const robot::Command& c, bool counts_as_motion) 
       const double at = heading + deg * kDeg, along = radius_m + 0.01;
       memory.record(x + along * std::cos(at), y + along * std::sin(at), stats.motions);
     }
+  }
+  if (map && navigate_by_map) {
+    const auto e = map->pose();
+    x = e.x;
+    y = e.y;
+    heading = e.heading;
   }
   perceive(robot.sense());
   return o;

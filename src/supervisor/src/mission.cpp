@@ -63,6 +63,10 @@ class MissionReader {
         if (how != "turn_around" && how != "least_visited")
           fail(v, "'loop_break' is turn_around or least_visited");
         m.loops_to_least_visited = how == "least_visited";
+      } else if (key == "navigator") {
+        const auto how = v.IsScalar() ? v.as<std::string>() : std::string();
+        if (how != "wall_follower" && how != "map") fail(v, "'navigator' is wall_follower or map");
+        m.navigate_by_map = how == "map";
       } else if (key == "map") {
         map_block(v, m.map);
       } else if (key == "places") {
@@ -76,11 +80,13 @@ class MissionReader {
                            "' (expected name, description, net, fis, places, transitions, "
                            "time_limit_s, cycle_limit, obstacle_memory_motions, "
                            "obstacle_memory_margin_cm, obstacle_memory_edges, walk_in_steps, "
-                           "loop_break, map)");
+                           "loop_break, navigator, map)");
     }
     for (const char* key : {"net", "places", "transitions"}) {
       if (!root[key]) fail(root, std::string("missing '") + key + "'");
     }
+    if (m.navigate_by_map && !m.map.enabled)
+      fail(root["navigator"], "'navigator: map' needs a 'map:' block (the map it navigates by)");
     if (m.name.empty()) m.name = std::filesystem::path(file_).stem().string();
     return m;
   }

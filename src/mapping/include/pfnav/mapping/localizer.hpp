@@ -47,6 +47,9 @@ class Localizer {
   // and resamples when the weights have become uneven.
   void weigh(const OccupancyGrid& grid, const Planner& planner, const std::array<Beam, 3>& beams,
              const RangerModel& model);
+  // A bump: the body's front (a `radius_m` footprint) touches something. Particles whose map
+  // has nothing there become unlikely (it is where the estimate is most wrong).
+  void weigh_contact(const OccupancyGrid& grid, const Planner& planner, double radius_m);
   Estimate estimate() const;
   int size() const { return static_cast<int>(particles_.size()); }
 
@@ -56,6 +59,7 @@ class Localizer {
   };
   double gauss() { return normal_(rng_); }
   void resample();
+  void normalise(double total);
 
   MotionNoiseModel noise_;
   std::mt19937_64 rng_;

@@ -36,6 +36,8 @@ class Mapper {
   void viewed(double pan_rad, double half_fov, bool target_seen, double bearing_rad,
               double distance_m);
   void bumped();
+  // Search the arena again: what the camera searched and the goals given up are forgotten.
+  void search_again();
   // The map is given: it no longer learns from the readings.
   template <class Occupied>
   void set_truth(Occupied&& occupied_at) {

@@ -4,6 +4,7 @@
 // know the world file, so the grid's extent is the mission's, allocated once. Every IR reading,
 // every camera frame and every bump updates it; nothing allocates after construction.
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -47,8 +48,12 @@ class OccupancyGrid {
   bool occupied(int cell) const { return log_odds(cell) > kOccupied; }
   bool free(int cell) const { return log_odds(cell) < kFree; }
   bool known(int cell) const { return occupied(cell) || free(cell); }
-  // Whether the camera has looked at the cell's floor without seeing the target there.
-  bool looked(int cell) const { return looked_[static_cast<std::size_t>(cell)] != 0; }
+  // Whether the camera has looked at the cell's floor without seeing the target there, in two
+  // frames at least (a frame misses a far target now and then: the body file's
+  // miss_probability).
+  bool looked(int cell) const { return looked_[static_cast<std::size_t>(cell)] >= kLooks; }
+  // Forget what the camera searched (a second search of an arena where it found nothing).
+  void forget_looks();
   // Changes since the last take_changes(): the costmap recomputes only then.
   bool take_changes();
 
@@ -64,17 +69,19 @@ class OccupancyGrid {
   void add_view(double x, double y, double angle, double half_fov, double range_m);
   void add_target_ray(double x, double y, double angle, double distance_m);
   // Everything set from a truth (the oracle map): each cell occupied or free as `occupied`
-  // says; all looked at but what `occupied` leaves for the camera to find.
+  // says, none looked at yet (the target is for the camera to find).
   template <class Occupied>
   void set_all(Occupied&& occupied_at) {
     for (int j = 0; j < side_; ++j)
       for (int i = 0; i < side_; ++i)
         log_odds_[static_cast<std::size_t>(at(i, j))] =
             occupied_at(x_of(i), y_of(j)) ? kClamp : -kClamp;
+    std::fill(looked_.begin(), looked_.end(), std::uint8_t{0});
     changed_ = true;
   }
 
   static constexpr float kOccupied = 0.6f, kFree = -0.6f, kClamp = 4.0f;
+  static constexpr std::uint8_t kLooks = 2;
 
  private:
   // Adds `delta` to every cell the segment from (x0, y0) runs through for `length` along

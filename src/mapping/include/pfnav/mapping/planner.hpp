@@ -34,8 +34,9 @@ class Planner {
 
   // Recomputes the obstacle distances (after the grid changed).
   void update_costmap();
-  // Dijkstra from the cell of (x, y); the start cell is passable even if lethal (the robot is
-  // there). Afterwards cost_to() and path_to() answer for any cell.
+  // Dijkstra from the cell of (x, y); from a start in the lethal band, the way out of it is
+  // passable (cells no nearer to an obstacle than the last). Afterwards cost_to() and parent()
+  // answer for any cell.
   void plan_from(double x, double y);
   double cost_to(int cell) const { return cost_[static_cast<std::size_t>(cell)]; }
   bool reachable(int cell) const { return cell >= 0 && cost_to(cell) < kInfinity; }
@@ -56,6 +57,7 @@ class Planner {
   Goal best_goal();
   // A goal that could not be reached: it and its neighbourhood are left out from now on.
   void blacklist(int cell, double radius_m);
+  void clear_blacklist();
   const CostSpec& spec() const { return spec_; }
 
   static constexpr double kInfinity = 1e18;

@@ -89,6 +89,11 @@ struct Context {
   // is the dead-reckoned one's (the start at the origin, heading 0).
   std::unique_ptr<mapping::Mapper> map;
   mapping::MotionNoiseModel noise;
+  // The map decides the exploring moves (mission `navigator: map`); then the pose the
+  // activities use is the map's estimate. The goal being walked to and for how many moves.
+  bool navigate_by_map = false;
+  int map_goal = -1, map_goal_moves = 0;
+  int map_searches = 1;  // whole searches of the arena begun
   double half_fov_rad = 0.65;
   Stats stats;
   const char* finished = nullptr;  // the outcome, once the mission has ended (a literal: no

@@ -51,6 +51,9 @@ struct MissionFile {
   int cycle_limit = 20000;
   // The robot's map (docs/navigation.md): with a `map:` block the supervisor keeps an occupancy
   // grid and estimates its pose on it (a particle filter), whatever navigates.
+  // Who decides the exploring moves: the paper's FIS wall follower, or the map (frontier
+  // goals and planned walks; needs `map:`).
+  bool navigate_by_map = false;
   struct Map {
     bool enabled = false;
     double cell_cm = 4, extent_m = 8;

@@ -1,0 +1,89 @@
+# The map mission (--mission map; docs/navigation.md): the robust net and activities, but the
+# exploring moves come from the robot's map instead of the FIS — frontier and unsearched-floor
+# goals, planned walks on an inflated costmap, the front beam's veto — and the pose from the
+# map's particle filter. In progress: with its own map the pose estimate is not yet good enough
+# to beat the wall follower; with the true map given (--oracle-map) it is the oracle that
+# navigation is compared against.
+name: map
+net: supervisor-robust.pnml
+fis: wall-follower-near.fll
+navigator: map
+map: { cell_cm: 4, extent_m: 10, particles: 150 }
+places:
+  P1: wait                                   # Robot waiting instruction
+  P2: { activity: search, sweep_deg: [0, 40, -40, 80, -80] }   # searching goal (pan sweep)
+  P3: turn_to_goal                           # turning
+  P4: { activity: focus, tolerance_deg: 6 }  # camera focusing goal
+  P5: compute_distance                       # calculating distance (eq. 1)
+  # Something before the target: one exploring move, then search again (docs/supervisor.md).
+  P6: { activity: walk_to_goal, reach_cm: 19, explore_moves: 1 }   # walking towards goal
+  P7: knock_down                             # knocking down goal
+  P8: done                                   # task done
+  P9: { activity: explore, search_every: 1 }                   # exploring (map)
+  P10: { activity: change_direction, turn_deg: 30 }            # changing direction
+  P11: get_up                               # Robot fallen, getting up
+  P12: safe_stop                            # Robot stopped safely (battery low)
+  P13: hold                                 # Link lost while waiting (holding still)
+  P14: hold                                 # Link lost while searching (holding still)
+  P15: hold                                 # Link lost while turning (holding still)
+  P16: hold                                 # Link lost while focusing (holding still)
+  P17: hold                                 # Link lost while calculating distance (holding still)
+  P18: hold                                 # Link lost while walking to goal (holding still)
+  P19: hold                                 # Link lost while knocking down (holding still)
+  P20: hold                                 # Link lost while exploring (holding still)
+  P21: hold                                 # Link lost while changing direction (holding still)
+  P22: hold                                 # Link lost while getting up (holding still)
+transitions:
+  T1: instructed                             # Instruction received
+  T2: target_visible                         # Goal found
+  T3: turn_done                              # Turn done
+  T4: target_visible && centered == 0        # Goal not centered
+  T5: target_visible == 0                    # Goal lost
+  T6: centered                               # Goal centered
+  T7: task_selected                          # Robot task selected
+  T8: step_done                              # Step completed
+  T9: reached                                # Goal reached
+  T10: knocked_down                          # Goal knocked down
+  T11: sweep_done                            # Goal out of sight
+  T12: fis_action                            # FIS indicated action
+  T13: direction_done                        # New direction acquired
+  T14: search_requested                      # New search requested
+  T15: { guard: fallen, priority: -10 }       # Robot fell while searching
+  T16: { guard: fallen, priority: -10 }       # Robot fell while turning
+  T17: { guard: fallen, priority: -10 }       # Robot fell while focusing
+  T18: { guard: fallen, priority: -10 }       # Robot fell while calculating distance
+  T19: { guard: fallen, priority: -10 }       # Robot fell while walking to goal
+  T20: { guard: fallen, priority: -10 }       # Robot fell while knocking down
+  T21: { guard: fallen, priority: -10 }       # Robot fell while exploring
+  T22: { guard: fallen, priority: -10 }       # Robot fell while changing direction
+  T23: got_up                                 # Robot got up
+  T24: { guard: link_ok == 0, priority: -20 } # Link lost while waiting
+  T25: link_ok                                # Link back while waiting
+  T26: { guard: link_ok == 0, priority: -20 } # Link lost while searching
+  T27: link_ok                                # Link back while searching
+  T28: { guard: link_ok == 0, priority: -20 } # Link lost while turning
+  T29: link_ok                                # Link back while turning
+  T30: { guard: link_ok == 0, priority: -20 } # Link lost while focusing
+  T31: link_ok                                # Link back while focusing
+  T32: { guard: link_ok == 0, priority: -20 } # Link lost while calculating distance
+  T33: link_ok                                # Link back while calculating distance
+  T34: { guard: link_ok == 0, priority: -20 } # Link lost while walking to goal
+  T35: link_ok                                # Link back while walking to goal
+  T36: { guard: link_ok == 0, priority: -20 } # Link lost while knocking down
+  T37: link_ok                                # Link back while knocking down
+  T38: { guard: link_ok == 0, priority: -20 } # Link lost while exploring
+  T39: link_ok                                # Link back while exploring
+  T40: { guard: link_ok == 0, priority: -20 } # Link lost while changing direction
+  T41: link_ok                                # Link back while changing direction
+  T42: { guard: link_ok == 0, priority: -20 } # Link lost while getting up
+  T43: link_ok                                # Link back while getting up
+  T44: { guard: battery_low, priority: -30 }  # Battery low while waiting
+  T45: { guard: battery_low, priority: -30 }  # Battery low while searching
+  T46: { guard: battery_low, priority: -30 }  # Battery low while turning
+  T47: { guard: battery_low, priority: -30 }  # Battery low while focusing
+  T48: { guard: battery_low, priority: -30 }  # Battery low while calculating distance
+  T49: { guard: battery_low, priority: -30 }  # Battery low while walking to goal
+  T50: { guard: battery_low, priority: -30 }  # Battery low while knocking down
+  T51: { guard: battery_low, priority: -30 }  # Battery low while exploring
+  T52: { guard: battery_low, priority: -30 }  # Battery low while changing direction
+  T53: { guard: battery_low, priority: -30 }  # Battery low while getting up
