@@ -696,7 +696,13 @@ struct ChangeDirection final : Activity {
       turned = turn_away_from(c, side, turn_deg);
       m = scanned_walk(c, c.pending.walk_cm, stop_cm, scan_deg, turned);
     }
-    if (m && walk(c, *m, stop_cm).bumped) bump_reflex(c, 60);
+    if (!m && c.map && c.navigate_by_map) {
+      // The plan's next walk is refused (the body stands too near something, or the map
+      // and the front beam disagree): step out the clearest way, then plan again.
+      escape_on_map(c);
+    } else if (m && walk(c, *m, stop_cm).bumped) {
+      bump_reflex(c, 60);
+    }
     if (!m) {  // (a walk that moves starts the count again: Context::command)
       ++c.unwalked_changes;
       if (turned != 0) c.unwalked_turn = turned;
