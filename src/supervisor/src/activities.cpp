@@ -136,20 +136,23 @@ navigation::Clearance remembered_clearance(const Context& c) {
 }
 
 // With a map: how far (cm) the body's centre can walk along `heading` before the costmap's
-// lethal band (which leaves room for a long walk's sideways error), but for the `target` (its
-// own IR hits are no obstacle to a walk towards it). A body already in the band may walk out
-// of it: only cells nearer to an obstacle than where it stands stop it.
-constexpr double kMapWalkLookM = 0.40;
+// lethal band, widened along the walk by the heading's uncertainty (the particles' spread and
+// the walk's own heading noise: a point t ahead may be t·tan(error) aside), but for the
+// `target` (its own IR hits are no obstacle to a walk towards it). A body already in the band
+// may walk out of it: only cells nearer to an obstacle than where it stands stop it.
+constexpr double kMapWalkLookM = 0.40, kWalkHeadingSlackRad = 0.10;
 double map_room_cm(const Context& c, double heading, navigation::Disk target) {
   const auto& p = c.map->planner();
   const auto& g = c.map->grid();
-  const double step = g.cell_m() / 2, need = p.spec().lethal_m;
+  const double step = g.cell_m() / 2;
+  const double widen = c.map->pose().spread_rad + kWalkHeadingSlackRad;
   const int here = g.index(c.x, c.y);
   const double standing = here >= 0 ? p.clearance(here) : 0.0;
   for (double t = step; t < kMapWalkLookM; t += step) {
     const double px = c.x + t * std::cos(heading), py = c.y + t * std::sin(heading);
     const int k = g.index(px, py);
     if (k < 0) return 100 * t;
+    const double need = p.spec().lethal_m + t * widen;
     if (k == here || p.clearance(k) >= std::min(need, standing)) continue;
     if (target.radius > 0 && std::hypot(px - target.x, py - target.y) < target.radius)
       continue;
