@@ -5,7 +5,7 @@
 namespace pfnav::mapping {
 
 namespace {
-constexpr double kMapSpreadRad = 0.12, kMapSpreadM = 0.10, kMapRangeM = 0.9;
+constexpr double kMapSpreadRad = 10, kMapSpreadM = 10, kMapRangeM = 0.9;
 }  // namespace
 
 Mapper::Mapper(const MapSpec& spec, const MotionNoiseModel& noise, std::uint64_t seed)
@@ -77,8 +77,14 @@ void Mapper::viewed(double pan_rad, double half_fov, bool target_seen, double be
 }
 
 void Mapper::search_again() {
-  grid_.forget_looks();
+  if (oracle_) {
+    grid_.forget_looks();
+  } else {
+    grid_.clear();
+    grid_.add_footprint(pose_.x, pose_.y, radius_);
+  }
   planner_.clear_blacklist();
+  refresh();
 }
 
 void Mapper::bumped() {

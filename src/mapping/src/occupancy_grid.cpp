@@ -81,6 +81,12 @@ void OccupancyGrid::forget_looks() {
   std::fill(looked_.begin(), looked_.end(), std::uint8_t{0});
 }
 
+void OccupancyGrid::clear() {
+  std::fill(log_odds_.begin(), log_odds_.end(), 0.0f);
+  forget_looks();
+  changed_ = true;
+}
+
 void OccupancyGrid::add_footprint(double x, double y, double radius_m) {
   const int n = static_cast<int>(std::ceil(radius_m / cell_));
   for (int dj = -n; dj <= n; ++dj) {

@@ -554,7 +554,7 @@ void leave_towards_the_least_visited(Context& c) {
 constexpr int kGoalMoves = 40;
 constexpr double kGoalReachedM = 0.12, kBlacklistM = 0.16, kWaypointReachM = 0.30;
 constexpr double kTargetApproachM = 0.30;
-constexpr int kSearches = 2;
+constexpr int kSearches = 3;
 
 // The reachable cell within `kTargetApproachM` of where the target was seen that is cheapest
 // to get to, or -1.

@@ -36,7 +36,9 @@ class Mapper {
   void viewed(double pan_rad, double half_fov, bool target_seen, double bearing_rad,
               double distance_m);
   void bumped();
-  // Search the arena again: what the camera searched and the goals given up are forgotten.
+  // Search the arena again: what the camera searched and the goals given up are forgotten, and
+  // a map of its own too (it says the target is nowhere: it is likely wrong; it is rebuilt
+  // from here). A given map stays.
   void search_again();
   // The map is given: it no longer learns from the readings.
   template <class Occupied>

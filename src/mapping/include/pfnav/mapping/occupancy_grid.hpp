@@ -54,6 +54,8 @@ class OccupancyGrid {
   bool looked(int cell) const { return looked_[static_cast<std::size_t>(cell)] >= kLooks; }
   // Forget what the camera searched (a second search of an arena where it found nothing).
   void forget_looks();
+  // Forget everything: unknown and unsearched again.
+  void clear();
   // Changes since the last take_changes(): the costmap recomputes only then.
   bool take_changes();
 
