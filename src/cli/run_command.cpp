@@ -36,6 +36,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0, 65535))
       ->capture_default_str();
   cmd->callback([o, json, svg, uri, link_setup, ui, ui_port, &exit_code] {
+    o->map_picture = !svg->empty();
     if (*ui) {
       monitor::ServerOptions server;
       server.port = *ui_port;

@@ -153,27 +153,27 @@ TEST(Localizer, WithoutNoiseItFollowsTheOdometryExactly) {
 }
 
 TEST(Localizer, ReadingsOfAKnownWallPullTheEstimateBack) {
-  // A wall 0.8 m ahead (x = 0.8) and one 0.5 m to the left (y = 0.5); the robot at the origin,
-  // facing +x. Noisy turns spread the heading; the readings of both walls bring it back.
+  // A wall at 45° across the robot's front right (the line y = x - 0.6); the robot at the origin,
+  // facing +x. Its front and right beams meet the wall obliquely, so their ranges change fast
+  // with the heading; the left beam sees nothing within range. Noisy turns spread the heading;
+  // the readings bring it back.
   OccupancyGrid g({0.04, 3});
-  g.set_all([](double x, double y) { return x > 0.8 || y > 0.5 || x < -1.2 || y < -1.2; });
-  Planner p(g, {});
-  p.update_costmap();
+  g.set_all(
+      [](double x, double y) { return y < x - 0.6 || std::fabs(x) > 1.45 || std::fabs(y) > 1.45; });
   Localizer l(300, {0.15, 0.01, 3.0, 0.0, 0.3}, 11);
   RangerModel m;
-  const std::array<Beam, 3> beams{Beam{0, -0.06, 0.86}, Beam{kPi / 2, -0.06, 0.56},
-                                  Beam{-kPi / 2, -0.06, -1}};
+  const std::array<Beam, 3> beams{Beam{0, -0.06, 0.66}, Beam{kPi / 2, -0.06, 2.5},
+                                  Beam{-kPi / 2, -0.06, 0.66}};
   double spread_before = 0;
   for (int k = 0; k < 6; ++k) {
     l.turn(kPi / 4);
     l.turn(-kPi / 4);
     if (k == 0) spread_before = l.estimate().spread_rad;
-    l.weigh(g, p, beams, m);
+    l.weigh(g, beams, m);
   }
   const auto e = l.estimate();
-  EXPECT_NEAR(e.heading, 0, 5 * kPi / 180);
-  EXPECT_NEAR(e.x, 0, 0.05);
-  EXPECT_LT(e.spread_rad, spread_before);
+  EXPECT_NEAR(e.heading, 0, 4 * kPi / 180);
+  EXPECT_LT(e.spread_rad, spread_before / 2);
 }
 
 TEST(Mapper, TheStartIsFreeAndReadingsBuildTheMap) {

@@ -8,8 +8,8 @@ namespace pfnav::mapping {
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180;
-// The likelihood field: a reading's end point this far from the nearest obstacle is 1σ off; a
-// share of readings are noise whatever the map says; an end point in unknown space is as
+// The beam model: a reading this far (at 1 m: twice) from the expected range is 1σ off; a
+// share of readings are noise whatever the map says; a reading into unknown space is about as
 // likely as one 1σ off.
 constexpr double kHitSigmaM = 0.04, kRandomShare = 0.1, kUnknownLikelihood = 0.6;
 // What counts as the heaviest particle's mode.
@@ -88,7 +88,7 @@ double beam_likelihood(double expected, double reading, const RangerModel& m) {
 
 }  // namespace
 
-void Localizer::weigh(const OccupancyGrid& grid, const Planner&, const std::array<Beam, 3>& beams,
+void Localizer::weigh(const OccupancyGrid& grid, const std::array<Beam, 3>& beams,
                       const RangerModel& model) {
   double total = 0;
   for (auto& p : particles_) {

@@ -24,7 +24,7 @@ void Mapper::start(double footprint_radius_m) {
 
 void Mapper::refresh() {
   if (grid_.take_changes()) {
-    planner_.update_costmap();
+    stale_ = true;
     ++updates_;
   }
 }
@@ -50,7 +50,7 @@ void Mapper::sensed(const std::array<Beam, 3>& beams) {
   // Only a frame after a motion says something new (a held frame repeats the last).
   if (!moved_) return;
   moved_ = false;
-  localizer_.weigh(grid_, planner_, beams, spec_.ranger);
+  localizer_.weigh(grid_, beams, spec_.ranger);
   pose_ = localizer_.estimate();
   if (oracle_) return;
   grid_.add_footprint(pose_.x, pose_.y, radius_);
@@ -76,8 +76,8 @@ void Mapper::viewed(double pan_rad, double half_fov, bool target_seen, double be
   refresh();
 }
 
-void Mapper::search_again() {
-  if (oracle_) {
+void Mapper::search_again(bool rebuild_map) {
+  if (oracle_ || !rebuild_map) {
     grid_.forget_looks();
   } else {
     grid_.clear();
@@ -88,7 +88,7 @@ void Mapper::search_again() {
 }
 
 void Mapper::bumped() {
-  localizer_.weigh_contact(grid_, planner_, radius_);
+  localizer_.weigh_contact(grid_, planner(), radius_);
   pose_ = localizer_.estimate();
   if (oracle_) return;
   for (const double deg : {0.0, 35.0, -35.0}) {

@@ -136,39 +136,54 @@ void Planner::plan_from(double x, double y) {
   }
 }
 
-bool Planner::straight_clear(double x0, double y0, double x1, double y1, bool unknown_ok) const {
+bool Planner::straight_clear(double x0, double y0, double x1, double y1, bool unknown_ok,
+                             double widen_per_m) const {
   const double length = std::hypot(x1 - x0, y1 - y0), step = grid_.cell_m() / 2;
   for (double t = 0; t <= length; t += step) {
     const double f = length > 0 ? t / length : 0;
     const int k = grid_.index(x0 + f * (x1 - x0), y0 + f * (y1 - y0));
     if (k < 0) return false;
     if (k == start_) continue;
-    if (lethal(k) || (!unknown_ok && !grid_.known(k))) return false;
+    if (clearance(k) < spec_.lethal_m + t * widen_per_m || (!unknown_ok && !grid_.known(k)))
+      return false;
   }
   return true;
 }
 
-int Planner::waypoint(int goal, double x, double y, double reach_m) const {
+int Planner::waypoint(int goal, double x, double y, double reach_m, double widen_per_m) const {
   if (!reachable(goal)) return -1;
   int best = -1;
   for (int c = goal; c >= 0 && c != start_; c = parent(c)) {
     const double dx = grid_.x_of(grid_.column(c)) - x, dy = grid_.y_of(grid_.row(c)) - y;
     if (std::hypot(dx, dy) > reach_m) continue;
-    if (straight_clear(x, y, x + dx, y + dy, true)) return c;  // the farthest such, from the goal
+    if (straight_clear(x, y, x + dx, y + dy, true, widen_per_m))
+      return c;  // the farthest such, from the goal
     best = c;
   }
   return best;  // the first cell of the path (a short walk), if nothing better
+}
+
+// An unknown cell that is open space still to see, not the unresolved sliver between known
+// free floor and a wall the IR has found (no occupied cell beside it).
+bool Planner::open_unknown(int a, int b) const {
+  if (a < 0 || b < 0 || a >= side_ || b >= side_) return false;
+  if (grid_.known(grid_.at(a, b))) return false;
+  for (int dj = -1; dj <= 1; ++dj) {
+    for (int di = -1; di <= 1; ++di) {
+      const int x = a + di, y = b + dj;
+      if (x >= 0 && y >= 0 && x < side_ && y < side_ && grid_.occupied(grid_.at(x, y)))
+        return false;
+    }
+  }
+  return true;
 }
 
 bool Planner::goal_cell(int c) const {
   if (!grid_.free(c) || !reachable(c) || blacklisted_[static_cast<std::size_t>(c)]) return false;
   if (!grid_.looked(c)) return true;
   const int i = grid_.column(c), j = grid_.row(c);
-  for (const auto& [di, dj] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
-    const int a = i + di, b = j + dj;
-    if (a < 0 || b < 0 || a >= side_ || b >= side_) continue;
-    if (!grid_.known(grid_.at(a, b))) return true;
-  }
+  for (const auto& [di, dj] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+    if (open_unknown(i + di, j + dj)) return true;
   return false;
 }
 

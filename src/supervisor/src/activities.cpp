@@ -140,12 +140,15 @@ navigation::Clearance remembered_clearance(const Context& c) {
 // the walk's own heading noise: a point t ahead may be t·tan(error) aside), but for the
 // `target` (its own IR hits are no obstacle to a walk towards it). A body already in the band
 // may walk out of it: only cells nearer to an obstacle than where it stands stop it.
-constexpr double kMapWalkLookM = 0.40, kWalkHeadingSlackRad = 0.10;
+constexpr double kMapWalkLookM = 0.40, kWalkHeadingSlackRad = 0.05, kSpreadCapRad = 0.10;
+double walk_widening(const Context& c) {
+  return std::min(c.map->pose().spread_rad, kSpreadCapRad) + kWalkHeadingSlackRad;
+}
 double map_room_cm(const Context& c, double heading, navigation::Disk target) {
   const auto& p = c.map->planner();
   const auto& g = c.map->grid();
   const double step = g.cell_m() / 2;
-  const double widen = c.map->pose().spread_rad + kWalkHeadingSlackRad;
+  const double widen = walk_widening(c);
   const int here = g.index(c.x, c.y);
   const double standing = here >= 0 ? p.clearance(here) : 0.0;
   for (double t = step; t < kMapWalkLookM; t += step) {
@@ -154,8 +157,7 @@ double map_room_cm(const Context& c, double heading, navigation::Disk target) {
     if (k < 0) return 100 * t;
     const double need = p.spec().lethal_m + t * widen;
     if (k == here || p.clearance(k) >= std::min(need, standing)) continue;
-    if (target.radius > 0 && std::hypot(px - target.x, py - target.y) < target.radius)
-      continue;
+    if (target.radius > 0 && std::hypot(px - target.x, py - target.y) < target.radius) continue;
     return 100 * t;
   }
   return 100 * kMapWalkLookM;
@@ -584,7 +586,7 @@ void explore_on_map(Context& c) {
   if (goal < 0) goal = p.best_goal().cell;
   if (goal < 0 && c.map_searches < kSearches) {  // the camera may have missed it: once more
     ++c.map_searches;
-    c.map->search_again();
+    c.map->search_again(c.map_searches == kSearches);  // the last time, with a new map
     goal = p.best_goal().cell;
   }
   if (goal < 0) {
@@ -596,7 +598,7 @@ void explore_on_map(Context& c) {
     c.map_goal_moves = 0;
   }
   const double gx = g.x_of(g.column(goal)), gy = g.y_of(g.row(goal));
-  const int w = p.waypoint(goal, c.x, c.y, kWaypointReachM);
+  const int w = p.waypoint(goal, c.x, c.y, kWaypointReachM, walk_widening(c));
   if (w < 0 || ++c.map_goal_moves > kGoalMoves ||
       (!to_target && std::hypot(gx - c.x, gy - c.y) < kGoalReachedM)) {
     p.blacklist(goal, kBlacklistM);

@@ -9,6 +9,7 @@
 
 #include "log_format.hpp"
 #include "pfnav/supervisor/mission_models.hpp"
+#include "pfnav/supervisor/simulation.hpp"
 #include "pfnav/supervisor/supervisor.hpp"
 
 namespace pfnav::supervisor {
@@ -109,6 +110,9 @@ ReplayResult replay_log(const std::string& path) {
     Context ctx(robot, vars, models.navigator, models.ir, params.camera, camera.focal_px());
     ctx.set_body(params);
     ctx.set_mission(mission, head.value("seed", std::uint64_t{1}));
+    if (head.value("oracle_map", false) && ctx.map)
+      give_true_map(*ctx.map, world::read_world_file(
+                                  world::resolve_world(head.at("world").get<std::string>())));
     for (const auto& f : head.at("senses")) robot.frames.push_back(detail::frame_from_json(f));
     Supervisor sup(mission, ctx);
     result.mission = mission.name;

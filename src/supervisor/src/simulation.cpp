@@ -67,6 +67,17 @@ class RecordingRobot final : public RobotPort {
 
 }  // namespace
 
+void give_true_map(mapping::Mapper& map, const world::World& w) {
+  const auto& s = w.start();
+  const double half = map.grid().cell_m() / 2;
+  map.set_truth([&](double x, double y) {
+    const world::Vec2 p{s.x + x * std::cos(s.heading) - y * std::sin(s.heading),
+                        s.y + x * std::sin(s.heading) + y * std::cos(s.heading)};
+    return p.x < 0 || p.y < 0 || p.x > w.width() || p.y > w.height() ||
+           w.disk_collides(p, half, false);
+  });
+}
+
 FaultProfile read_fault_profile(const std::string& name_or_path) {
   std::string path = name_or_path;
   if (!std::filesystem::exists(path)) path = shipped_model("faults-" + name_or_path + ".yaml");
@@ -148,8 +159,6 @@ struct MissionRun::Impl {
     state_place = supervisor->current_place();  // cycle 0: the initial marking, the first frame
   }
 
-  // The world's obstacles and walls (and what lies beyond them) in the map's frame: a cell is
-  // occupied when anything solid is within half a cell of its centre.
   void give_true_map() {
     if (!ctx.map)
       throw InputError(Diagnostic{options.mission,
@@ -157,15 +166,7 @@ struct MissionRun::Impl {
                                   "mission",
                                   "--oracle-map needs a mission that keeps a map (a 'map:' block)",
                                   {}});
-    const auto& w = setup.world;
-    const auto& s = w.start();
-    const double half = ctx.map->grid().cell_m() / 2;
-    ctx.map->set_truth([&](double x, double y) {
-      const world::Vec2 p{s.x + x * std::cos(s.heading) - y * std::sin(s.heading),
-                          s.y + x * std::sin(s.heading) + y * std::cos(s.heading)};
-      return p.x < 0 || p.y < 0 || p.x > w.width() || p.y > w.height() ||
-             w.disk_collides(p, half, false);
-    });
+    supervisor::give_true_map(*ctx.map, setup.world);
   }
 
   std::string place_id() const { return supervisor->net().place(supervisor->current_place()).id; }
@@ -187,6 +188,7 @@ struct MissionRun::Impl {
                            {"body", robot::resolve_body(options.body)},
                            {"faults", options.faults},
                            {"seed", options.seed}};
+    if (options.oracle_map) head["oracle_map"] = true;
     for (const auto& f : robot.senses()) head["senses"].push_back(detail::frame_json(f));
     return head;
   }
@@ -273,7 +275,37 @@ struct MissionRun::Impl {
     }
     r.link = robot.link_statistics();
     for (const auto t : supervisor->fired()) r.fired.push_back(supervisor->net().transition(t).id);
+    if (ctx.map && options.map_picture) draw_map(r);
     return r;
+  }
+
+  // The map's cells and the plan to the best goal as the trajectory SVG draws them.
+  void draw_map(RunResult& r) const {
+    const auto& g = ctx.map->grid();
+    auto& planner = ctx.map->planner();
+    const auto pose = ctx.map->pose();
+    planner.plan_from(pose.x, pose.y);
+    const auto& s = setup.world.start();
+    const auto in_world = [&](double x, double y) {
+      return world::Vec2{s.x + x * std::cos(s.heading) - y * std::sin(s.heading),
+                         s.y + x * std::sin(s.heading) + y * std::cos(s.heading)};
+    };
+    const auto inside = [&](world::Vec2 p) {
+      return p.x >= 0 && p.y >= 0 && p.x <= setup.world.width() && p.y <= setup.world.height();
+    };
+    for (int k = 0; k < static_cast<int>(g.cells()); ++k) {
+      if (!g.known(k)) continue;
+      const auto at = in_world(g.x_of(g.column(k)), g.y_of(g.row(k)));
+      if (!inside(at)) continue;
+      const char* color = g.occupied(k)        ? "#5d4037"
+                          : planner.is_goal(k) ? "#ffb74d"
+                          : g.looked(k)        ? "#dcedc8"
+                                               : "#fff9c4";
+      r.map_cells.push_back({at, g.cell_m(), s.heading, color});
+    }
+    const int goal = planner.best_goal().cell;
+    for (int c = goal; c >= 0; c = planner.parent(c))
+      r.last_plan.push_back(in_world(g.x_of(g.column(c)), g.y_of(g.row(c))));
   }
 
   RunOptions options;
@@ -392,9 +424,11 @@ std::string run_svg(const RunResult& r, const world::World& w) {
       paths.push_back({{a.at, b.at}, color, label});
     }
   }
+  if (r.last_plan.size() >= 2) paths.push_back({r.last_plan, "#6a1b9a", "last plan (map)"});
   return world::world_svg(
       w, paths, r.marks,
-      r.mission + " mission in " + r.world + ", seed " + std::to_string(r.seed) + ": " + r.outcome);
+      r.mission + " mission in " + r.world + ", seed " + std::to_string(r.seed) + ": " + r.outcome,
+      r.map_cells);
 }
 
 }  // namespace pfnav::supervisor

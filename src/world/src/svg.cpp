@@ -12,7 +12,8 @@ constexpr double kMargin = 40.0;
 }  // namespace
 
 std::string world_svg(const World& w, const std::vector<SvgPath>& paths,
-                      const std::vector<SvgMark>& marks, const std::string& title) {
+                      const std::vector<SvgMark>& marks, const std::string& title,
+                      const std::vector<SvgCell>& cells) {
   const double width = w.width() * kScale + 2 * kMargin + 160;  // room for a legend
   const double height = w.height() * kScale + 2 * kMargin + 20;
   const auto px = [&](Vec2 p) {
@@ -46,6 +47,13 @@ std::string world_svg(const World& w, const std::vector<SvgPath>& paths,
     o << "<line x1=\"" << kMargin << "\" y1=\"" << yy << "\" x2=\"" << kMargin + w.width() * kScale
       << "\" y2=\"" << yy << "\" stroke=\"#eee\"/>\n";
     if (j % 5 == 0) o << "<text x=\"4\" y=\"" << yy + 4 << "\">" << y << "</text>\n";
+  }
+  for (const auto& c : cells) {
+    const double cx = kMargin + c.at.x * kScale, cy = kMargin + 20 + (w.height() - c.at.y) * kScale;
+    const double half = c.size_m * kScale / 2;
+    o << "<rect x=\"" << cx - half << "\" y=\"" << cy - half << "\" width=\"" << 2 * half
+      << "\" height=\"" << 2 * half << "\" fill=\"" << c.color << "\" transform=\"rotate("
+      << -c.angle * 180 / 3.14159265358979 << " " << cx << " " << cy << ")\"/>\n";
   }
   o << "<rect x=\"" << kMargin << "\" y=\"" << kMargin + 20 << "\" width=\"" << w.width() * kScale
     << "\" height=\"" << w.height() * kScale

@@ -2,7 +2,8 @@
 // Where the robot is, on its own map: a particle filter (Probabilistic Robotics ch. 4, 8.3) over
 // the pose and the body's constant heading bias per step (the servos' asymmetry: the body
 // file's heading_bias_sigma_deg), moved by the odometry of each motion with the body's noise and
-// weighed by the IR readings against the map's obstacle distances (the likelihood field, §6.4).
+// weighed by the IR readings against the ranges the map predicts (the beam model by ray casting,
+// §6.3).
 // The particles are allocated once; a step allocates nothing.
 
 #include <array>
@@ -43,10 +44,9 @@ class Localizer {
   void turn(double angle);
   // A fall: the heading is unknown within `sigma` more.
   void scatter_heading(double sigma);
-  // Weighs the particles by the readings against the map (the planner's obstacle distances)
-  // and resamples when the weights have become uneven.
-  void weigh(const OccupancyGrid& grid, const Planner& planner, const std::array<Beam, 3>& beams,
-             const RangerModel& model);
+  // Weighs the particles by the readings against the map (each beam's expected range by ray
+  // casting) and resamples when the weights have become uneven.
+  void weigh(const OccupancyGrid& grid, const std::array<Beam, 3>& beams, const RangerModel& model);
   // A bump: the body's front (a `radius_m` footprint) touches something. Particles whose map
   // has nothing there become unlikely (it is where the estimate is most wrong).
   void weigh_contact(const OccupancyGrid& grid, const Planner& planner, double radius_m);

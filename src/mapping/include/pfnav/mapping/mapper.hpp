@@ -18,7 +18,7 @@ struct MapSpec {
   CostSpec cost;
   RangerModel ranger;
   int particles = 150;
-  double view_range_m = 1.2;  // how far the camera is trusted to find the target
+  double view_range_m = 1.5;  // how far the camera is trusted to find the target
 };
 
 class Mapper {
@@ -39,7 +39,7 @@ class Mapper {
   // Search the arena again: what the camera searched and the goals given up are forgotten, and
   // a map of its own too (it says the target is nowhere: it is likely wrong; it is rebuilt
   // from here). A given map stays.
-  void search_again();
+  void search_again(bool rebuild_map);
   // The map is given: it no longer learns from the readings.
   template <class Occupied>
   void set_truth(Occupied&& occupied_at) {
@@ -50,8 +50,15 @@ class Mapper {
 
   Estimate pose() const { return pose_; }
   const OccupancyGrid& grid() const { return grid_; }
-  Planner& planner() { return planner_; }
-  const Planner& planner() const { return planner_; }
+  // The planner, its costmap brought up to date with the map first (recomputed only when the
+  // map changed since, and only when asked: most frames change the map, few plans are made).
+  Planner& planner() const {
+    if (stale_) {
+      planner_.update_costmap();
+      stale_ = false;
+    }
+    return planner_;
+  }
   const MapSpec& spec() const { return spec_; }
   bool oracle() const { return oracle_; }
   // Cells whose class changed (free, unknown, occupied) since the run began: the log's count.
@@ -62,7 +69,8 @@ class Mapper {
 
   MapSpec spec_;
   OccupancyGrid grid_;
-  Planner planner_;
+  mutable Planner planner_;
+  mutable bool stale_ = true;
   Localizer localizer_;
   Estimate pose_;
   double radius_ = 0.10;

@@ -44,17 +44,21 @@ class Planner {
   double clearance(int cell) const;
   bool lethal(int cell) const { return clearance(cell) < spec_.lethal_m; }
   // Whether the straight walk from (x0, y0) to (x1, y1) keeps every cell it crosses clear of
-  // lethal (unknown cells pass when `unknown_ok`).
-  bool straight_clear(double x0, double y0, double x1, double y1, bool unknown_ok) const;
+  // lethal, the band widened by `widen_per_m` for each metre from the start (the heading's
+  // uncertainty); unknown cells pass when `unknown_ok`.
+  bool straight_clear(double x0, double y0, double x1, double y1, bool unknown_ok,
+                      double widen_per_m = 0) const;
   // The path's cells from the goal back towards the start: the next cell after `from` along it.
   int parent(int cell) const { return parent_[static_cast<std::size_t>(cell)]; }
   int start() const { return start_; }
   // The farthest cell along the path to `goal` (within `reach_m` of the start) that a straight
   // walk reaches safely: the next waypoint. -1 without a path.
-  int waypoint(int goal, double x, double y, double reach_m) const;
+  int waypoint(int goal, double x, double y, double reach_m, double widen_per_m = 0) const;
   // The best exploration goal: reachable free cells next to unknown ones or not yet looked at,
   // clustered (8-neighbours); clusters whose goal is blacklisted are left out. cell -1: none.
   Goal best_goal();
+  // Whether the cell would be an exploration goal (after plan_from).
+  bool is_goal(int cell) const { return goal_cell(cell); }
   // A goal that could not be reached: it and its neighbourhood are left out from now on.
   void blacklist(int cell, double radius_m);
   void clear_blacklist();
@@ -64,6 +68,7 @@ class Planner {
 
  private:
   bool goal_cell(int cell) const;
+  bool open_unknown(int i, int j) const;
 
   const OccupancyGrid& grid_;
   CostSpec spec_;

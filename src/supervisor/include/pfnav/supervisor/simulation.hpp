@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "pfnav/mapping/mapper.hpp"
 #include "pfnav/robot/body_params.hpp"
 #include "pfnav/supervisor/robot_port.hpp"
 #include "pfnav/world/svg.hpp"
@@ -29,6 +30,9 @@ struct RunOptions {
   // The mission's map is the world's true one from the start (it still estimates its pose on
   // it): the oracle that navigation is compared against. Needs a mission with a `map:`.
   bool oracle_map = false;
+  // The result carries a picture of the map at the end (RunResult::map_cells, last_plan) for
+  // --svg; off in batches (it costs a plan over the whole grid).
+  bool map_picture = false;
 };
 
 struct TrajectoryPoint {
@@ -49,11 +53,20 @@ struct RunResult {
   std::vector<std::string> fired;
   std::vector<TrajectoryPoint> trajectory;
   std::vector<world::SvgMark> marks;  // collisions and falls where they happened
+  // The robot's map at the end (in the world's frame, placed from the start pose): occupied,
+  // free and searched, free and not, exploration goals; and its last plan.
+  std::vector<world::SvgCell> map_cells;
+  std::vector<world::Vec2> last_plan;
   // Link statistics (name → value) when the run went over a link: the run's JSON has them.
   std::vector<std::pair<std::string, double>> link;
 };
 
 RunResult run_mission(const RunOptions& options);
+
+// The oracle: the world's walls and obstacles (and what lies beyond them) given to the map, in
+// its frame (the start's); a cell is occupied when anything solid is within half a cell of its
+// centre. Runs and their replays both build it so.
+void give_true_map(mapping::Mapper& map, const world::World& world);
 
 class Supervisor;
 

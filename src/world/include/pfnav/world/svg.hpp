@@ -21,7 +21,15 @@ struct SvgMark {
   std::string label;
 };
 
+// A filled square under everything else (a cell of the robot's map), rotated by `angle`.
+struct SvgCell {
+  Vec2 at;
+  double size_m = 0.04, angle = 0;
+  std::string color;
+};
+
 std::string world_svg(const World& world, const std::vector<SvgPath>& paths = {},
-                      const std::vector<SvgMark>& marks = {}, const std::string& title = "");
+                      const std::vector<SvgMark>& marks = {}, const std::string& title = "",
+                      const std::vector<SvgCell>& cells = {});
 
 }  // namespace pfnav::world
