@@ -70,10 +70,10 @@ TEST(RealTime, TheNavigatorsDecisionAllocatesNothing) {
   EXPECT_EQ(allocations - before, 0);
 }
 
-TEST(RealTime, ASupervisorControlCycleAllocatesNothing) {
-  SKIP_UNDER_SANITIZERS();
+// Runs `mission` in config2 for a while, then counts the allocations of the next cycles.
+void expect_cycles_allocate_nothing(const std::string& mission_file, bool configured) {
   const std::string models = std::string(PFNAV_SOURCE_DIR) + "/models/";
-  const auto mission = supervisor::read_mission_file(models + "mission-robust.yaml");
+  const auto mission = supervisor::read_mission_file(models + mission_file);
   const auto w = world::read_world_file(std::string(PFNAV_SOURCE_DIR) + "/worlds/config2.yaml");
   const auto params = robot::read_body_file(models + "bioloid.yaml");
   const auto ir = perception::read_ir_calibration(models + "ir-calibration.csv");
@@ -82,6 +82,10 @@ TEST(RealTime, ASupervisorControlCycleAllocatesNothing) {
   supervisor::SimulatedRobot port(body);
   supervisor::Variables vars;
   supervisor::Context ctx(port, vars, nav, ir, params.camera, body.camera().focal_px());
+  if (configured) {  // the body, and the mission's navigation (its map, when it keeps one)
+    ctx.set_body(params);
+    ctx.set_mission(mission, 3);
+  }
   supervisor::Supervisor sup(mission, ctx);
   for (int k = 0; k < 20; ++k) sup.cycle();  // every activity entered at least once
   const long before = allocations;
@@ -89,6 +93,18 @@ TEST(RealTime, ASupervisorControlCycleAllocatesNothing) {
   while (cycles < 300 && sup.cycle()) ++cycles;
   EXPECT_GT(cycles, 50);
   EXPECT_EQ(allocations - before, 0) << "over " << cycles << " cycles";
+}
+
+TEST(RealTime, ASupervisorControlCycleAllocatesNothing) {
+  SKIP_UNDER_SANITIZERS();
+  expect_cycles_allocate_nothing("mission-robust.yaml", false);
+}
+
+// The map mission: the grid's updates, the localizer, the costmap, Dijkstra, the exploration
+// goals and the walks' checks, all on what was allocated when the mission started.
+TEST(RealTime, AMapMissionsControlCycleAllocatesNothing) {
+  SKIP_UNDER_SANITIZERS();
+  expect_cycles_allocate_nothing("mission-map.yaml", true);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
-add_executable(supervisor_tests test_supervisor.cpp)
+add_executable(supervisor_tests test_supervisor.cpp test_map_navigation.cpp)
 find_package(nlohmann_json REQUIRED)
-target_link_libraries(supervisor_tests PRIVATE pfnav::supervisor GTest::gtest_main
+target_link_libraries(supervisor_tests PRIVATE pfnav::supervisor pfnav::world GTest::gtest_main
                                                nlohmann_json::nlohmann_json)
 target_compile_definitions(supervisor_tests PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pfnav_warnings(supervisor_tests)

@@ -1,0 +1,140 @@
+// The map navigator end to end: with the true map (the oracle) it finds the target in generated
+// arenas of every kind; a log of a map-navigated run replays (with and without the oracle); a
+// robot whose camera never sees the target searches the whole arena and ends with
+// target_not_found instead of running into the time limit; --oracle-map needs a mission map.
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "pfnav/common/diagnostic.hpp"
+#include "pfnav/supervisor/mission.hpp"
+#include "pfnav/supervisor/replay.hpp"
+#include "pfnav/supervisor/simulation.hpp"
+#include "pfnav/world/generator.hpp"
+
+namespace pfnav::supervisor {
+namespace {
+
+const std::string kModels = std::string(PFNAV_SOURCE_DIR) + "/models/";
+
+class TempDir {
+ public:
+  TempDir() {
+    path_ = std::filesystem::temp_directory_path() /
+            ("pfnav-map-" + std::to_string(::getpid()) + "-" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  std::string file(const std::string& name, const std::string& text) const {
+    const auto p = (path_ / name).string();
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+TEST(MapNavigation, WithTheTrueMapItFindsTheTargetInGeneratedArenas) {
+  TempDir dir;
+  int successes = 0, runs = 0;
+  for (const auto kind :
+       {world::WorldKind::kRooms, world::WorldKind::kPartition, world::WorldKind::kHall,
+        world::WorldKind::kMaze, world::WorldKind::kClutter}) {
+    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+      RunOptions o;
+      o.mission = kModels + "mission-map.yaml";
+      o.world = dir.file("w.yaml", world::generate_world({kind, seed, 0, 0, 0.10}));
+      o.seed = seed;
+      o.oracle_map = true;
+      const auto r = run_mission(o);
+      successes += r.success;
+      ++runs;
+      EXPECT_TRUE(r.success) << world::world_kind_name(kind) << " seed " << seed << ": "
+                             << r.outcome;
+      EXPECT_GE(r.pose_error_m, 0);
+      EXPECT_LT(r.pose_error_m, 0.3) << world::world_kind_name(kind) << " seed " << seed;
+    }
+  }
+  EXPECT_GE(successes, runs - 1);
+}
+
+TEST(MapNavigation, MapNavigatedRunsReplay) {
+  TempDir dir;
+  for (const bool oracle : {false, true}) {
+    RunOptions o;
+    o.mission = kModels + "mission-map.yaml";
+    o.world = "config1";
+    o.seed = 5;
+    o.oracle_map = oracle;
+    o.log_path = dir.file(oracle ? "oracle.jsonl" : "own.jsonl", "");
+    const auto r = run_mission(o);
+    const auto replayed = replay_log(o.log_path);
+    EXPECT_TRUE(replayed.matches) << (oracle ? "oracle: " : "own map: ") << replayed.mismatch;
+    EXPECT_EQ(replayed.outcome, r.outcome);
+  }
+}
+
+TEST(MapNavigation, AnArenaSearchedWithoutSeeingTheTargetEndsTheRun) {
+  TempDir dir;
+  // The bioloid body with a camera that filters out every region: the target is never seen.
+  std::ifstream in(kModels + "bioloid.yaml");
+  std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = body.find("min_pixels: 4");
+  ASSERT_NE(at, std::string::npos);
+  body.replace(at, 13, "min_pixels: 60000");
+  RunOptions o;
+  o.mission = kModels + "mission-map.yaml";
+  o.world = "empty";
+  o.body = dir.file("blind.yaml", body);
+  o.oracle_map = true;
+  const auto r = run_mission(o);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.outcome, "target_not_found");
+  EXPECT_LT(r.sim_time_s, 900);
+}
+
+TEST(MapNavigation, TheOracleNeedsAMissionMap) {
+  RunOptions o;
+  o.mission = "robust";
+  o.oracle_map = true;
+  try {
+    run_mission(o);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--oracle-map needs a mission that keeps a map"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(MapNavigation, TheMissionFileSaysWhatNavigates) {
+  TempDir dir;
+  const std::string head =
+      "net: " + kModels + "supervisor-paper.pnml\nplaces: {}\ntransitions: {}\n";
+  try {
+    read_mission(head + "navigator: map\n", "m.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs a 'map:' block"), std::string::npos) << e.what();
+  }
+  try {
+    read_mission(head + "navigator: compass\n", "m.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("m.yaml:4:12: error"), std::string::npos) << e.what();
+  }
+  const auto m = read_mission(head + "navigator: map\nmap: true\n", "m.yaml");
+  EXPECT_TRUE(m.navigate_by_map);
+  EXPECT_TRUE(m.map.enabled);
+  EXPECT_FALSE(read_mission(head, "m.yaml").navigate_by_map);
+}
+
+}  // namespace
+}  // namespace pfnav::supervisor
