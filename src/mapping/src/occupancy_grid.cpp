@@ -12,10 +12,12 @@ OccupancyGrid::OccupancyGrid(GridSpec spec)
       log_odds_(static_cast<std::size_t>(side_) * static_cast<std::size_t>(side_), 0.0f),
       looked_(log_odds_.size(), 0) {
   half_ = side_ * cell_ / 2;
+  per_cell_ = 1 / cell_;
+  touched_ = {side_, side_, -1, -1};
 }
 
 int OccupancyGrid::index(double x, double y) const {
-  const double fi = std::floor((x + half_) / cell_), fj = std::floor((y + half_) / cell_);
+  const double fi = std::floor((x + half_) * per_cell_), fj = std::floor((y + half_) * per_cell_);
   if (!(fi >= 0 && fj >= 0 && fi < side_ && fj < side_)) return -1;
   return at(static_cast<int>(fi), static_cast<int>(fj));
 }
@@ -30,6 +32,9 @@ void OccupancyGrid::add(int cell, float delta) {
   if (cell < 0) return;
   auto& l = log_odds_[static_cast<std::size_t>(cell)];
   const float before = l;
+  const int i = column(cell), j = row(cell);
+  touched_ = {std::min(touched_.lo_i, i), std::min(touched_.lo_j, j), std::max(touched_.hi_i, i),
+              std::max(touched_.hi_j, j)};
   l = std::clamp(l + delta, -kClamp, kClamp);
   // Only a change of class (free, unknown, occupied) changes a plan.
   const auto klass = [](float v) { return v > kOccupied ? 1 : (v < kFree ? -1 : 0); };
@@ -83,6 +88,7 @@ void OccupancyGrid::forget_looks() {
 
 void OccupancyGrid::clear() {
   std::fill(log_odds_.begin(), log_odds_.end(), 0.0f);
+  touched_ = {side_, side_, -1, -1};
   forget_looks();
   changed_ = true;
 }

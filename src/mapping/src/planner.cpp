@@ -25,31 +25,38 @@ Planner::Planner(const OccupancyGrid& grid, CostSpec spec)
 }
 
 void Planner::update_costmap() {
-  // Two passes of the 3-4 chamfer mask (in units of a third of a cell), then to cells.
+  // Two passes of the 3-4 chamfer mask (in units of a third of a cell), over the part of the
+  // grid that has evidence and a margin of the inflation's width (elsewhere: no obstacle near).
   const auto at = [&](int i, int j) -> float& {
     return distance_[static_cast<std::size_t>(j * side_ + i)];
   };
-  for (int c = 0; c < side_ * side_; ++c)
-    distance_[static_cast<std::size_t>(c)] = grid_.occupied(c) ? 0.0f : kFar;
-  for (int j = 0; j < side_; ++j) {
-    for (int i = 0; i < side_; ++i) {
+  const auto t = grid_.touched();
+  const int margin = static_cast<int>(std::ceil(spec_.inflate_m / grid_.cell_m())) + 2;
+  const int i0 = std::max(0, t.lo_i - margin), j0 = std::max(0, t.lo_j - margin);
+  const int i1 = std::min(side_ - 1, t.hi_i + margin), j1 = std::min(side_ - 1, t.hi_j + margin);
+  std::fill(distance_.begin(), distance_.end(), kFar);
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i)
+      if (grid_.occupied(grid_.at(i, j))) at(i, j) = 0;
+  for (int j = j0; j <= j1; ++j) {
+    for (int i = i0; i <= i1; ++i) {
       float& d = at(i, j);
-      if (i > 0) d = std::min(d, at(i - 1, j) + 3);
-      if (j > 0) {
+      if (i > i0) d = std::min(d, at(i - 1, j) + 3);
+      if (j > j0) {
         d = std::min(d, at(i, j - 1) + 3);
-        if (i > 0) d = std::min(d, at(i - 1, j - 1) + 4);
-        if (i + 1 < side_) d = std::min(d, at(i + 1, j - 1) + 4);
+        if (i > i0) d = std::min(d, at(i - 1, j - 1) + 4);
+        if (i < i1) d = std::min(d, at(i + 1, j - 1) + 4);
       }
     }
   }
-  for (int j = side_ - 1; j >= 0; --j) {
-    for (int i = side_ - 1; i >= 0; --i) {
+  for (int j = j1; j >= j0; --j) {
+    for (int i = i1; i >= i0; --i) {
       float& d = at(i, j);
-      if (i + 1 < side_) d = std::min(d, at(i + 1, j) + 3);
-      if (j + 1 < side_) {
+      if (i < i1) d = std::min(d, at(i + 1, j) + 3);
+      if (j < j1) {
         d = std::min(d, at(i, j + 1) + 3);
-        if (i + 1 < side_) d = std::min(d, at(i + 1, j + 1) + 4);
-        if (i > 0) d = std::min(d, at(i - 1, j + 1) + 4);
+        if (i < i1) d = std::min(d, at(i + 1, j + 1) + 4);
+        if (i > i0) d = std::min(d, at(i - 1, j + 1) + 4);
       }
     }
   }
@@ -105,6 +112,9 @@ void Planner::plan_from(double x, double y) {
       heap_[0] = last;
       down(0);
     }
+    // Unknown cells end a path (a walk may go one cell into the unknown, no further): the
+    // search stays within the known part of the grid, not the whole of the mission's extent.
+    if (c != start_ && !grid_.known(c)) continue;
     const int i = grid_.column(c), j = grid_.row(c);
     for (int dj = -1; dj <= 1; ++dj) {
       for (int di = -1; di <= 1; ++di) {

@@ -58,6 +58,12 @@ class OccupancyGrid {
   void clear();
   // Changes since the last take_changes(): the costmap recomputes only then.
   bool take_changes();
+  // The columns and rows that have ever held evidence (inclusive; empty when lo > hi): the
+  // rest of the grid is unknown and empty, and the costmap need not look there.
+  struct Extent {
+    int lo_i, lo_j, hi_i, hi_j;
+  };
+  Extent touched() const { return touched_; }
 
   // One IR reading of `range_m` from a sensor at (x, y) looking along `angle`.
   void add_reading(double x, double y, double angle, double range_m, const RangerModel& m);
@@ -79,6 +85,7 @@ class OccupancyGrid {
         log_odds_[static_cast<std::size_t>(at(i, j))] =
             occupied_at(x_of(i), y_of(j)) ? kClamp : -kClamp;
     std::fill(looked_.begin(), looked_.end(), std::uint8_t{0});
+    touched_ = {0, 0, side_ - 1, side_ - 1};
     changed_ = true;
   }
 
@@ -92,8 +99,9 @@ class OccupancyGrid {
              bool stop_at_obstacle, bool look);
   void add(int cell, float delta);
 
-  double cell_, half_;
+  double cell_, half_, per_cell_;
   int side_;
+  Extent touched_;
   std::vector<float> log_odds_;
   std::vector<std::uint8_t> looked_;
   bool changed_ = true;

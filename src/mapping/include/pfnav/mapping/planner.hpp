@@ -2,7 +2,8 @@
 // Planning on the occupancy grid: a costmap (the distance from each cell to the nearest
 // obstacle, by a two-pass chamfer transform; cells nearer than the body's radius plus a margin
 // are lethal, nearer than the inflation radius cost more, as nav2's inflation layer), Dijkstra
-// from the robot over it (unknown cells passable at a higher cost: optimistic planning), and
+// from the robot over it (a path may end in an unknown cell, at a higher cost, but not run on
+// through unknown space: the search stays within the known part of the grid), and
 // the exploration goals (Yamauchi 1997): free, reachable cells next to unknown space or whose
 // floor the camera has not searched, clustered, chosen by gain against path cost. Every array
 // is allocated once, for the grid's size.
