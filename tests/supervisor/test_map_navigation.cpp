@@ -1,7 +1,8 @@
 // The map navigator end to end: with the true map (the oracle) it finds the target in generated
-// arenas of every kind; a log of a map-navigated run replays (with and without the oracle); a
-// robot whose camera never sees the target searches the whole arena and ends with
-// target_not_found instead of running into the time limit; --oracle-map needs a mission map.
+// arenas of every kind; a log of a map-navigated run replays (with and without the oracle) and
+// one whose map learned differently does not; a robot whose camera never sees the target
+// searches the whole arena and ends with target_not_found instead of running into the time
+// limit; --oracle-map needs a mission map.
 
 #include <gtest/gtest.h>
 
@@ -79,6 +80,23 @@ TEST(MapNavigation, MapNavigatedRunsReplay) {
     EXPECT_TRUE(replayed.matches) << (oracle ? "oracle: " : "own map: ") << replayed.mismatch;
     EXPECT_EQ(replayed.outcome, r.outcome);
   }
+  // A log whose map learned differently (one more change than the run made) is another run.
+  RunOptions o;
+  o.mission = kModels + "mission-map.yaml";
+  o.world = "config1";
+  o.seed = 5;
+  o.log_path = dir.file("tampered.jsonl", "");
+  run_mission(o);
+  std::ifstream log(o.log_path);
+  std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  const auto at = text.find("\"updates\":", text.find('\n', text.find('\n') + 1));
+  ASSERT_NE(at, std::string::npos);
+  const auto digits = at + std::string("\"updates\":").size();
+  text.insert(digits, "9");  // a digit more: another count
+  const auto path = dir.file("tampered-2.jsonl", text);
+  const auto replayed = replay_log(path);
+  EXPECT_FALSE(replayed.matches);
+  EXPECT_NE(replayed.mismatch.find("the map changed"), std::string::npos) << replayed.mismatch;
 }
 
 TEST(MapNavigation, AnArenaSearchedWithoutSeeingTheTargetEndsTheRun) {

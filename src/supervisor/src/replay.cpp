@@ -64,6 +64,32 @@ class LoggedRobot final : public RobotPort {
 
 }  // namespace
 
+namespace {
+
+// The map as the log has it (its pose estimate and how many times it changed) against the
+// replayed one: a map that learned differently is a different run even before a decision
+// differs. Empty when they agree (or neither keeps a map).
+std::string map_mismatch(const nlohmann::json& line, const Context& ctx) {
+  const bool logged = line.contains("map");
+  if (!logged && !ctx.map) return {};
+  if (logged != static_cast<bool>(ctx.map))
+    return logged ? "the log has a map, the mission keeps none" : "the log has no map";
+  const auto& m = line.at("map");
+  const auto pose = ctx.map->pose();
+  const auto& p = m.at("pose");
+  const double dx = p.at(0).get<double>() - pose.x, dy = p.at(1).get<double>() - pose.y;
+  const double dh = p.at(2).get<double>() - pose.heading;
+  // The log's numbers are JSON doubles: exact, but for the last bit of a round trip.
+  if (std::fabs(dx) > 1e-9 || std::fabs(dy) > 1e-9 || std::fabs(dh) > 1e-9)
+    return "the map's pose differs from the log's";
+  if (m.at("updates").get<long>() != ctx.map->updates())
+    return "the map changed " + std::to_string(ctx.map->updates()) + " times, the log says " +
+           std::to_string(m.at("updates").get<long>());
+  return {};
+}
+
+}  // namespace
+
 ReplayResult replay_log(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error))
@@ -137,6 +163,7 @@ ReplayResult replay_log(const std::string& path) {
                   (logged_fired.empty() ? "nothing" : logged_fired);
       if (problem.empty() && !robot.commands.empty())
         problem = "the log has " + std::to_string(robot.commands.size()) + " more commands";
+      if (problem.empty()) problem = map_mismatch(line, ctx);
       if (!problem.empty()) {
         result.matches = false;
         result.mismatch = "cycle " + std::to_string(line.at("cycle").get<int>()) + ": " + problem;
