@@ -8,6 +8,10 @@ name: map
 net: supervisor-robust.pnml
 fis: wall-follower-near.fll
 navigator: map
+# Walks go as 5 cm walks with the IR read after each: each is one step (the body's 4 cm steps
+# round to one), so a metre takes less time than in long walks, drifts less, and the map and
+# the pose are updated every 5 cm (docs/navigation.md).
+walk_in_steps: true
 map: { cell_cm: 4, extent_m: 10, particles: 150 }
 places:
   P1: wait                                   # Robot waiting instruction
