@@ -787,7 +787,8 @@ TEST(MissionFile, EveryPlaceAndTransitionMustBeBound) {
   for (const char* bad :
        {"walk_in_steps: often\n", "obstacle_memory_margin_cm: -1\n", "loop_break: spin\n",
         "obstacle_memory_edges: maybe\n", "map: { cell_cm: 0.1 }\n", "map: { particles: 2.5 }\n",
-        "map: { zoom: 2 }\n", "map: [1, 2]\n", "map: { cell_cm: 1, extent_m: 40 }\n"}) {
+        "map: { zoom: 2 }\n", "map: [1, 2]\n", "map: { cell_cm: 1, extent_m: 40 }\n",
+        "map: { cell_cm: 1, extent_m: 11 }\n"}) {
     try {
       read_mission(head + bad, "m.yaml");
       ADD_FAILURE() << bad;

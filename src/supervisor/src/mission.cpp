@@ -118,9 +118,11 @@ class MissionReader {
         fail(kv.first, "unknown key 'map." + key + "' (expected cell_cm, extent_m, particles)");
       }
     }
-    if (map.extent_m / (map.cell_cm / 100) > 2000)
+    // A million cells (about 40 MB of map and planner arrays a mission) at most: a mission
+    // file cannot make every run of a batch take gigabytes.
+    if (map.extent_m / (map.cell_cm / 100) > 1000)
       fail(v,
-           "the map would have more than 2000 cells a side (a larger cell_cm or a smaller "
+           "the map would have more than 1000 cells a side (a larger cell_cm or a smaller "
            "extent_m)");
   }
   [[noreturn]] void fail(const YAML::Node& at, const std::string& message) const {
