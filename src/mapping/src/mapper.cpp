@@ -1,11 +1,14 @@
 #include "pfnav/mapping/mapper.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace pfnav::mapping {
 
 namespace {
-constexpr double kMapSpreadRad = 10, kMapSpreadM = 10, kMapRangeM = 0.9;
+// Readings beyond this (and short of the far reading) are mapped from too far for a heading
+// error of a few degrees to place them well; they still weigh the particles.
+constexpr double kMapRangeM = 0.9;
 }  // namespace
 
 Mapper::Mapper(const MapSpec& spec, const MotionNoiseModel& noise, std::uint64_t seed)
@@ -54,10 +57,8 @@ void Mapper::sensed(const std::array<Beam, 3>& beams) {
   pose_ = localizer_.estimate();
   if (oracle_) return;
   grid_.add_footprint(pose_.x, pose_.y, radius_);
-  // A reading placed from an uncertain heading would draw walls where there are none: the map
-  // learns only while the pose is known well enough, and only from readings near enough that a
-  // heading error of that size moves their end by little.
-  if (pose_.spread_rad > kMapSpreadRad || pose_.spread_m > kMapSpreadM) return;
+  // Mapped from every pose, however uncertain: waiting for the particles to agree starved the
+  // map (docs/navigation.md, "what was tried").
   for (const auto& b : beams) {
     if (b.range_m < 0 || (b.range_m > kMapRangeM && b.range_m < spec_.ranger.max_m)) continue;
     const double a = pose_.heading + b.angle;
@@ -92,7 +93,7 @@ void Mapper::bumped() {
   pose_ = localizer_.estimate();
   if (oracle_) return;
   for (const double deg : {0.0, 35.0, -35.0}) {
-    const double at = pose_.heading + deg * 3.14159265358979 / 180, along = radius_ + 0.02;
+    const double at = pose_.heading + deg * std::numbers::pi / 180, along = radius_ + 0.02;
     grid_.add_contact(pose_.x + along * std::cos(at), pose_.y + along * std::sin(at));
   }
   refresh();

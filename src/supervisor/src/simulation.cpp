@@ -67,12 +67,20 @@ class RecordingRobot final : public RobotPort {
 
 }  // namespace
 
+namespace {
+
+// A point of the supervisor's frame (the start at the origin, heading 0) in the world's.
+world::Vec2 in_world(const world::Pose& start, double x, double y) {
+  return {start.x + x * std::cos(start.heading) - y * std::sin(start.heading),
+          start.y + x * std::sin(start.heading) + y * std::cos(start.heading)};
+}
+
+}  // namespace
+
 void give_true_map(mapping::Mapper& map, const world::World& w) {
-  const auto& s = w.start();
   const double half = map.grid().cell_m() / 2;
   map.set_truth([&](double x, double y) {
-    const world::Vec2 p{s.x + x * std::cos(s.heading) - y * std::sin(s.heading),
-                        s.y + x * std::sin(s.heading) + y * std::cos(s.heading)};
+    const world::Vec2 p = in_world(w.start(), x, y);
     return p.x < 0 || p.y < 0 || p.x > w.width() || p.y > w.height() ||
            w.disk_collides(p, half, false);
   });
@@ -174,9 +182,7 @@ struct MissionRun::Impl {
   // The true path in simulation; over a link, the dead-reckoned one (in the world's frame).
   world::Vec2 where() const {
     if (truth) return {body.pose().x, body.pose().y};
-    const auto& s = setup.world.start();
-    return {s.x + ctx.x * std::cos(s.heading) - ctx.y * std::sin(s.heading),
-            s.y + ctx.x * std::sin(s.heading) + ctx.y * std::cos(s.heading)};
+    return in_world(setup.world.start(), ctx.x, ctx.y);
   }
 
   nlohmann::json header_json() {
@@ -286,16 +292,12 @@ struct MissionRun::Impl {
     const auto pose = ctx.map->pose();
     planner.plan_from(pose.x, pose.y);
     const auto& s = setup.world.start();
-    const auto in_world = [&](double x, double y) {
-      return world::Vec2{s.x + x * std::cos(s.heading) - y * std::sin(s.heading),
-                         s.y + x * std::sin(s.heading) + y * std::cos(s.heading)};
-    };
     const auto inside = [&](world::Vec2 p) {
       return p.x >= 0 && p.y >= 0 && p.x <= setup.world.width() && p.y <= setup.world.height();
     };
     for (int k = 0; k < static_cast<int>(g.cells()); ++k) {
       if (!g.known(k)) continue;
-      const auto at = in_world(g.x_of(g.column(k)), g.y_of(g.row(k)));
+      const auto at = in_world(s, g.x_of(g.column(k)), g.y_of(g.row(k)));
       if (!inside(at)) continue;
       const char* color = g.occupied(k)        ? "#5d4037"
                           : planner.is_goal(k) ? "#ffb74d"
@@ -305,7 +307,7 @@ struct MissionRun::Impl {
     }
     const int goal = planner.best_goal().cell;
     for (int c = goal; c >= 0; c = planner.parent(c))
-      r.last_plan.push_back(in_world(g.x_of(g.column(c)), g.y_of(g.row(c))));
+      r.last_plan.push_back(in_world(s, g.x_of(g.column(c)), g.y_of(g.row(c))));
   }
 
   RunOptions options;
