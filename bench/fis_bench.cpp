@@ -1,6 +1,7 @@
 // The FIS evaluators on the models of the fuzzylite comparison (bench/fis-vs-fuzzylite), each
-// over every row of the model's FLD table: the compiled path, the reference interpreter, and
-// the batch API. Counter per_eval: seconds per evaluation.
+// over every row of the model's FLD table: the compiled path and the batch API on every kernel
+// path this CPU runs (x86-64, x86-64-v3, x86-64-v4: the name says which), and the reference
+// interpreter. Counter per_eval: seconds per evaluation; the label names the path that ran.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -14,6 +15,7 @@ namespace {
 
 using pfnav::fuzzy::Evaluator;
 using pfnav::fuzzy::Execution;
+using pfnav::fuzzy::KernelPath;
 
 struct Model {
   const char* name;
@@ -40,9 +42,10 @@ std::vector<double> input_rows(const Evaluator& ev, const pfnav::fuzzy::FldTable
   return rows;
 }
 
-void run(benchmark::State& state, const Model& m, Execution execution, bool batch) {
+void run(benchmark::State& state, const Model& m, Execution execution, bool batch,
+         KernelPath kernels) {
   Evaluator ev(pfnav::fuzzy::read_fll_file(m.path + ".fll"), m.path + ".fll",
-               pfnav::fuzzy::WeightedSemantics::kPerRule, execution);
+               pfnav::fuzzy::WeightedSemantics::kPerRule, execution, kernels);
   const auto table = pfnav::fuzzy::read_fld(pfnav::read_text_file(m.path + ".fld"));
   const auto rows = input_rows(ev, table);
   const std::size_t n_in = ev.engine().inputs.size(), n_out = ev.engine().outputs.size();
@@ -64,17 +67,22 @@ void run(benchmark::State& state, const Model& m, Execution execution, bool batc
   state.counters["per_eval"] =
       benchmark::Counter(static_cast<double>(count), benchmark::Counter::kIsIterationInvariantRate |
                                                          benchmark::Counter::kInvert);
-  state.SetLabel(ev.compiled() ? "compiled" : ev.fast_path_note());
+  state.SetLabel(ev.compiled() ? std::string("compiled, ") + kernel_path_name(ev.kernel_path())
+                               : ev.fast_path_note());
 }
 
 const bool registered = [] {
   for (const auto& m : models()) {
-    benchmark::RegisterBenchmark((std::string("compiled/") + m.name).c_str(), run, m,
-                                 Execution::kCompiled, false);
-    benchmark::RegisterBenchmark((std::string("batch/") + m.name).c_str(), run, m,
-                                 Execution::kCompiled, true);
+    for (auto path : {KernelPath::kBaseline, KernelPath::kAvx2, KernelPath::kAvx512}) {
+      if (!pfnav::fuzzy::kernel_path_available(path)) continue;
+      const std::string suffix = std::string("/") + kernel_path_name(path) + "/" + m.name;
+      benchmark::RegisterBenchmark(("compiled" + suffix).c_str(), run, m, Execution::kCompiled,
+                                   false, path);
+      benchmark::RegisterBenchmark(("batch" + suffix).c_str(), run, m, Execution::kCompiled, true,
+                                   path);
+    }
     benchmark::RegisterBenchmark((std::string("reference/") + m.name).c_str(), run, m,
-                                 Execution::kReference, false);
+                                 Execution::kReference, false, KernelPath::kBaseline);
   }
   return true;
 }();

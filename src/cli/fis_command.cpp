@@ -109,7 +109,26 @@ struct FisBenchOptions {
   bool json = false;
   bool reference = false;
   bool rowwise = false;
+  std::string kernels = "auto";
 };
+
+// --kernels: a path this build and CPU run, else a located error.
+fuzzy::KernelPath kernel_path_of(const std::string& name) {
+  fuzzy::KernelPath path{};
+  if (!fuzzy::kernel_path_from_name(name, path) || !fuzzy::kernel_path_available(path)) {
+    std::string available;
+    for (auto p :
+         {fuzzy::KernelPath::kBaseline, fuzzy::KernelPath::kAvx2, fuzzy::KernelPath::kAvx512}) {
+      if (fuzzy::kernel_path_available(p)) available += std::string(" ") + kernel_path_name(p);
+    }
+    throw InputError(Diagnostic{"--kernels",
+                                {},
+                                "cli",
+                                "'" + name + "' is not a kernel path this CPU runs",
+                                "available: auto" + available});
+  }
+  return path;
+}
 
 // Like `fuzzylite benchmark`: each run evaluates every FLD row, in order (by default through
 // the batch API, which evaluates independent rows a chunk at a time; --rowwise: one process()
@@ -117,7 +136,8 @@ struct FisBenchOptions {
 // columns when it has them (tolerance 1e-6).
 int run_fis_bench(const FisBenchOptions& o) {
   fuzzy::Evaluator ev(fuzzy::read_model_file(o.model), o.model, semantics_of(o.semantics),
-                      o.reference ? fuzzy::Execution::kReference : fuzzy::Execution::kCompiled);
+                      o.reference ? fuzzy::Execution::kReference : fuzzy::Execution::kCompiled,
+                      kernel_path_of(o.kernels));
   const auto table = fuzzy::read_fld(read_text_file(o.fld), o.fld);
   std::vector<std::pair<std::size_t, std::size_t>> inputs, outputs;
   for (std::size_t c = 0; c < table.header.size(); ++c) {
@@ -171,15 +191,18 @@ int run_fis_bench(const FisBenchOptions& o) {
     std::printf(
         "{ \"model\": \"%s\", \"evaluations\": %zu, \"runs\": %d, \"ns_per_evaluation\": %.3f, "
         "\"median_ns_per_evaluation\": %.3f, \"errors\": %zu, \"compiled\": %s, "
-        "\"mode\": \"%s\" }\n",
+        "\"mode\": \"%s\", \"kernels\": \"%s\" }\n",
         o.model.c_str(), table.rows.size(), o.runs, mean / rows, median / rows, errors,
-        ev.compiled() ? "true" : "false", o.rowwise ? "rowwise" : "batch");
+        ev.compiled() ? "true" : "false", o.rowwise ? "rowwise" : "batch",
+        ev.compiled() ? kernel_path_name(ev.kernel_path()) : "none");
   } else {
     std::printf(
         "%s: %zu evaluations x %d runs: %.1f ns per evaluation (median run %.1f), %zu errors\n"
         "%s\n",
         o.model.c_str(), table.rows.size(), o.runs, mean / rows, median / rows, errors,
-        ev.compiled() ? "compiled evaluator"
+        ev.compiled() ? (std::string("compiled evaluator, ") + kernel_path_name(ev.kernel_path()) +
+                         " kernels")
+                            .c_str()
                       : ("reference evaluator: " + ev.fast_path_note()).c_str());
   }
   if (std::isnan(sink)) std::fflush(stdout);  // keeps the evaluations observable
@@ -272,6 +295,12 @@ void add_fis_command(CLI::App& app, int& exit_code) {
                   "time the reference evaluator instead of the compiled one");
   bench->add_flag("--rowwise", b->rowwise,
                   "one set_input/process per row, as fuzzylite does, instead of the batch API");
+  bench
+      ->add_option("--kernels", b->kernels,
+                   "instruction set of the compiled loops: auto (the best this CPU runs), x86-64 "
+                   "(SSE2 baseline), x86-64-v3 (AVX2) or x86-64-v4 (AVX-512); results are the "
+                   "same bits on every path")
+      ->capture_default_str();
   add_semantics_option(bench, b->semantics);
   bench->callback([b, &exit_code] { exit_code = run_fis_bench(*b); });
 

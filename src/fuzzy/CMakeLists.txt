@@ -1,6 +1,6 @@
 find_package(muparser REQUIRED)
 add_library(pfnav_fuzzy src/term_kinds.cpp src/operators.cpp src/fll_reader.cpp src/fll_writer.cpp
-                        src/evaluator.cpp src/compiled_engine.cpp src/plot.cpp
+                        src/evaluator.cpp src/compiled_engine.cpp src/kernel_path.cpp src/plot.cpp
                         src/fis_format.cpp src/fcl_format.cpp src/model_format.cpp)
 # -fopenmp-simd: the `omp simd` loops may reassociate their sums; -Wno-psabi: the internal
 # four-double vector helpers are inlined, so the ABI note about passing them does not apply.

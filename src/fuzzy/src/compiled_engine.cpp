@@ -1,4 +1,5 @@
 #include "compiled_engine.hpp"
+#include "kernel_path.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -134,9 +135,20 @@ void sums_of(const double* y, const double* x, std::uint32_t from, std::uint32_t
   const double* ys = y + from;
   const double* xs = x + from;
   const std::size_t n = to > from ? to - from : 0;
-  double s = 0.0, sx = 0.0;
-#pragma omp simd reduction(+ : s, sx)
-  for (std::size_t i = 0; i < n; ++i) {
+  // Fixed-width accumulators, not an `omp simd reduction`: the association of the sums must
+  // not depend on the vector width, so every kernel path gives the same bits.
+  V4 s0 = splat4(0.0), s1 = s0, sx0 = s0, sx1 = s0;
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const V4 y0 = load4(ys + i), y1 = load4(ys + i + 4);
+    s0 += y0;
+    s1 += y1;
+    sx0 += y0 * load4(xs + i);
+    sx1 += y1 * load4(xs + i + 4);
+  }
+  const V4 s4 = s0 + s1, sx4 = sx0 + sx1;
+  double s = (s4[0] + s4[1]) + (s4[2] + s4[3]), sx = (sx4[0] + sx4[1]) + (sx4[2] + sx4[3]);
+  for (; i < n; ++i) {
     sx += ys[i] * xs[i];
     s += ys[i];
   }
@@ -157,6 +169,47 @@ void with_implication(Norm n, F&& f) {
 
 }  // namespace
 
+// The fast path assumes every degree stays in [0, 1] (then a hedge never makes a NaN, the
+// minimum and maximum need not skip NaNs as fuzzylite's do, and an activated term is never
+// negative): memberships with heights, constants and discrete values in [0, 1], rule weights
+// in [0, 1], no unbounded disjunction; and output terms that are never negative. NaN inputs
+// are left to the reference evaluator row by row (Evaluator::process).
+namespace {
+std::string degree_range_reason(const Engine& e) {
+  const auto within = [](double v, double lo) { return v >= lo && v <= 1.0; };
+  const auto term_reason = [&](const Variable& v, bool output) -> std::string {
+    const double lo = 0.0;
+    for (const auto& t : v.terms) {
+      bool ok = within(t.height, lo);
+      if (t.kind == TermKind::kConstant) ok = output || within(t.parameters[0], lo);
+      if (t.kind == TermKind::kDiscrete) {
+        for (std::size_t i = 1; i < t.parameters.size(); i += 2)
+          ok = ok && within(t.parameters[i], lo);
+      }
+      if (output && (t.kind == TermKind::kConstant || t.kind == TermKind::kLinear)) ok = true;
+      if (!ok) return "term '" + t.name + "' of '" + v.name + "' reaches outside [0, 1]";
+    }
+    return "";
+  };
+  for (const auto& v : e.inputs) {
+    if (auto r = term_reason(v, false); !r.empty()) return r;
+  }
+  for (const auto& v : e.outputs) {
+    if (auto r = term_reason(v, true); !r.empty()) return r;
+  }
+  for (const auto& block : e.rule_blocks) {
+    if (!block.enabled) continue;
+    if (block.disjunction == "UnboundedSum")
+      return "rule block '" + block.name + "' disjoins with UnboundedSum (degrees above 1)";
+    for (const auto& rule : block.rules) {
+      if (!(rule.weight >= 0.0 && rule.weight <= 1.0))
+        return "rule '" + rule.text + "' has a weight outside [0, 1]";
+    }
+  }
+  return "";
+}
+}  // namespace
+
 std::string CompiledEngine::unsupported_reason(const Engine& e, WeightedSemantics semantics) {
   for (const auto& v : e.inputs) {
     for (const auto& t : v.terms) {
@@ -164,6 +217,7 @@ std::string CompiledEngine::unsupported_reason(const Engine& e, WeightedSemantic
         return "input '" + v.name + "' has a " + term_kind_name(t.kind) + " term";
     }
   }
+  if (auto r = degree_range_reason(e); !r.empty()) return r;
   for (const auto& block : e.rule_blocks) {
     if (!block.enabled) continue;
     const auto activation = trim(block.activation);
@@ -221,8 +275,20 @@ std::string CompiledEngine::unsupported_reason(const Engine& e, WeightedSemantic
   return "";
 }
 
-CompiledEngine::CompiledEngine(const Engine& engine, WeightedSemantics semantics)
+CompiledEngine::CompiledEngine(const Engine& engine, WeightedSemantics semantics,
+                               KernelPath kernels)
     : engine_(engine) {
+#if PFNAV_KERNEL_CLONES
+  if (kernels == KernelPath::kAvx2) {
+    infer_ = &CompiledEngine::infer_v3;
+    infer_batch_ = &CompiledEngine::infer_batch_v3;
+  } else if (kernels == KernelPath::kAvx512) {
+    infer_ = &CompiledEngine::infer_v4;
+    infer_batch_ = &CompiledEngine::infer_batch_v4;
+  }
+#else
+  (void)kernels;
+#endif
   std::uint32_t base = 0;
   for (std::size_t o = 0; o < engine.outputs.size(); ++o) {
     auto& out = outputs_.emplace_back();
@@ -266,6 +332,19 @@ double CompiledEngine::term_value(const FlatTerm& t, double x) const {
 }
 
 std::uint32_t CompiledEngine::add_leaf(const Proposition& p) {
+  // A disabled variable's propositions are all 0, hedged or not, `any` included: one leaf
+  // per variable.
+  if (!engine_.inputs[p.variable].enabled) {
+    for (std::uint32_t i = 0; i < leaves_.size(); ++i) {
+      if (leaves_[i].kind == Leaf::Kind::kDisabled && leaves_[i].input == p.variable) return i;
+    }
+    Leaf leaf{};
+    leaf.kind = Leaf::Kind::kDisabled;
+    leaf.input = static_cast<std::uint32_t>(p.variable);
+    leaves_.push_back(leaf);
+    leaf_term_.push_back(0);
+    return static_cast<std::uint32_t>(leaves_.size() - 1);
+  }
   std::vector<Hedge> hedges;
   for (const auto& h : p.hedges) {
     Hedge hedge;
@@ -280,14 +359,15 @@ std::uint32_t CompiledEngine::add_leaf(const Proposition& p) {
                    hedges_.begin() + l.hedge_end);
     if (!same_hedges) continue;
     if (p.any && l.kind == Leaf::Kind::kAny) return i;
-    if (!p.any && l.kind != Leaf::Kind::kAny && l.input == p.variable && leaf_term_[i] == p.term)
+    if (!p.any && l.kind == Leaf::Kind::kMembership && l.input == p.variable &&
+        leaf_term_[i] == p.term)
       return i;
   }
   Leaf leaf{};
   leaf.kind = Leaf::Kind::kAny;
   if (!p.any) {
     const auto& v = engine_.inputs[p.variable];
-    leaf.kind = v.enabled ? Leaf::Kind::kMembership : Leaf::Kind::kDisabled;
+    leaf.kind = Leaf::Kind::kMembership;
     leaf.input = static_cast<std::uint32_t>(p.variable);
     leaf.term = flatten(v.terms[p.term]);
   }
@@ -1061,8 +1141,8 @@ void CompiledEngine::batch_block(const Block& b, std::size_t rows) {
   }
 }
 
-void CompiledEngine::infer_batch(const double* inputs, std::size_t rows, double* defuzzified,
-                                 unsigned char* fired) {
+void CompiledEngine::infer_batch_body(const double* inputs, std::size_t rows, double* defuzzified,
+                                      unsigned char* fired) {
   const std::size_t n_in = engine_.inputs.size(), n_out = outputs_.size();
   for (std::size_t begin = 0; begin < rows; begin += kBatch) {
     const std::size_t m = std::min(kBatch, rows - begin);
@@ -1273,7 +1353,7 @@ void CompiledEngine::batch_plateaus(const Output& out, std::size_t rows, double*
   }
 }
 
-void CompiledEngine::infer(const double* inputs) {
+void CompiledEngine::infer_body(const double* inputs) {
   evaluate_leaves(inputs);
   std::fill(term_degree_.begin(), term_degree_.end(), 0.0);
   const std::size_t n_inputs = engine_.inputs.size();
@@ -1311,5 +1391,52 @@ void CompiledEngine::infer(const double* inputs) {
     }
   }
 }
+
+}  // namespace pfnav::fuzzy::detail
+
+namespace pfnav::fuzzy::detail {
+
+// The entry points per instruction set (kernel_path.hpp): each inlines its body and everything
+// the body calls here, compiled for its target.
+PFNAV_KERNEL_BASELINE void CompiledEngine::infer_baseline(const double* inputs) {
+  infer_body(inputs);
+}
+PFNAV_KERNEL_BASELINE void CompiledEngine::infer_batch_baseline(const double* inputs,
+                                                                std::size_t rows,
+                                                                double* defuzzified,
+                                                                unsigned char* fired) {
+  infer_batch_body(inputs, rows, defuzzified, fired);
+}
+#if PFNAV_KERNEL_CLONES
+PFNAV_KERNEL_V3 void CompiledEngine::infer_v3(const double* inputs) {
+  infer_body(inputs);
+}
+PFNAV_KERNEL_V3 void CompiledEngine::infer_batch_v3(const double* inputs, std::size_t rows,
+                                                    double* defuzzified, unsigned char* fired) {
+  infer_batch_body(inputs, rows, defuzzified, fired);
+}
+PFNAV_KERNEL_V4 void CompiledEngine::infer_v4(const double* inputs) {
+  infer_body(inputs);
+}
+PFNAV_KERNEL_V4 void CompiledEngine::infer_batch_v4(const double* inputs, std::size_t rows,
+                                                    double* defuzzified, unsigned char* fired) {
+  infer_batch_body(inputs, rows, defuzzified, fired);
+}
+#else
+void CompiledEngine::infer_v3(const double* inputs) {
+  infer_body(inputs);
+}
+void CompiledEngine::infer_batch_v3(const double* inputs, std::size_t rows, double* defuzzified,
+                                    unsigned char* fired) {
+  infer_batch_body(inputs, rows, defuzzified, fired);
+}
+void CompiledEngine::infer_v4(const double* inputs) {
+  infer_body(inputs);
+}
+void CompiledEngine::infer_batch_v4(const double* inputs, std::size_t rows, double* defuzzified,
+                                    unsigned char* fired) {
+  infer_batch_body(inputs, rows, defuzzified, fired);
+}
+#endif
 
 }  // namespace pfnav::fuzzy::detail

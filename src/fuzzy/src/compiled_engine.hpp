@@ -22,12 +22,13 @@ class CompiledEngine {
   // Why a (validated) model cannot take the fast path; empty when it can.
   static std::string unsupported_reason(const Engine& engine, WeightedSemantics semantics);
 
-  // `engine` must outlive this object.
-  CompiledEngine(const Engine& engine, WeightedSemantics semantics);
+  // `engine` must outlive this object; `kernels` must be available (kernel_path_available).
+  CompiledEngine(const Engine& engine, WeightedSemantics semantics,
+                 KernelPath kernels = KernelPath::kBaseline);
 
   // Runs the rule blocks and defuzzifies every enabled output that received an activation:
   // defuzzified(o) is then valid where fired(o) is true.
-  void infer(const double* inputs);
+  void infer(const double* inputs) { (this->*infer_)(inputs); }
   bool fired(std::size_t o) const { return output_state_[o].fired; }
   double defuzzified(std::size_t o) const { return output_state_[o].value; }
   // Many independent rows at once, each stage vectorised across rows (chunks of kBatch):
@@ -38,7 +39,9 @@ class CompiledEngine {
   static constexpr std::size_t kBatch = 128;
   bool batchable() const { return batchable_; }
   void infer_batch(const double* inputs, std::size_t rows, double* defuzzified,
-                   unsigned char* fired);
+                   unsigned char* fired) {
+    (this->*infer_batch_)(inputs, rows, defuzzified, fired);
+  }
 
   // The firing degree (weight × antecedent) of rule r of the model's block `block` in the
   // last evaluation; 0 for a disabled block.
@@ -141,6 +144,26 @@ class CompiledEngine {
     double value = kNaN;
     double sum = 0, weights = 0;  // kWeighted, per rule
   };
+
+  // infer() and infer_batch() for each instruction set (kernel_path.hpp): the same bodies,
+  // compiled once per target; the constructor picks one of each.
+  using InferFn = void (CompiledEngine::*)(const double*);
+  using InferBatchFn = void (CompiledEngine::*)(const double*, std::size_t, double*,
+                                                unsigned char*);
+  InferFn infer_ = &CompiledEngine::infer_baseline;
+  InferBatchFn infer_batch_ = &CompiledEngine::infer_batch_baseline;
+  void infer_body(const double* inputs);
+  void infer_batch_body(const double* inputs, std::size_t rows, double* defuzzified,
+                        unsigned char* fired);
+  void infer_baseline(const double* inputs);
+  void infer_batch_baseline(const double* inputs, std::size_t rows, double* defuzzified,
+                            unsigned char* fired);
+  void infer_v3(const double* inputs);
+  void infer_batch_v3(const double* inputs, std::size_t rows, double* defuzzified,
+                      unsigned char* fired);
+  void infer_v4(const double* inputs);
+  void infer_batch_v4(const double* inputs, std::size_t rows, double* defuzzified,
+                      unsigned char* fired);
 
   std::uint32_t add_leaf(const Proposition& p);
   FlatTerm flatten(const Term& t);

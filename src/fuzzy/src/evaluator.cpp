@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace pfnav::fuzzy {
 
@@ -28,14 +29,20 @@ struct Evaluator::FunctionSlot {
 };
 
 Evaluator::Evaluator(Engine engine, std::string file, WeightedSemantics semantics,
-                     Execution execution)
+                     Execution execution, KernelPath kernels)
     : engine_(std::move(engine)), semantics_(semantics) {
+  if (kernels == KernelPath::kAuto) kernels = best_kernel_path();
+  if (!kernel_path_available(kernels)) {
+    throw std::invalid_argument(std::string("the ") + kernel_path_name(kernels) +
+                                " kernels are not available on this CPU or in this build");
+  }
   compile(file);
   fast_path_note_ = detail::CompiledEngine::unsupported_reason(engine_, semantics_);
   if (execution == Execution::kReference) {
     fast_path_note_ = "the reference evaluator was asked for";
   } else if (fast_path_note_.empty()) {
-    fast_ = std::make_unique<detail::CompiledEngine>(engine_, semantics_);
+    fast_ = std::make_unique<detail::CompiledEngine>(engine_, semantics_, kernels);
+    kernel_path_ = kernels;
   }
 }
 Evaluator::~Evaluator() = default;
@@ -285,7 +292,7 @@ double Evaluator::term_membership(const Term& t, double x) const {
 }
 
 double Evaluator::term_activation(std::size_t o, std::size_t term) const {
-  if (fast_) return fast_->term_activation(o, term);
+  if (last_fast_) return fast_->term_activation(o, term);
   double result = 0.0;
   for (const auto& a : activated_[o]) {
     if (a.term != term) continue;
@@ -296,13 +303,15 @@ double Evaluator::term_activation(std::size_t o, std::size_t term) const {
 }
 
 double Evaluator::proposition_degree(const CompiledProposition& p) const {
+  // A disabled variable's propositions are 0 before any hedge, even `any` (fuzzylite 6).
+  const bool enabled =
+      p.output ? engine_.outputs[p.variable].enabled : engine_.inputs[p.variable].enabled;
+  if (!enabled) return 0.0;
   double result;
   if (p.any) {
     result = 1.0;
   } else if (!p.output) {
-    const auto& v = engine_.inputs[p.variable];
-    if (!v.enabled) return 0.0;
-    result = term_membership(v.terms[p.term], input_values_[p.variable]);
+    result = term_membership(engine_.inputs[p.variable].terms[p.term], input_values_[p.variable]);
   } else {
     // An output in an antecedent: the degree its term has been activated with so far.
     result = term_activation(p.variable, p.term);
@@ -399,7 +408,7 @@ double Evaluator::rule_degree(std::size_t b, std::size_t r) {
 }
 
 double Evaluator::rule_activation(std::size_t b, std::size_t r) const {
-  if (fast_) return fast_->rule_activation(b, r);
+  if (last_fast_) return fast_->rule_activation(b, r);
   return engine_.rule_blocks[b].enabled ? rule_log_[b][r] : 0.0;
 }
 
@@ -416,13 +425,32 @@ void Evaluator::trigger(std::size_t b, std::size_t r, double degree) {
   }
 }
 
-// General triggers each rule as soon as its degree is known (a later rule of the block sees
-// the outputs of the earlier ones); the other methods look at all degrees first.
+bool Evaluator::passes_threshold(const CompiledBlock& cb, double d) {
+  const double t = cb.threshold;
+  const auto& c = cb.comparison;
+  return c == "=="   ? is_eq(d, t)
+         : c == "!=" ? !is_eq(d, t)
+         : c == "<"  ? (!is_eq(d, t) && d < t)
+         : c == "<=" ? is_le(d, t)
+         : c == ">"  ? is_gt(d, t)
+                     : is_ge(d, t);
+}
+
+// General, Threshold, First and Last trigger each rule as soon as its degree is known (a later
+// rule of the block sees the outputs of the earlier ones, as in fuzzylite 6); Proportional,
+// Highest and Lowest look at all degrees first.
 void Evaluator::activate_block(std::size_t b) {
   const auto& cb = blocks_[b];
   const std::size_t n = engine_.rule_blocks[b].rules.size();
   if (cb.activation == Activation::kGeneral) {
     for (std::size_t r = 0; r < n; ++r) trigger(b, r, rule_degree(b, r));
+    return;
+  }
+  if (cb.activation == Activation::kThreshold) {
+    for (std::size_t r = 0; r < n; ++r) {
+      const double d = rule_degree(b, r);
+      if (passes_threshold(cb, d)) trigger(b, r, d);
+    }
     return;
   }
   if (cb.activation == Activation::kFirst || cb.activation == Activation::kLast) {
@@ -445,19 +473,6 @@ void Evaluator::activate_block(std::size_t b) {
   switch (cb.activation) {
     case Activation::kProportional:
       for (std::size_t r = 0; r < n; ++r) trigger(b, r, degrees_[r] / sum);
-      return;
-    case Activation::kThreshold:
-      for (std::size_t r = 0; r < n; ++r) {
-        const double d = degrees_[r], t = cb.threshold;
-        const auto& c = cb.comparison;
-        const bool pass = c == "=="   ? is_eq(d, t)
-                          : c == "!=" ? !is_eq(d, t)
-                          : c == "<"  ? (!is_eq(d, t) && d < t)
-                          : c == "<=" ? is_le(d, t)
-                          : c == ">"  ? is_gt(d, t)
-                                      : is_ge(d, t);
-        if (pass) trigger(b, r, d);
-      }
       return;
     default: {
       // Highest, Lowest: the `count` strongest (weakest) rules that fired. fuzzylite keeps them
@@ -500,7 +515,11 @@ void Evaluator::finish_output(std::size_t o, bool fired, double defuzzified) {
 }
 
 void Evaluator::process() {
-  if (fast_) {
+  // The compiled path assumes no NaN degrees (see CompiledEngine::unsupported_reason): a row
+  // with a NaN input is interpreted, as fuzzylite does, skipping NaNs in minima and maxima.
+  last_fast_ = fast_ && std::none_of(input_values_.begin(), input_values_.end(),
+                                     [](double x) { return std::isnan(x); });
+  if (last_fast_) {
     fast_->infer(input_values_.data());
     for (std::size_t o = 0; o < engine_.outputs.size(); ++o)
       finish_output(o, fast_->fired(o), fast_->defuzzified(o));
@@ -520,7 +539,9 @@ void Evaluator::process_batch(const double* inputs, std::size_t rows, double* ou
   const std::size_t n_in = engine_.inputs.size(), n_out = engine_.outputs.size();
   const bool independent = std::none_of(engine_.outputs.begin(), engine_.outputs.end(),
                                         [](const OutputVariable& o) { return o.lock_previous; });
-  if (fast_ && fast_->batchable() && independent && rows > 0) {
+  const bool has_nan =
+      std::any_of(inputs, inputs + rows * n_in, [](double x) { return std::isnan(x); });
+  if (fast_ && fast_->batchable() && independent && !has_nan && rows > 0) {
     // Rows are independent: the compiled path takes them a chunk at a time. Inputs are
     // lock-ranged and outputs finished (default, lock-range) here as set_input() and
     // finish_output() would, without a call per value.
@@ -548,6 +569,7 @@ void Evaluator::process_batch(const double* inputs, std::size_t rows, double* ou
       }
     }
     // Leave the evaluator as process() on the rows would have.
+    last_fast_ = true;
     for (std::size_t i = 0; i < n_in; ++i) input_values_[i] = batch_inputs_[(rows - 1) * n_in + i];
     for (std::size_t o = 0; o < n_out; ++o) {
       if (!engine_.outputs[o].enabled) continue;

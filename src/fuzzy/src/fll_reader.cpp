@@ -535,7 +535,9 @@ Term parse_term(const std::string& value, const std::string& file, SourcePositio
   }
   for (std::size_t i = 2; i < words.size(); ++i) {
     const double v = number(words[i].text, at.line, words[i].column);
-    if (!std::isfinite(v))
+    // Binary's direction may be infinite (fuzzylite writes it as inf or -inf).
+    const bool binary_direction = t.kind == TermKind::kBinary && i == 3 && !std::isnan(v);
+    if (!std::isfinite(v) && !binary_direction)
       fail(at.line, words[i].column,
            "a term's parameters are finite numbers, not " + words[i].text);
     t.parameters.push_back(v);

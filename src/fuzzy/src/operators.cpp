@@ -16,34 +16,36 @@ double scale(double x, double from_min, double from_max, double to_min, double t
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double triangle(const double* p, double x) {
+// The height multiplies the numerator before the division, as fuzzylite 6 writes
+// `height * (x - a) / (b - a)`: the same rounding, so ties and thresholds fall the same way.
+double triangle(const double* p, double h, double x) {
   const double a = p[0], b = p[1], c = p[2];
-  if (is_lt(x, a) || is_gt(x, c)) return 0.0;
-  if (is_eq(x, b)) return 1.0;
-  if (is_lt(x, b)) return a == -kInf ? 1.0 : (x - a) / (b - a);
-  return c == kInf ? 1.0 : (c - x) / (c - b);
+  if (is_lt(x, a) || is_gt(x, c)) return h * 0.0;
+  if (is_eq(x, b)) return h * 1.0;
+  if (is_lt(x, b)) return a == -kInf ? h * 1.0 : h * (x - a) / (b - a);
+  return c == kInf ? h * 1.0 : h * (c - x) / (c - b);
 }
 
-double trapezoid(const double* p, double x) {
+double trapezoid(const double* p, double h, double x) {
   const double a = p[0], b = p[1], c = p[2], d = p[3];
-  if (is_lt(x, a) || is_gt(x, d)) return 0.0;
-  if (is_lt(x, b)) return a == -kInf ? 1.0 : std::min(1.0, (x - a) / (b - a));
-  if (is_le(x, c)) return 1.0;
-  if (is_lt(x, d)) return d == kInf ? 1.0 : (d - x) / (d - c);
-  return d == kInf ? 1.0 : 0.0;
+  if (is_lt(x, a) || is_gt(x, d)) return h * 0.0;
+  if (is_lt(x, b)) return a == -kInf ? h * 1.0 : h * std::min(1.0, (x - a) / (b - a));
+  if (is_le(x, c)) return h * 1.0;
+  if (is_lt(x, d)) return d == kInf ? h * 1.0 : h * (d - x) / (d - c);
+  return d == kInf ? h * 1.0 : h * 0.0;
 }
 
-double ramp(const double* p, double x) {
+double ramp(const double* p, double h, double x) {
   const double start = p[0], end = p[1];
-  if (is_eq(start, end)) return 0.0;
+  if (is_eq(start, end)) return h * 0.0;
   if (is_lt(start, end)) {
-    if (is_le(x, start)) return 0.0;
-    if (is_ge(x, end)) return 1.0;
-    return (x - start) / (end - start);
+    if (is_le(x, start)) return h * 0.0;
+    if (is_ge(x, end)) return h * 1.0;
+    return h * (x - start) / (end - start);
   }
-  if (is_ge(x, start)) return 0.0;
-  if (is_le(x, end)) return 1.0;
-  return (start - x) / (start - end);
+  if (is_ge(x, start)) return h * 0.0;
+  if (is_le(x, end)) return h * 1.0;
+  return h * (start - x) / (start - end);
 }
 
 double square(double v) {
@@ -64,10 +66,10 @@ double z_shape(double start, double end, double x) {
   return 0.0;
 }
 
-double concave(const double* p, double x) {
+double concave(const double* p, double h, double x) {
   const double i = p[0], e = p[1];
-  if (is_le(i, e)) return is_lt(x, e) ? (e - i) / (2.0 * e - i - x) : 1.0;
-  return is_gt(x, e) ? (i - e) / (-2.0 * e + i + x) : 1.0;
+  if (is_le(i, e)) return is_lt(x, e) ? h * (e - i) / (2.0 * e - i - x) : h * 1.0;
+  return is_gt(x, e) ? h * (i - e) / (i - 2.0 * e + x) : h * 1.0;
 }
 
 double discrete(const double* xy, std::size_t count, double x) {
@@ -79,6 +81,13 @@ double discrete(const double* xy, std::size_t count, double x) {
   while (upper < n && xy[2 * upper] <= x) ++upper;  // first with x_i > x
   const std::size_t lower = upper - 1;
   return scale(x, xy[2 * lower], xy[2 * upper], xy[2 * lower + 1], xy[2 * upper + 1]);
+}
+
+// fuzzylite keeps only the direction's sign relative to the start (+inf, -inf or undefined).
+double binary(double start, double direction, double x) {
+  if (direction > start) return is_ge(x, start) ? 1.0 : 0.0;
+  if (direction < start) return is_le(x, start) ? 1.0 : 0.0;
+  return 0.0;
 }
 
 double sigmoid(double inflection, double slope, double x) {
@@ -95,13 +104,13 @@ double membership(TermKind kind, const double* p, std::size_t count, double h, d
   if (std::isnan(x)) return std::numeric_limits<double>::quiet_NaN();
   switch (kind) {
     case TermKind::kTriangle:
-      return h * triangle(p, x);
+      return triangle(p, h, x);
     case TermKind::kTrapezoid:
-      return h * trapezoid(p, x);
+      return trapezoid(p, h, x);
     case TermKind::kRectangle:
       return h * ((is_ge(x, p[0]) && is_le(x, p[1])) ? 1.0 : 0.0);
     case TermKind::kRamp:
-      return h * ramp(p, x);
+      return ramp(p, h, x);
     case TermKind::kGaussian:
       return h * std::exp((-(x - p[0]) * (x - p[0])) / (2.0 * p[1] * p[1]));
     case TermKind::kGaussianProduct: {
@@ -113,11 +122,12 @@ double membership(TermKind kind, const double* p, std::size_t count, double h, d
     case TermKind::kBell:
       return h * (1.0 / (1.0 + std::pow(std::fabs((x - p[0]) / p[1]), 2.0 * p[2])));
     case TermKind::kSigmoid:
-      return h * sigmoid(p[0], p[1], x);
+      return h * 1.0 / (1.0 + std::exp(-p[1] * (x - p[0])));
     case TermKind::kSigmoidDifference:
       return h * std::fabs(sigmoid(p[0], p[1], x) - sigmoid(p[3], p[2], x));
     case TermKind::kSigmoidProduct:
-      return h * sigmoid(p[0], p[1], x) * sigmoid(p[3], p[2], x);
+      return h * 1.0 /
+             ((1.0 + std::exp(-p[1] * (x - p[0]))) * (1.0 + std::exp(-p[2] * (x - p[3]))));
     case TermKind::kPiShape:
       return h * s_shape(p[0], p[1], x) * z_shape(p[2], p[3], x);
     case TermKind::kSShape:
@@ -129,9 +139,11 @@ double membership(TermKind kind, const double* p, std::size_t count, double h, d
       return h * (0.5 * (1.0 + std::cos(2.0 / p[1] * std::numbers::pi * (x - p[0]))));
     }
     case TermKind::kConcave:
-      return h * concave(p, x);
+      return concave(p, h, x);
     case TermKind::kSpike:
       return h * std::exp(-std::fabs(10.0 / p[1] * (x - p[0])));
+    case TermKind::kBinary:
+      return h * binary(p[0], p[1], x);
     case TermKind::kDiscrete:
       return h * discrete(p, count, x);
     case TermKind::kConstant:

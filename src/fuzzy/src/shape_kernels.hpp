@@ -15,28 +15,30 @@
 namespace pfnav::fuzzy::detail {
 
 // Each kernel divides once: it picks the numerator and denominator of the piece x falls on
-// first, which is the same quotient the reference computes on that piece.
-inline double triangle_kernel(double a, double b, double c, double x) {
+// first, which is the same quotient the reference computes on that piece. The height h
+// enters where the reference has it (h·(x − a)/(b − a) for a triangle, h·min(1, q) for a
+// trapezoid's rise), so the rounding is the same too.
+inline double triangle_kernel(double a, double b, double c, double h, double x) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const bool rising = Tolerant::lt(x, b);
-  const double q = pick(rising, x - a, c - x) / pick(rising, b - a, c - b);
-  double v = pick(rising ? a == -kInf : c == kInf, 1.0, q);
-  v = pick(Tolerant::eq(x, b), 1.0, v);
+  const double q = h * pick(rising, x - a, c - x) / pick(rising, b - a, c - b);
+  double v = pick(rising ? a == -kInf : c == kInf, h, q);
+  v = pick(Tolerant::eq(x, b), h, v);
   const bool before = Tolerant::lt(x, a), after = Tolerant::gt(x, c);
-  return pick(before | after, 0.0, v);
+  return pick(before | after, h * 0.0, v);
 }
 
-inline double trapezoid_kernel(double a, double b, double c, double d, double x) {
+inline double trapezoid_kernel(double a, double b, double c, double d, double h, double x) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const bool rising = Tolerant::lt(x, b);
-  const double q = pick(rising, x - a, d - x) / pick(rising, b - a, d - c);
-  const double rise = a == -kInf ? 1.0 : std::min(1.0, q);
-  const double fall = d == kInf ? 1.0 : q;
-  double v = pick(Tolerant::lt(x, d), fall, d == kInf ? 1.0 : 0.0);
-  v = pick(Tolerant::le(x, c), 1.0, v);
+  const double q = pick(rising, x - a, h * (d - x)) / pick(rising, b - a, d - c);
+  const double rise = a == -kInf ? h : h * std::min(1.0, q);
+  const double fall = d == kInf ? h : q;
+  double v = pick(Tolerant::lt(x, d), fall, d == kInf ? h : h * 0.0);
+  v = pick(Tolerant::le(x, c), h, v);
   v = pick(rising, rise, v);
   const bool before = Tolerant::lt(x, a), after = Tolerant::gt(x, d);
-  return pick(before | after, 0.0, v);
+  return pick(before | after, h * 0.0, v);
 }
 
 inline double s_shape_kernel(double start, double end, double x) {
@@ -55,14 +57,14 @@ inline double z_shape_kernel(double start, double end, double x) {
   return pick(Tolerant::le(x, start), 1.0, v);
 }
 
-inline double ramp_kernel(double start, double end, double x) {
-  if (is_eq(start, end)) return 0.0;  // the parameters' tests are the same for every x
+inline double ramp_kernel(double start, double end, double h, double x) {
+  if (is_eq(start, end)) return h * 0.0;  // the parameters' tests are the same for every x
   if (is_lt(start, end)) {
-    const double v = pick(Tolerant::ge(x, end), 1.0, (x - start) / (end - start));
-    return pick(Tolerant::le(x, start), 0.0, v);
+    const double v = pick(Tolerant::ge(x, end), h, h * (x - start) / (end - start));
+    return pick(Tolerant::le(x, start), h * 0.0, v);
   }
-  const double v = pick(Tolerant::le(x, end), 1.0, (start - x) / (start - end));
-  return pick(Tolerant::ge(x, start), 0.0, v);
+  const double v = pick(Tolerant::le(x, end), h, h * (start - x) / (start - end));
+  return pick(Tolerant::ge(x, start), h * 0.0, v);
 }
 
 // Whether a kind has a kernel here.
@@ -108,16 +110,17 @@ void with_shape_kind(TermKind kind, F&& f) {
 // ignored), height h; NaN for a NaN x as in the reference.
 template <TermKind Kind>
 double shape_kernel(double p0, double p1, double p2, double p3, double h, double x) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   double v;
   if constexpr (Kind == TermKind::kTriangle) {
-    v = triangle_kernel(p0, p1, p2, x);
+    return pick(x != x, kNaN, triangle_kernel(p0, p1, p2, h, x));
   } else if constexpr (Kind == TermKind::kTrapezoid) {
-    v = trapezoid_kernel(p0, p1, p2, p3, x);
+    return pick(x != x, kNaN, trapezoid_kernel(p0, p1, p2, p3, h, x));
   } else if constexpr (Kind == TermKind::kRectangle) {
     const bool from_start = Tolerant::ge(x, p0), to_end = Tolerant::le(x, p1);
     v = pick(from_start & to_end, 1.0, 0.0);
   } else if constexpr (Kind == TermKind::kRamp) {
-    v = ramp_kernel(p0, p1, x);
+    return pick(x != x, kNaN, ramp_kernel(p0, p1, h, x));
   } else if constexpr (Kind == TermKind::kSShape) {
     v = s_shape_kernel(p0, p1, x);
   } else if constexpr (Kind == TermKind::kZShape) {
@@ -125,10 +128,9 @@ double shape_kernel(double p0, double p1, double p2, double p3, double h, double
   } else {
     static_assert(Kind == TermKind::kPiShape);
     // (h·s)·z, the reference's order of products.
-    return pick(x != x, std::numeric_limits<double>::quiet_NaN(),
-                h * s_shape_kernel(p0, p1, x) * z_shape_kernel(p2, p3, x));
+    return pick(x != x, kNaN, h * s_shape_kernel(p0, p1, x) * z_shape_kernel(p2, p3, x));
   }
-  return pick(x != x, std::numeric_limits<double>::quiet_NaN(), h * v);
+  return pick(x != x, kNaN, h * v);
 }
 
 }  // namespace pfnav::fuzzy::detail

@@ -11,7 +11,7 @@ struct KindInfo {
   const char* name;
   int parameters;
 };
-constexpr std::array<KindInfo, 20> kKinds{{
+constexpr std::array<KindInfo, 21> kKinds{{
     {TermKind::kTriangle, "Triangle", 3},
     {TermKind::kTrapezoid, "Trapezoid", 4},
     {TermKind::kRectangle, "Rectangle", 2},
@@ -28,6 +28,7 @@ constexpr std::array<KindInfo, 20> kKinds{{
     {TermKind::kCosine, "Cosine", 2},
     {TermKind::kConcave, "Concave", 2},
     {TermKind::kSpike, "Spike", 2},
+    {TermKind::kBinary, "Binary", 2},
     {TermKind::kDiscrete, "Discrete", -1},
     {TermKind::kConstant, "Constant", 1},
     {TermKind::kLinear, "Linear", -1},

@@ -28,6 +28,7 @@ enum class TermKind {
   kCosine,
   kConcave,
   kSpike,
+  kBinary,  // start direction: 1 from start on towards direction (fuzzylite 6)
   kDiscrete,
   kConstant,
   kLinear,

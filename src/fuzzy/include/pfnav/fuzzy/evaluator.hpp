@@ -32,11 +32,24 @@ class CompiledEngine;
 // membership at a time, as fuzzylite does. Both give the same results.
 enum class Execution { kCompiled, kReference };
 
+// The instruction sets the compiled evaluator's loops are built for, all in one binary and
+// chosen when an Evaluator is made (runtime dispatch): the x86-64 baseline (SSE2), x86-64-v3
+// (AVX2, FMA, BMI2) and x86-64-v4 (AVX-512). kAuto takes the best this CPU runs. Every path
+// gives the same bits: no FMA contraction, and sums associated in a fixed order.
+enum class KernelPath { kAuto, kBaseline, kAvx2, kAvx512 };
+const char* kernel_path_name(KernelPath path);  // "x86-64", "x86-64-v3", "x86-64-v4"
+bool kernel_path_from_name(const std::string& name, KernelPath& path);  // also "auto"
+// Built into this binary and run by this CPU.
+bool kernel_path_available(KernelPath path);
+KernelPath best_kernel_path();
+
 class Evaluator {
  public:
+  // An unavailable `kernels` path is an std::invalid_argument naming it.
   explicit Evaluator(Engine engine, std::string file = "<engine>",
                      WeightedSemantics semantics = WeightedSemantics::kPerRule,
-                     Execution execution = Execution::kCompiled);
+                     Execution execution = Execution::kCompiled,
+                     KernelPath kernels = KernelPath::kAuto);
   ~Evaluator();
   Evaluator(const Evaluator&) = delete;
   Evaluator& operator=(const Evaluator&) = delete;
@@ -56,6 +69,8 @@ class Evaluator {
 
   // Whether process() takes the compiled path, and if not, why.
   bool compiled() const { return fast_ != nullptr; }
+  // The instruction set the compiled path runs on (kBaseline when not compiled).
+  KernelPath kernel_path() const { return kernel_path_; }
   const std::string& fast_path_note() const { return fast_path_note_; }
   // After process(): the degree output o's term was activated with, aggregated over the rules
   // (its aggregation norm; a sum when none). A navigator reads these to see ties that a
@@ -112,6 +127,7 @@ class Evaluator {
   void activate_block(std::size_t b);
   void compile(const std::string& file);
   static bool parse_activation(const std::string& text, CompiledBlock& cb);
+  static bool passes_threshold(const CompiledBlock& cb, double degree);
 
   Engine engine_;
   std::vector<double> input_values_, output_values_, previous_values_;
@@ -130,6 +146,8 @@ class Evaluator {
   std::vector<std::unique_ptr<FunctionSlot>> functions_;  // muparser formulas
   mutable double function_x_ = 0;
   std::unique_ptr<detail::CompiledEngine> fast_;
+  bool last_fast_ = false;  // whether the last evaluation took the compiled path
+  KernelPath kernel_path_ = KernelPath::kBaseline;
   std::vector<double> batch_inputs_;        // process_batch: lock-ranged inputs
   std::vector<unsigned char> batch_fired_;  // process_batch: which outputs fired, per row
   std::string fast_path_note_;

@@ -31,6 +31,15 @@ inline bool is_ge(double a, double b) {
   return is_eq(a, b) || a > b;
 }
 
+// fuzzylite's Op::min and Op::max: a NaN operand is skipped (min(NaN, b) = b), which matters
+// for NaN inputs and for hedges that leave [0, 1]. Written as selects so loops vectorise.
+inline double fl_min(double a, double b) {
+  return (a < b || b != b) ? a : b;
+}
+inline double fl_max(double a, double b) {
+  return (a > b || b != b) ? a : b;
+}
+
 // Membership of x in a term that needs no engine state (not Linear or Function).
 double membership(const Term& term, double x);
 // The same over a term's parts, for compiled models that keep parameters in flat arrays.
@@ -65,35 +74,35 @@ inline double apply_norm(Norm n, double a, double b) {
     case Norm::kNone:
       return std::numeric_limits<double>::quiet_NaN();
     case Norm::kMinimum:
-      return std::min(a, b);
+      return fl_min(a, b);
     case Norm::kAlgebraicProduct:
       return a * b;
     case Norm::kBoundedDifference:
-      return std::max(0.0, a + b - 1.0);
+      return fl_max(0.0, a + b - 1.0);
     case Norm::kDrasticProduct:
-      return is_eq(std::max(a, b), 1.0) ? std::min(a, b) : 0.0;
+      return is_eq(fl_max(a, b), 1.0) ? fl_min(a, b) : 0.0;
     case Norm::kEinsteinProduct:
       return (a * b) / (2.0 - (a + b - a * b));
     case Norm::kHamacherProduct:
-      return (a + b != 0.0) ? (a * b) / (a + b - a * b) : 0.0;
+      return is_eq(a + b, 0.0) ? 0.0 : (a * b) / (a + b - a * b);
     case Norm::kNilpotentMinimum:
-      return is_gt(a + b, 1.0) ? std::min(a, b) : 0.0;
+      return is_gt(a + b, 1.0) ? fl_min(a, b) : 0.0;
     case Norm::kMaximum:
-      return std::max(a, b);
+      return fl_max(a, b);
     case Norm::kAlgebraicSum:
       return a + b - (a * b);
     case Norm::kBoundedSum:
-      return std::min(1.0, a + b);
+      return fl_min(1.0, a + b);
     case Norm::kDrasticSum:
-      return is_eq(std::min(a, b), 0.0) ? std::max(a, b) : 1.0;
+      return is_eq(fl_min(a, b), 0.0) ? fl_max(a, b) : 1.0;
     case Norm::kEinsteinSum:
       return (a + b) / (1.0 + a * b);
     case Norm::kHamacherSum:
-      return (a * b != 1.0) ? (a + b - 2.0 * a * b) / (1.0 - a * b) : 1.0;
+      return is_eq(a * b, 1.0) ? 1.0 : (a + b - 2.0 * a * b) / (1.0 - a * b);
     case Norm::kNilpotentMaximum:
-      return is_lt(a + b, 1.0) ? std::max(a, b) : 1.0;
-    case Norm::kNormalizedSum:
-      return (a + b) / std::max(1.0, std::max(a, b));
+      return is_lt(a + b, 1.0) ? fl_max(a, b) : 1.0;
+    case Norm::kNormalizedSum:  // fuzzylite 6 divides by the sum, not by the larger degree
+      return (a + b) / fl_max(1.0, a + b);
     case Norm::kUnboundedSum:
       return a + b;
   }
