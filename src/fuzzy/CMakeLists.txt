@@ -2,9 +2,14 @@ find_package(muparser REQUIRED)
 add_library(pfnav_fuzzy src/term_kinds.cpp src/operators.cpp src/fll_reader.cpp src/fll_writer.cpp
                         src/evaluator.cpp src/compiled_engine.cpp src/kernel_path.cpp src/plot.cpp
                         src/fis_format.cpp src/fcl_format.cpp src/model_format.cpp)
-# -fopenmp-simd: the `omp simd` loops may reassociate their sums; -Wno-psabi: the internal
-# four-double vector helpers are inlined, so the ABI note about passing them does not apply.
-target_compile_options(pfnav_fuzzy PRIVATE -fopenmp-simd -Wno-psabi)
+# -fopenmp-simd: the `omp simd` loops (none reassociates a sum: every kernel path must give the
+# same bits); -fno-trapping-math -fno-math-errno: the branch-free kernels compute every piece
+# and select, which the vectoriser only does when floating-point operations may be speculated
+# (no trap, no errno) — values are unchanged, only exception flags, which nothing reads;
+# -Wno-psabi: the internal four-double vector helpers are inlined, so the ABI note about
+# passing them does not apply.
+target_compile_options(pfnav_fuzzy PRIVATE -fopenmp-simd -fno-trapping-math -fno-math-errno
+                                           -Wno-psabi)
 add_library(pfnav::fuzzy ALIAS pfnav_fuzzy)
 target_include_directories(pfnav_fuzzy PUBLIC include)
 target_link_libraries(pfnav_fuzzy PUBLIC pfnav::common PRIVATE muparser::muparser)

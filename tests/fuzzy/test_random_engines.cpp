@@ -12,11 +12,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "pfnav/fuzzy/evaluator.hpp"
 #include "pfnav/fuzzy/fll.hpp"
+#include "support/fuzzylite_examples.hpp"
+#include "support/param_names.hpp"
 #include "support/random_fis.hpp"
 
 namespace pfnav::fuzzy {
@@ -150,6 +153,55 @@ TEST_P(RandomEngines, AgreeWithTheFuzzyliteCli) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Fuzzylite6, RandomEngines, ::testing::Range<std::size_t>(0, kShards));
+
+// Every bundled model with a reference table gives the same bits on every kernel path this CPU
+// runs, row by row and in batches (the paths differ in vector width, not in arithmetic).
+class KernelPaths : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(KernelPaths, GiveTheSameBits) {
+  std::filesystem::path fll = GetParam();
+  if (fll.is_relative()) fll = pfnav::testing::fuzzylite_examples() / fll;
+  auto fld = fll;
+  fld.replace_extension(".fld");
+  const Engine model = read_fll(read_text_file(fll.string()), fll.string());
+  const auto table = read_fld(read_text_file(fld.string()), fld.string());
+  const std::size_t n_in = model.inputs.size(), n_out = model.outputs.size();
+  std::vector<double> inputs;
+  for (const auto& row : table.rows) {
+    for (std::size_t i = 0; i < n_in; ++i) {
+      std::size_t c = 0;
+      while (c < table.header.size() && table.header[c] != model.inputs[i].name) ++c;
+      inputs.push_back(c < row.size() ? row[c] : kNaN);
+    }
+  }
+  const std::size_t rows = table.rows.size();
+  std::vector<double> first_row, first_batch;
+  for (auto path : {KernelPath::kBaseline, KernelPath::kAvx2, KernelPath::kAvx512}) {
+    if (!kernel_path_available(path)) continue;
+    Evaluator ev(model, fll.string(), WeightedSemantics::kPerRule, Execution::kCompiled, path);
+    std::vector<double> by_row, batch(rows * n_out);
+    for (std::size_t r = 0; r < rows; ++r) {
+      for (std::size_t i = 0; i < n_in; ++i) ev.set_input(i, inputs[r * n_in + i]);
+      ev.process();
+      for (std::size_t o = 0; o < n_out; ++o) by_row.push_back(ev.output(o));
+    }
+    Evaluator eb(model, fll.string(), WeightedSemantics::kPerRule, Execution::kCompiled, path);
+    eb.process_batch(inputs.data(), rows, batch.data());
+    if (first_row.empty()) {
+      first_row = by_row;
+      first_batch = batch;
+      continue;
+    }
+    EXPECT_EQ(std::memcmp(first_row.data(), by_row.data(), by_row.size() * sizeof(double)), 0)
+        << kernel_path_name(path) << " rows";
+    EXPECT_EQ(std::memcmp(first_batch.data(), batch.data(), batch.size() * sizeof(double)), 0)
+        << kernel_path_name(path) << " batch";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Fuzzylite6, KernelPaths,
+                         ::testing::ValuesIn(pfnav::testing::fis_models(true)),
+                         pfnav::testing::sanitized_param_name);
 
 // The engine a held-out check found first (NormalizedSum aggregation): fuzzylite gives 40.
 TEST(RandomEngines, NormalizedSumReproAgrees) {

@@ -40,63 +40,91 @@ Norm norm_named(const std::string& name) {
   return n;
 }
 
-// Four doubles at once (GCC/Clang vector extension: AVX on x86-64, two SSE halves without it).
+// Four or two doubles at once (GCC/Clang vector extension). The hot loops below come in both
+// widths: a `?:` on four doubles is one blend with 256-bit vectors but is lowered lane by lane,
+// through the stack, on the SSE2 baseline, where two-double vectors are native. Which width
+// runs is chosen with the kernel path (CompiledEngine::wide_); both give the same bits, since
+// each lane's sums run in the same order.
 using V4 = double __attribute__((vector_size(32)));
-inline V4 load4(const double* p) {
-  V4 v;
+using V2 = double __attribute__((vector_size(16)));
+template <class V>
+constexpr std::size_t kLanes = sizeof(V) / sizeof(double);
+template <class V>
+inline V load_v(const double* p) {
+  V v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-inline V4 splat4(double a) {
-  return V4{a, a, a, a};
+template <class V>
+inline V splat_v(double a) {
+  return V{} + a;
 }
-inline V4 max4(V4 a, V4 b) {
+template <class V>
+inline V max_v(V a, V b) {
   return a < b ? b : a;  // std::max(a, b), lane by lane
+}
+inline V4 load4(const double* p) {
+  return load_v<V4>(p);
+}
+inline V4 splat4(double a) {
+  return splat_v<V4>(a);
 }
 
 // The implications with a vector form; each also works on one double.
 struct MinimumImplication {
   static double apply(double m, double a) { return min_of(m, a); }
-  static V4 apply(V4 m, V4 a) { return a < m ? a : m; }
+  template <class V>
+  static V apply(V m, V a) {
+    return a < m ? a : m;
+  }
 };
 struct ProductImplication {
   static double apply(double m, double a) { return m * a; }
-  static V4 apply(V4 m, V4 a) { return m * a; }
+  template <class V>
+  static V apply(V m, V a) {
+    return m * a;
+  }
 };
 
 // Σ y_i and Σ y_i·x_i over samples from..to of the maximum of K terms, each clipped (or
 // scaled) at its degree: tables are zero outside a term's support, so one pass over the union
 // of the supports is exact. Two vector accumulators hide the adds' latency; the epilogue is a
 // short tree instead of a horizontal reduction through memory.
-template <int K, class Implication>
+template <int K, class Implication, class V>
 void centroid_sums(const double* const* tables, const double* degrees, const double* x,
                    std::uint32_t from, std::uint32_t to, double& area, double& xc) {
+  // Eight samples per step in 8 / L vectors of L lanes; sample i adds to lane i mod 8 and the
+  // lanes meet in the same tree whatever L is.
+  constexpr std::size_t L = kLanes<V>, N = 8 / L;
   const double* t[K];
   double a[K];
-  V4 av[K];
+  V av[K];
   for (int k = 0; k < K; ++k) {
     t[k] = tables[k] + from;
     a[k] = degrees[k];
-    av[k] = splat4(a[k]);
+    av[k] = splat_v<V>(a[k]);
   }
   const double* xs = x + from;
   const std::size_t n = to > from ? to - from : 0;
-  V4 s0 = splat4(0.0), s1 = s0, sx0 = s0, sx1 = s0;
+  V s[N], sx[N];
+  for (std::size_t q = 0; q < N; ++q) s[q] = sx[q] = splat_v<V>(0.0);
   std::size_t i = 0;
-  const auto aggregate = [&](std::size_t j) {
-    V4 y = Implication::apply(load4(t[0] + j), av[0]);
-    for (int k = 1; k < K; ++k) y = max4(y, Implication::apply(load4(t[k] + j), av[k]));
-    return y;
-  };
   for (; i + 8 <= n; i += 8) {
-    const V4 y0 = aggregate(i), y1 = aggregate(i + 4);
-    s0 += y0;
-    s1 += y1;
-    sx0 += y0 * load4(xs + i);
-    sx1 += y1 * load4(xs + i + 4);
+    for (std::size_t q = 0; q < N; ++q) {
+      V y = Implication::apply(load_v<V>(t[0] + i + q * L), av[0]);
+      for (int k = 1; k < K; ++k)
+        y = max_v(y, Implication::apply(load_v<V>(t[k] + i + q * L), av[k]));
+      s[q] += y;
+      sx[q] += y * load_v<V>(xs + i + q * L);
+    }
   }
-  const V4 s = s0 + s1, sx = sx0 + sx1;
-  double sum = (s[0] + s[1]) + (s[2] + s[3]), sum_x = (sx[0] + sx[1]) + (sx[2] + sx[3]);
+  double lane_s[8], lane_sx[8];
+  std::memcpy(lane_s, s, sizeof lane_s);
+  std::memcpy(lane_sx, sx, sizeof lane_sx);
+  double sum = ((lane_s[0] + lane_s[4]) + (lane_s[1] + lane_s[5])) +
+               ((lane_s[2] + lane_s[6]) + (lane_s[3] + lane_s[7]));
+  double sum_x = ((lane_sx[0] + lane_sx[4]) + (lane_sx[1] + lane_sx[5])) +
+                 ((lane_sx[2] + lane_sx[6]) + (lane_sx[3] + lane_sx[7]));
   for (; i < n; ++i) {
     double y = Implication::apply(t[0][i], a[0]);
     for (int k = 1; k < K; ++k) y = std::max(y, Implication::apply(t[k][i], a[k]));
@@ -278,6 +306,7 @@ std::string CompiledEngine::unsupported_reason(const Engine& e, WeightedSemantic
 CompiledEngine::CompiledEngine(const Engine& engine, WeightedSemantics semantics,
                                KernelPath kernels)
     : engine_(engine) {
+  wide_ = kernels != KernelPath::kBaseline;
 #if PFNAV_KERNEL_CLONES
   if (kernels == KernelPath::kAvx2) {
     infer_ = &CompiledEngine::infer_v3;
@@ -954,16 +983,28 @@ double CompiledEngine::defuzzify_integral(Output& out) {
         case 0:
           break;
         case 1:
-          centroid_sums<1, I>(tables, degrees, x, from, to, area, xc);
+          if (wide_)
+            centroid_sums<1, I, V4>(tables, degrees, x, from, to, area, xc);
+          else
+            centroid_sums<1, I, V2>(tables, degrees, x, from, to, area, xc);
           break;
         case 2:
-          centroid_sums<2, I>(tables, degrees, x, from, to, area, xc);
+          if (wide_)
+            centroid_sums<2, I, V4>(tables, degrees, x, from, to, area, xc);
+          else
+            centroid_sums<2, I, V2>(tables, degrees, x, from, to, area, xc);
           break;
         case 3:
-          centroid_sums<3, I>(tables, degrees, x, from, to, area, xc);
+          if (wide_)
+            centroid_sums<3, I, V4>(tables, degrees, x, from, to, area, xc);
+          else
+            centroid_sums<3, I, V2>(tables, degrees, x, from, to, area, xc);
           break;
         case 4:
-          centroid_sums<4, I>(tables, degrees, x, from, to, area, xc);
+          if (wide_)
+            centroid_sums<4, I, V4>(tables, degrees, x, from, to, area, xc);
+          else
+            centroid_sums<4, I, V2>(tables, degrees, x, from, to, area, xc);
           break;
         default:
           aggregate_into_scratch(out, from, to);
@@ -1103,11 +1144,13 @@ void CompiledEngine::batch_block(const Block& b, std::size_t rows) {
         const FlatTerm& term = output_terms_[out.term_base + con.term];
         if (out.sugeno && term.kind == TermKind::kConstant) {
           const double z = params_[term.offset];
+          // A rule that did not fire adds 0 · z = +0 (z is finite): the same sums as adding
+          // nothing, written without a second select so that every target vectorises it.
 #pragma omp simd
           for (std::size_t k = 0; k < rows; ++k) {
-            const bool fires = d[k] >= kTolerance;
-            sum[k] += pick(fires, d[k] * z, 0.0);
-            weights[k] += pick(fires, d[k], 0.0);
+            const double fired = pick(d[k] >= kTolerance, d[k], 0.0);
+            sum[k] += fired * z;
+            weights[k] += fired;
           }
           continue;
         }
@@ -1206,9 +1249,14 @@ void CompiledEngine::batch_defuzzify(std::size_t o, std::size_t rows, double* va
       out.term_count <= 2 && out.term_count > 0 &&
       (out.implication == Norm::kMinimum || out.implication == Norm::kAlgebraicProduct)) {
     if (out.implication == Norm::kMinimum)
-      batch_centroid<MinimumImplication>(out, rows, value);
+      if (wide_)
+        batch_centroid<MinimumImplication, V4>(out, rows, value);
+      else
+        batch_centroid<MinimumImplication, V2>(out, rows, value);
+    else if (wide_)
+      batch_centroid<ProductImplication, V4>(out, rows, value);
     else
-      batch_centroid<ProductImplication>(out, rows, value);
+      batch_centroid<ProductImplication, V2>(out, rows, value);
     return;
   }
   // Row by row: the integral ones scan their sample tables.
@@ -1230,8 +1278,11 @@ void CompiledEngine::batch_defuzzify(std::size_t o, std::size_t rows, double* va
 // Centroid of an output with one or two terms for every row at once: eight rows in vector
 // lanes walk the whole sample table together (a term that did not fire has degree 0, so it
 // adds nothing), with the sums in registers.
-template <class Implication>
+template <class Implication, class V>
 void CompiledEngine::batch_centroid(const Output& out, std::size_t rows, double* value) {
+  // Eight rows per step, in 8 / L vectors of L lanes; each lane is one row, whose sums run over
+  // the samples in order (so the width does not change a bit).
+  constexpr std::size_t L = kLanes<V>, N = 8 / L;
   const std::size_t n = static_cast<std::size_t>(out.resolution);
   const double* t0 = out.table.data();
   const double* t1 = out.term_count > 1 ? out.table.data() + n : t0;
@@ -1240,24 +1291,25 @@ void CompiledEngine::batch_centroid(const Output& out, std::size_t rows, double*
   const double* x = out.x.data();
   const bool two = out.term_count > 1;
   for (std::size_t base = 0; base < rows; base += 8) {  // past `rows`: stale lanes, unread
-    const V4 a0 = load4(d0 + base), b0 = load4(d0 + base + 4);
-    const V4 a1 = load4(d1 + base), b1 = load4(d1 + base + 4);
-    V4 area_a = splat4(0.0), area_b = area_a, xc_a = area_a, xc_b = area_a;
-    for (std::size_t i = 0; i < n; ++i) {
-      const V4 m0 = splat4(t0[i]), m1 = splat4(t1[i]), xi = splat4(x[i]);
-      V4 ya = Implication::apply(m0, a0), yb = Implication::apply(m0, b0);
-      if (two) {
-        ya = max4(ya, Implication::apply(m1, a1));
-        yb = max4(yb, Implication::apply(m1, b1));
-      }
-      area_a += ya;
-      area_b += yb;
-      xc_a += ya * xi;
-      xc_b += yb * xi;
+    V a[N], b[N], area[N], xc[N];
+    for (std::size_t q = 0; q < N; ++q) {
+      a[q] = load_v<V>(d0 + base + q * L);
+      b[q] = load_v<V>(d1 + base + q * L);
+      area[q] = xc[q] = splat_v<V>(0.0);
     }
-    for (std::size_t k = 0; k < 4 && base + k < rows; ++k) value[base + k] = xc_a[k] / area_a[k];
-    for (std::size_t k = 0; k < 4 && base + 4 + k < rows; ++k)
-      value[base + 4 + k] = xc_b[k] / area_b[k];
+    for (std::size_t i = 0; i < n; ++i) {
+      const V m0 = splat_v<V>(t0[i]), m1 = splat_v<V>(t1[i]), xi = splat_v<V>(x[i]);
+      for (std::size_t q = 0; q < N; ++q) {
+        V y = Implication::apply(m0, a[q]);
+        if (two) y = max_v(y, Implication::apply(m1, b[q]));
+        area[q] += y;
+        xc[q] += y * xi;
+      }
+    }
+    double area_of[8], xc_of[8];
+    std::memcpy(area_of, area, sizeof area_of);
+    std::memcpy(xc_of, xc, sizeof xc_of);
+    for (std::size_t k = 0; k < 8 && base + k < rows; ++k) value[base + k] = xc_of[k] / area_of[k];
   }
 }
 

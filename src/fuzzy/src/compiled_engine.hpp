@@ -151,6 +151,7 @@ class CompiledEngine {
   using InferBatchFn = void (CompiledEngine::*)(const double*, std::size_t, double*,
                                                 unsigned char*);
   InferFn infer_ = &CompiledEngine::infer_baseline;
+  bool wide_ = false;  // 256-bit vector helpers (kernel paths above the baseline)
   InferBatchFn infer_batch_ = &CompiledEngine::infer_batch_baseline;
   void infer_body(const double* inputs);
   void infer_batch_body(const double* inputs, std::size_t rows, double* defuzzified,
@@ -218,7 +219,7 @@ class CompiledEngine {
   // An output's defuzzified values for the chunk's rows into `value` (row-minor).
   void batch_defuzzify(std::size_t o, std::size_t rows, double* value);
   void batch_plateaus(const Output& out, std::size_t rows, double* value);
-  template <class Implication>
+  template <class Implication, class V>
   void batch_centroid(const Output& out, std::size_t rows, double* value);
   std::vector<double> batch_value_, batch_scan_;
 };
