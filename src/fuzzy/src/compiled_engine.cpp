@@ -1459,7 +1459,6 @@ PFNAV_KERNEL_BASELINE void CompiledEngine::infer_batch_baseline(const double* in
                                                                 unsigned char* fired) {
   infer_batch_body(inputs, rows, defuzzified, fired);
 }
-#if PFNAV_KERNEL_CLONES
 PFNAV_KERNEL_V3 void CompiledEngine::infer_v3(const double* inputs) {
   infer_body(inputs);
 }
@@ -1474,21 +1473,5 @@ PFNAV_KERNEL_V4 void CompiledEngine::infer_batch_v4(const double* inputs, std::s
                                                     double* defuzzified, unsigned char* fired) {
   infer_batch_body(inputs, rows, defuzzified, fired);
 }
-#else
-void CompiledEngine::infer_v3(const double* inputs) {
-  infer_body(inputs);
-}
-void CompiledEngine::infer_batch_v3(const double* inputs, std::size_t rows, double* defuzzified,
-                                    unsigned char* fired) {
-  infer_batch_body(inputs, rows, defuzzified, fired);
-}
-void CompiledEngine::infer_v4(const double* inputs) {
-  infer_body(inputs);
-}
-void CompiledEngine::infer_batch_v4(const double* inputs, std::size_t rows, double* defuzzified,
-                                    unsigned char* fired) {
-  infer_batch_body(inputs, rows, defuzzified, fired);
-}
-#endif
 
 }  // namespace pfnav::fuzzy::detail
