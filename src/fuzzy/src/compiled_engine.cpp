@@ -204,17 +204,16 @@ void with_implication(Norm n, F&& f) {
 // are left to the reference evaluator row by row (Evaluator::process).
 namespace {
 std::string degree_range_reason(const Engine& e) {
-  const auto within = [](double v, double lo) { return v >= lo && v <= 1.0; };
+  const auto unit = [](double v) { return v >= 0.0 && v <= 1.0; };
+  // Output Constant and Linear terms are values (Takagi–Sugeno), not degrees.
   const auto term_reason = [&](const Variable& v, bool output) -> std::string {
-    const double lo = 0.0;
     for (const auto& t : v.terms) {
-      bool ok = within(t.height, lo);
-      if (t.kind == TermKind::kConstant) ok = output || within(t.parameters[0], lo);
+      bool ok = unit(t.height);
+      if (t.kind == TermKind::kConstant) ok = output || unit(t.parameters[0]);
+      if (t.kind == TermKind::kLinear) ok = output;
       if (t.kind == TermKind::kDiscrete) {
-        for (std::size_t i = 1; i < t.parameters.size(); i += 2)
-          ok = ok && within(t.parameters[i], lo);
+        for (std::size_t i = 1; i < t.parameters.size(); i += 2) ok = ok && unit(t.parameters[i]);
       }
-      if (output && (t.kind == TermKind::kConstant || t.kind == TermKind::kLinear)) ok = true;
       if (!ok) return "term '" + t.name + "' of '" + v.name + "' reaches outside [0, 1]";
     }
     return "";
