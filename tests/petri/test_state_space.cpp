@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "petri/query_support.hpp"
 #include "pfnav/petri/analysis.hpp"
+#include "pfnav/petri/firing.hpp"
 #include "pfnav/petri/invariants.hpp"
+#include "pfnav/petri/liveness.hpp"
 #include "pfnav/petri/marking_codec.hpp"
 #include "pfnav/petri/state_store.hpp"
 #include "support/net_fixtures.hpp"
@@ -159,6 +163,55 @@ TEST(Explore, WidensFieldsWhenNoInvariantBoundsAPlace) {
   EXPECT_EQ(narrow.place_bound, (std::vector<Tokens>{3, 6}));
 }
 
+// What a search sees: each marking once, in breadth-first order, with a parent and transition
+// that lead to it; everything again after a widening restart; and a stop when it says so.
+class RecordingVisitor final : public ExplorationVisitor {
+ public:
+  explicit RecordingVisitor(std::size_t stop_after) : stop_after_(stop_after) {}
+  void restart() override {
+    ++restarts;
+    seen.clear();
+    parents.clear();
+    via.clear();
+  }
+  bool discovered(std::uint32_t index, std::uint32_t parent, std::uint32_t transition,
+                  const Tokens* marking) override {
+    EXPECT_EQ(index, seen.size());
+    seen.emplace_back(marking, marking + 2);
+    parents.push_back(parent);
+    via.push_back(transition);
+    return seen.size() < stop_after_;
+  }
+  int restarts = 0;
+  std::vector<Marking> seen;
+  std::vector<std::uint32_t> parents, via;
+
+ private:
+  std::size_t stop_after_;
+};
+
+TEST(Explore, AVisitorSeesEveryMarkingOnceWithHowItWasReached) {
+  const auto net = make_net({{"A", 3}, {"B", 0}}, {"T"}, {{"A", "T"}, {"T", "B", 2}});
+  RecordingVisitor all(100);
+  const auto space = explore(net, LayoutHints{{3, 1}, {}, {}}, {}, &all);  // B too narrow
+  ASSERT_TRUE(space.complete);
+  EXPECT_GT(space.layout_restarts, 0u);
+  EXPECT_EQ(all.restarts, static_cast<int>(space.layout_restarts) + 1);
+  ASSERT_EQ(all.seen.size(), 4u);
+  EXPECT_EQ(all.seen[0], net.initial_marking());
+  EXPECT_EQ(all.via[0], ExplorationVisitor::kNoTransition);
+  for (std::size_t i = 1; i < all.seen.size(); ++i) {
+    EXPECT_LT(all.parents[i], i);
+    EXPECT_EQ(fire(net, all.seen[all.parents[i]], all.via[i]), all.seen[i]);
+  }
+  RecordingVisitor two(2);
+  const auto stopped = explore(net, {}, {}, &two);
+  EXPECT_FALSE(stopped.complete);
+  EXPECT_TRUE(stopped.stopped_by_visitor);
+  EXPECT_FALSE(stopped.graph);
+  EXPECT_EQ(two.seen.size(), 2u);
+}
+
 TEST(Explore, ImpliedPlacesGiveTheSameStateSpace) {
   const auto net = bounded_buffer();
   const auto hints = layout_from_invariants(net, p_invariants(net).vectors);
@@ -170,7 +223,7 @@ TEST(Explore, ImpliedPlacesGiveTheSameStateSpace) {
   EXPECT_EQ(packed.firings, plain.firings);
   EXPECT_EQ(packed.place_bound, plain.place_bound);
   EXPECT_EQ(packed.max_tokens_in_marking, plain.max_tokens_in_marking);
-  EXPECT_EQ(packed.edge_target, plain.edge_target);
+  EXPECT_TRUE(packed.edge_target == plain.edge_target);
   for (std::uint32_t i = 0; i < packed.states; ++i) EXPECT_EQ(packed.marking(i), plain.marking(i));
 }
 
@@ -200,6 +253,85 @@ TEST(Explore, RandomNetsAgreeWithTheTokenGame) {
       EXPECT_EQ(space.deadlock_count, deadlocks) << "seed " << seed << " net " << n;
     }
   }
+}
+
+// Liveness, reversibility and home markings straight from their definitions on the brute-force
+// token game (every marking's reachable set), against the SCC pass with its sweeps and with
+// Tarjan alone (max_sweeps 0). The nets are chosen so that many are not reversible and some
+// have several bottom components.
+TEST(Components, RandomNetsAgreeWithTheDefinitions) {
+  std::mt19937_64 rng(7);
+  int irreversible = 0, several_bottoms = 0;
+  for (int n = 0; n < 1500; ++n) {
+    const auto net = random_net(rng);
+    const auto markings = all_reachable(net);
+    std::map<Marking, std::size_t> index;
+    for (std::size_t i = 0; i < markings.size(); ++i) index[markings[i]] = i;
+    const std::size_t N = markings.size(), T = net.transition_count();
+    std::vector<std::vector<bool>> reach(N, std::vector<bool>(N, false));
+    for (std::size_t i = 0; i < N; ++i) {
+      std::vector<std::size_t> frontier{i};
+      reach[i][i] = true;
+      while (!frontier.empty()) {
+        const auto v = frontier.back();
+        frontier.pop_back();
+        for (std::size_t t = 0; t < T; ++t) {
+          if (const auto next = fire(net, markings[v], t)) {
+            const auto w = index.at(*next);
+            if (!reach[i][w]) {
+              reach[i][w] = true;
+              frontier.push_back(w);
+            }
+          }
+        }
+      }
+    }
+    std::uint64_t reaching_initial = 0, homes = 0, bottoms = 0;
+    for (std::size_t i = 0; i < N; ++i) reaching_initial += reach[i][0];
+    for (std::size_t j = 0; j < N; ++j) {
+      bool home = true;
+      for (std::size_t i = 0; i < N; ++i) home = home && reach[i][j];
+      homes += home;
+      // j is in a bottom component iff everything it reaches reaches it back; count each
+      // component once, by its first member.
+      bool bottom = true, first = true;
+      for (std::size_t k = 0; k < N; ++k) {
+        if (reach[j][k] && !reach[k][j]) bottom = false;
+        if (k < j && reach[j][k] && reach[k][j]) first = false;
+      }
+      bottoms += bottom && first;
+    }
+    std::vector<bool> live(T, true);
+    for (std::size_t t = 0; t < T; ++t) {
+      for (std::size_t i = 0; i < N && live[t]; ++i) {
+        bool enabled_later = false;
+        for (std::size_t j = 0; j < N && !enabled_later; ++j) {
+          enabled_later = reach[i][j] && is_enabled(net, markings[j], t);
+        }
+        live[t] = enabled_later;
+      }
+    }
+    irreversible += reaching_initial < N;
+    several_bottoms += bottoms > 1;
+    const auto space = explore(net, layout_from_invariants(net, p_invariants(net).vectors), {});
+    ASSERT_TRUE(space.graph);
+    for (const unsigned sweeps : {64u, 0u}) {
+      const auto scc = analyse_components(net, space, 1000, sweeps);
+      const auto where = "net " + std::to_string(n) + ", sweeps " + std::to_string(sweeps);
+      EXPECT_EQ(scc.states_reaching_initial, reaching_initial) << where;
+      EXPECT_EQ(scc.reversible, reaching_initial == N) << where;
+      EXPECT_EQ(scc.bottom_component_count, bottoms) << where;
+      EXPECT_EQ(scc.home_marking_count, bottoms == 1 ? homes : 0) << where;
+      EXPECT_EQ(scc.home_markings.size(), scc.home_marking_count) << where;
+      for (const auto v : scc.home_markings) {
+        const auto j = index.at(space.marking(v));
+        for (std::size_t i = 0; i < N; ++i) EXPECT_TRUE(reach[i][j]) << where;
+      }
+      EXPECT_EQ(scc.transition_live, live) << where;
+    }
+  }
+  EXPECT_GT(irreversible, 150);
+  EXPECT_GT(several_bottoms, 40);
 }
 
 TEST(Explore, EdgeCaseNets) {

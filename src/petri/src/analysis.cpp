@@ -1,8 +1,8 @@
 #include "pfnav/petri/analysis.hpp"
 
-#include <new>
-
+#include <chrono>
 #include <limits>
+#include <new>
 
 #include "pfnav/petri/marking_codec.hpp"
 
@@ -11,6 +11,10 @@ namespace pfnav::petri {
 namespace {
 
 constexpr auto kUnknownBound = std::numeric_limits<std::uint64_t>::max();
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 bool all_bounded(const std::vector<std::uint64_t>& bounds) {
   for (auto b : bounds) {
@@ -68,7 +72,9 @@ void fill_from_state_space(const Net& net, const StateSpace& s, AnalysisReport& 
   }
   r.quasi_live = quasi;
   if (!s.graph) return;
+  const auto scc_start = std::chrono::steady_clock::now();
   const auto scc = analyse_components(net, s);
+  r.components_seconds = seconds_since(scc_start);
   r.live = scc.live;
   r.reversible = scc.reversible;
   r.home_marking_count = scc.home_marking_count;
@@ -79,9 +85,7 @@ void fill_from_state_space(const Net& net, const StateSpace& s, AnalysisReport& 
   }
 }
 
-}  // namespace
-
-AnalysisReport analyse(const Net& net, const AnalysisOptions& options) {
+AnalysisReport analyse_unclocked(const Net& net, const AnalysisOptions& options) {
   AnalysisReport r;
   r.p_invariants = p_invariants(net, options.invariants);
   r.t_invariants = t_invariants(net, options.invariants);
@@ -118,6 +122,15 @@ AnalysisReport analyse(const Net& net, const AnalysisOptions& options) {
   } catch (const std::bad_alloc&) {
     return out_of_memory("reachability graph");
   }
+  return r;
+}
+
+}  // namespace
+
+AnalysisReport analyse(const Net& net, const AnalysisOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  auto r = analyse_unclocked(net, options);
+  r.seconds = seconds_since(start);
   return r;
 }
 

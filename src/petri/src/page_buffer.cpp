@@ -5,6 +5,8 @@
 #include <new>
 #include <utility>
 
+#include "pfnav/petri/growable_array.hpp"
+
 namespace pfnav::petri::detail {
 
 namespace {
@@ -39,6 +41,19 @@ void PageBuffer::swap(PageBuffer& other) noexcept {
   std::swap(size_, other.size_);
   std::swap(mapping_, other.mapping_);
   std::swap(mapping_size_, other.mapping_size_);
+}
+
+void* remap_region(void* old, std::size_t old_bytes, std::size_t new_bytes) {
+  void* region = old == nullptr ? mmap(nullptr, new_bytes, PROT_READ | PROT_WRITE,
+                                       MAP_PRIVATE | MAP_ANONYMOUS, -1, 0)
+                                : mremap(old, old_bytes, new_bytes, MREMAP_MAYMOVE);
+  if (region == MAP_FAILED) throw std::bad_alloc();
+  if (new_bytes >= kHugePage) madvise(region, new_bytes, MADV_HUGEPAGE);
+  return region;
+}
+
+void unmap_region(void* region, std::size_t bytes) {
+  if (region != nullptr) munmap(region, bytes);
 }
 
 }  // namespace pfnav::petri::detail

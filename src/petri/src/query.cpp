@@ -23,69 +23,29 @@ std::int64_t TokenSum::value(const Tokens* m) const {
 
 namespace {
 
-// A field of the codec was too narrow for a reachable marking: search again, wider.
-struct Overflow {};
-
-// One breadth-first search for several queries at once: each marking is checked against every
-// query not yet decided; the search stops when all are decided or the space is exhausted.
-class Search {
+// One breadth-first search for several queries at once, riding on the explorer: each marking
+// is checked against every query not yet decided as it is first reached; the search stops when
+// all are decided or the space is exhausted.
+class Search final : public ExplorationVisitor {
  public:
-  Search(const Net& net, const std::vector<Query>& queries, const QueryLimits& limits,
-         const LayoutHints& hints, unsigned default_bits)
+  // `caps[q]`: the structural bound of query q's places (a bound query stops once it is seen).
+  Search(const Net& net, const std::vector<Query>& queries, std::vector<std::uint64_t> caps)
       : net_(net),
         queries_(queries),
-        limits_(limits),
-        codec_(net, hints.bounds, hints.one_hot_groups, hints.implied, default_bits),
-        store_(codec_.bytes()),
+        caps_(std::move(caps)),
         start_(std::chrono::steady_clock::now()) {}
 
-  // `caps[q]`: the structural bound of query q's places (a bound query stops once it is seen).
-  std::vector<QueryAnswer> run(const std::vector<std::uint64_t>& caps) {
-    const std::size_t P = net_.place_count(), Q = queries_.size();
-    answers_.assign(Q, QueryAnswer{});
-    open_ = Q;
-    for (std::size_t k = 0; k < Q; ++k) answers_[k].technique = "EXPLICIT";
-    std::vector<Tokens> m(net_.initial_marking()), next(P);
-    std::vector<std::uint64_t> word(codec_.words() + 1, 0);
-    if (!codec_.encode(m.data(), word.data())) throw Overflow{};
-    store_.insert(reinterpret_cast<const std::uint8_t*>(word.data()));
-    parent_.push_back(0);
-    via_.push_back(0);
-    visit(m.data(), 0);
-    for (std::uint32_t i = 0; i < store_.size() && open_ > 0; ++i) {
-      std::memcpy(word.data(), store_[i], codec_.bytes());
-      codec_.decode(word.data(), m.data());
-      for (std::size_t t = 0; t < net_.transition_count() && open_ > 0; ++t) {
-        if (!is_enabled(net_, m.data(), t)) continue;
-        next = m;
-        for (const auto& e : net_.effect(t)) {
-          const std::int64_t v = std::int64_t{next[e.place]} + e.delta;
-          if (v > std::numeric_limits<Tokens>::max()) throw Overflow{};
-          next[e.place] = static_cast<Tokens>(v);
-        }
-        std::fill(word.begin(), word.end(), 0);
-        if (!codec_.encode(next.data(), word.data())) throw Overflow{};
-        const auto [index, fresh] =
-            store_.insert(reinterpret_cast<const std::uint8_t*>(word.data()));
-        if (!fresh) continue;
-        parent_.push_back(i);
-        via_.push_back(static_cast<std::uint32_t>(t));
-        visit(next.data(), index);
-      }
-      for (std::size_t k = 0; k < Q; ++k) {
-        auto& a = answers_[k];
-        if (queries_[k].kind == Query::Kind::kBound &&
-            a.verdict == QueryAnswer::Verdict::kUnknown && a.bound >= caps[k]) {
-          a.technique = "EXPLICIT STRUCTURAL_BOUND";
-          settle(a, QueryAnswer::Verdict::kBound);
-        }
-      }
-      if (store_.size() > limits_.max_states) return stop("the state limit");
-      if ((i & 0xFFF) == 0 && elapsed() > limits_.max_seconds) return stop("the time limit");
-    }
+  std::vector<QueryAnswer> run(const QueryLimits& limits, const LayoutHints& hints) {
+    ExplorationLimits explore_limits;
+    explore_limits.max_states = limits.max_states;
+    explore_limits.max_seconds = limits.max_seconds;
+    explore_limits.build_graph = false;
+    const auto space = explore(net_, hints, explore_limits, this);
+    if (space.stopped_by_visitor) return answers_;
+    if (!space.complete) return stop(space.incomplete_reason);
     // Every reachable marking seen: EF without a witness is false, AG without a
     // counterexample true, and a bound is the largest seen.
-    for (std::size_t k = 0; k < Q; ++k) {
+    for (std::size_t k = 0; k < queries_.size(); ++k) {
       auto& a = answers_[k];
       if (a.verdict != QueryAnswer::Verdict::kUnknown) continue;
       const auto kind = queries_[k].kind;
@@ -96,8 +56,18 @@ class Search {
     return answers_;
   }
 
- private:
-  void visit(const Tokens* m, std::uint32_t index) {
+  void restart() override {
+    answers_.assign(queries_.size(), QueryAnswer{});
+    for (auto& a : answers_) a.technique = "EXPLICIT";
+    open_ = queries_.size();
+    parent_.clear();
+    via_.clear();
+  }
+
+  bool discovered(std::uint32_t index, std::uint32_t parent, std::uint32_t transition,
+                  const Tokens* m) override {
+    parent_.push_back(parent);
+    via_.push_back(transition);
     for (std::size_t k = 0; k < queries_.size(); ++k) {
       auto& a = answers_[k];
       if (a.verdict != QueryAnswer::Verdict::kUnknown) continue;
@@ -106,6 +76,10 @@ class Search {
         std::uint64_t s = 0;
         for (const auto p : q.bound_places) s += m[p];
         a.bound = std::max(a.bound, s);
+        if (a.bound >= caps_[k]) {
+          a.technique = "EXPLICIT STRUCTURAL_BOUND";
+          settle(a, QueryAnswer::Verdict::kBound);
+        }
         continue;
       }
       // The marking that decides: φ for EF (a witness), ¬φ for AG (a counterexample).
@@ -117,19 +91,21 @@ class Search {
       settle(a, q.kind == Query::Kind::kExistsFinally ? QueryAnswer::Verdict::kTrue
                                                       : QueryAnswer::Verdict::kFalse);
     }
+    return open_ > 0;
   }
+
+ private:
   void settle(QueryAnswer& a, QueryAnswer::Verdict v) {
     a.verdict = v;
-    a.states = store_.size();
+    a.states = parent_.size();
     a.seconds = elapsed();
     --open_;
   }
-  std::vector<QueryAnswer> stop(const char* why) {
+  std::vector<QueryAnswer> stop(const std::string& why) {
     for (auto& a : answers_) {
       if (a.verdict != QueryAnswer::Verdict::kUnknown) continue;
-      a.unknown_reason =
-          std::string("stopped at ") + why + " (" + std::to_string(store_.size()) + " states)";
-      a.states = store_.size();
+      a.unknown_reason = "stopped: " + why + " (" + std::to_string(parent_.size()) + " states)";
+      a.states = parent_.size();
       a.seconds = elapsed();
     }
     return answers_;
@@ -140,9 +116,7 @@ class Search {
 
   const Net& net_;
   const std::vector<Query>& queries_;
-  const QueryLimits& limits_;
-  MarkingCodec codec_;
-  StateStore store_;
+  std::vector<std::uint64_t> caps_;
   std::vector<std::uint32_t> parent_, via_;  // per state: its BFS parent and the transition
   std::vector<QueryAnswer> answers_;
   std::size_t open_ = 0;  // queries not yet decided
@@ -195,16 +169,8 @@ std::vector<QueryAnswer> search_reachability(const Net& net, const std::vector<Q
     }
     caps[k] = cap;
   }
-  for (unsigned bits : {8u, 16u, 32u}) {
-    try {
-      Search search(net, queries, limits, hints, bits);
-      return search.run(caps);
-    } catch (const Overflow&) {
-    }
-  }
-  std::vector<QueryAnswer> unknown(queries.size());
-  for (auto& a : unknown) a.unknown_reason = "a place holds more tokens than 32 bits";
-  return unknown;
+  Search search(net, queries, std::move(caps));
+  return search.run(limits, hints);
 }
 
 // The CTL and LTL queries, on one explored graph.

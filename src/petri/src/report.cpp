@@ -119,6 +119,7 @@ std::string report_json(const Net& net, const AnalysisReport& r) {
                                                             static_cast<double>(r.markings))
                                              : ordered_json(nullptr)},
       {"seconds", r.exploration_seconds},
+      {"components_seconds", r.components_seconds},
   };
   j["liveness"] = {
       {"quasi_live", optional_json(r.quasi_live)},
@@ -131,6 +132,7 @@ std::string report_json(const Net& net, const AnalysisReport& r) {
   j["p_invariants_complete"] = r.p_invariants.complete;
   j["t_invariants"] = invariants_json(r.t_invariants.vectors, transition_id);
   j["t_invariants_complete"] = r.t_invariants.complete;
+  j["seconds"] = r.seconds;
   // A stopped enumeration: what it found is above; here the space every solution lies in.
   if (!r.p_invariants.complete) {
     j["p_invariants_incomplete_reason"] = r.p_invariants.incomplete_reason;
@@ -206,6 +208,10 @@ std::string report_text(const Net& net, const AnalysisReport& r) {
              static_cast<double>(std::max<std::uint64_t>(1, r.markings))
       << " bytes/marking with the index, " << std::setprecision(3) << r.exploration_seconds
       << " s\n";
+  }
+  if (r.components_seconds > 0) {
+    o << "  components            " << std::fixed << std::setprecision(3) << r.components_seconds
+      << " s (liveness, reversibility, home markings)\n";
   }
   o << "\nliveness\n"
     << "  quasi-live            " << yes_no(r.quasi_live) << "\n"

@@ -21,11 +21,12 @@ struct Overflow {
 class Explorer {
  public:
   Explorer(const Net& net, const MarkingCodec& codec, const ExplorationLimits& limits,
-           StateSpace& out)
+           StateSpace& out, ExplorationVisitor* visitor)
       : net_(net),
         codec_(codec),
         limits_(limits),
         out_(out),
+        visitor_(visitor),
         program_(net, codec),
         start_(std::chrono::steady_clock::now()) {}
 
@@ -49,6 +50,15 @@ class Explorer {
       throw std::logic_error("the initial marking does not fit the layout its invariants gave");
     }
     store.insert(bytes_of(current_.data()));
+    if (visitor_) {
+      visitor_->restart();
+      marking_.assign(P, 0);
+      if (!visitor_->discovered(0, 0, ExplorationVisitor::kNoTransition,
+                                net_.initial_marking().data())) {
+        stop_by_visitor();
+        return std::nullopt;
+      }
+    }
     out_.place_bound = net_.initial_marking();
     ever_enabled_.assign(net_.transition_count(), 0);
     implied_values_.assign(program_.implied.size(), 0);
@@ -65,7 +75,10 @@ class Explorer {
         if (auto o = expand(v)) return o;
         successors_in_window_.push_back(batch_.hashes.size() - before);
       }
-      flush_batch();
+      if (!flush_batch()) {
+        stop_by_visitor();
+        return std::nullopt;
+      }
       i = end;
       if (over_limits()) return std::nullopt;
     }
@@ -79,10 +92,13 @@ class Explorer {
     std::size_t stride = 0;  // words per state
     std::vector<std::uint64_t> words;
     std::vector<std::uint64_t> hashes;
+    std::vector<std::uint32_t> parents, transitions;  // filled for a visitor only
     void reset(std::size_t state_words) {
       stride = state_words;
       used = 0;
       hashes.clear();
+      parents.clear();
+      transitions.clear();
     }
     // A copy of `state` to be edited in place.
     std::uint64_t* append(const std::uint64_t* state) {
@@ -148,6 +164,10 @@ class Explorer {
         }
       }
       batch_.hashes.push_back(store.hash(bytes_of(next)));
+      if (visitor_) {
+        batch_.parents.push_back(v);
+        batch_.transitions.push_back(t);
+      }
       return std::nullopt;
     };
     const auto try_triggered = [&](std::uint32_t place) -> std::optional<Overflow> {
@@ -198,8 +218,9 @@ class Explorer {
 
   // Software pipeline: the home slot of the successor 32 ahead and the candidate state of the
   // one 16 ahead are fetched while the current one is inserted, so many cache misses are in
-  // flight at once. Insertion keeps batch order: indices are those of a plain BFS.
-  void flush_batch() {
+  // flight at once. Insertion keeps batch order: indices are those of a plain BFS. False: the
+  // visitor stopped the exploration.
+  bool flush_batch() {
     constexpr std::size_t kSlotAhead = 32, kCandidateAhead = 16;
     auto& store = *out_.store;
     const std::size_t n = batch_.hashes.size();
@@ -212,21 +233,28 @@ class Explorer {
       }
       if (k >= kSlotAhead && k - kSlotAhead < n) {
         const auto at = k - kSlotAhead;
-        index_of_[at] = store.insert_from(batch_.state(at), batch_.hashes[at], probes_[at]).first;
+        const auto [index, fresh] =
+            store.insert_from(batch_.state(at), batch_.hashes[at], probes_[at]);
+        index_of_[at] = index;
+        if (visitor_ && fresh) {
+          codec_.decode(reinterpret_cast<const std::uint64_t*>(batch_.state(at)), marking_.data());
+          if (!visitor_->discovered(index, batch_.parents[at], batch_.transitions[at],
+                                    marking_.data())) {
+            return false;
+          }
+        }
       }
     }
     if (limits_.build_graph) {
       std::size_t k = 0;
       for (const auto count : successors_in_window_) {
-        out_.edge_target.insert(out_.edge_target.end(),
-                                index_of_.begin() + static_cast<std::ptrdiff_t>(k),
-                                index_of_.begin() + static_cast<std::ptrdiff_t>(k + count));
+        out_.edge_target.append(index_of_.data() + k, index_of_.data() + k + count);
         k += count;
         out_.edge_start.push_back(out_.edge_target.size());
       }
     }
-    batch_.used = 0;
-    batch_.hashes.clear();
+    batch_.reset(batch_.stride);
+    return true;
   }
 
   bool over_limits() {
@@ -250,6 +278,11 @@ class Explorer {
     return false;
   }
 
+  void stop_by_visitor() {
+    out_.stopped_by_visitor = true;
+    stop("stopped by the search");
+  }
+
   void stop(std::string reason) {
     out_.complete = false;
     out_.incomplete_reason = std::move(reason);
@@ -265,6 +298,8 @@ class Explorer {
   const MarkingCodec& codec_;
   const ExplorationLimits& limits_;
   StateSpace& out_;
+  ExplorationVisitor* visitor_;  // null: nobody watches (the hot path skips every visitor step)
+  std::vector<Tokens> marking_;  // a discovered state, decoded for the visitor
   detail::TransitionProgram program_;
   std::chrono::steady_clock::time_point start_;
   Batch batch_;
@@ -298,7 +333,8 @@ Marking StateSpace::marking(std::uint32_t state) const {
   return m;
 }
 
-StateSpace explore(const Net& net, const LayoutHints& hints, const ExplorationLimits& limits) {
+StateSpace explore(const Net& net, const LayoutHints& hints, const ExplorationLimits& limits,
+                   ExplorationVisitor* visitor) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::uint64_t> bounds = hints.bounds;
   bounds.resize(net.place_count(), std::numeric_limits<std::uint64_t>::max());
@@ -307,7 +343,7 @@ StateSpace explore(const Net& net, const LayoutHints& hints, const ExplorationLi
     result = StateSpace{};
     // After a widening restart the implied places stay: they never overflow.
     result.codec = std::make_unique<MarkingCodec>(net, bounds, hints.one_hot_groups, hints.implied);
-    Explorer explorer(net, *result.codec, limits, result);
+    Explorer explorer(net, *result.codec, limits, result, visitor);
     const auto overflow = explorer.run();
     result.layout_restarts = restarts;
     if (!overflow) break;

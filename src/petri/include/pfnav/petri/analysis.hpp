@@ -57,6 +57,8 @@ struct AnalysisReport {
   std::size_t store_bytes = 0;
   std::size_t graph_bytes = 0;
   double exploration_seconds = 0;
+  double components_seconds = 0;  // the SCC pass: liveness, reversibility, home markings
+  double seconds = 0;             // the whole analysis, invariants included
 };
 
 AnalysisReport analyse(const Net& net, const AnalysisOptions& options = {});

@@ -26,8 +26,11 @@ struct SccSummary {
   std::uint64_t states_reaching_initial = 0;
 };
 
+// States reaching the initial marking are found first by sweeps over the edges (at most
+// `max_sweeps`, each a sequential pass); when they are not all of them, or the sweeps did not
+// settle, one Tarjan pass finds the rest of the components.
 SccSummary analyse_components(const Net& net, const StateSpace& space,
-                              std::size_t max_home_markings_kept = 10);
+                              std::size_t max_home_markings_kept = 10, unsigned max_sweeps = 64);
 
 // States (indices) from which `target` is reachable, by a backward search over the graph.
 std::vector<bool> states_reaching(const StateSpace& space, std::uint32_t target);

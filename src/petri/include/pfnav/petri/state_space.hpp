@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "pfnav/petri/growable_array.hpp"
 #include "pfnav/petri/marking_codec.hpp"
 #include "pfnav/petri/net.hpp"
 #include "pfnav/petri/state_store.hpp"
@@ -43,22 +44,37 @@ struct StateSpace {
   std::vector<Marking> deadlocks;        // the first few
   std::vector<bool> transition_enabled;  // enabled in some reachable marking
   bool graph = false;                    // edges below are filled
-  std::vector<std::uint64_t>
-      edge_start;  // CSR: edges of state i are [edge_start[i], edge_start[i+1])
-  std::vector<std::uint32_t> edge_target;
+  // CSR: the edges of state i are [edge_start[i], edge_start[i+1]).
+  detail::GrowableArray<std::uint64_t> edge_start;
+  detail::GrowableArray<std::uint32_t> edge_target;
   std::unique_ptr<MarkingCodec> codec;
   std::unique_ptr<StateStore> store;
   unsigned layout_restarts = 0;  // fields widened after an overflow
+  bool stopped_by_visitor = false;
   double seconds = 0;
 
   Marking marking(std::uint32_t state) const;
   std::size_t store_bytes() const { return store ? store->memory_bytes() : 0; }
-  std::size_t graph_bytes() const {
-    return edge_start.capacity() * sizeof(std::uint64_t) +
-           edge_target.capacity() * sizeof(std::uint32_t);
-  }
+  std::size_t graph_bytes() const { return edge_start.bytes() + edge_target.bytes(); }
 };
 
-StateSpace explore(const Net& net, const LayoutHints& hints, const ExplorationLimits& limits);
+// Sees each marking when the exploration first reaches it, so that a search can decide on the
+// fly and stop early; the exploration's order is breadth-first, so the parent chain of a marking
+// is a shortest firing sequence to it.
+class ExplorationVisitor {
+ public:
+  static constexpr std::uint32_t kNoTransition = 0xFFFFFFFFu;
+  virtual ~ExplorationVisitor() = default;
+  // The exploration starts (again, after a field was widened): forget what was seen.
+  virtual void restart() = 0;
+  // A marking seen for the first time, reached from state `parent` by firing `transition` (m0:
+  // index and parent 0, kNoTransition). Returning false stops the exploration.
+  virtual bool discovered(std::uint32_t index, std::uint32_t parent, std::uint32_t transition,
+                          const Tokens* marking) = 0;
+};
+
+// With a visitor that stops it, the result is incomplete with `stopped_by_visitor` set.
+StateSpace explore(const Net& net, const LayoutHints& hints, const ExplorationLimits& limits,
+                   ExplorationVisitor* visitor = nullptr);
 
 }  // namespace pfnav::petri
