@@ -37,3 +37,8 @@ target_link_options(fuzz_models PRIVATE -fsanitize=fuzzer,address,undefined)
 target_compile_options(pfnav_supervisor PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
 target_compile_options(pfnav_robot PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
 target_compile_options(pfnav_yaml PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+
+add_executable(fuzz_queries fuzz_queries.cpp)
+target_link_libraries(fuzz_queries PRIVATE pfnav::petri)
+target_compile_options(fuzz_queries PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(fuzz_queries PRIVATE -fsanitize=fuzzer,address,undefined)
