@@ -83,13 +83,18 @@ async function run() {
   await page.waitForFunction((c) => Number(document.querySelector("#cycle").textContent) === c + 1,
     paused);
 
-  // Reset, then fire T1 by hand: the token goes to P2.
+  // Reset keeps the served world; then fire T1 by hand: the token goes to P2, and the header and
+  // the event list say so.
   await page.click("#reset");
   await page.waitForFunction(() => document.querySelector("#cycle").textContent === "0");
+  if ((await page.textContent("#world")) !== "corridor") fail("Reset changed the served world");
+  await page.waitForFunction(() => document.querySelectorAll("#arena .obstacle").length === 2);
   await page.selectOption("#transition", "T1");
   await page.click("#fire");
   await page.waitForFunction(() =>
     document.querySelector('#net .place[data-id="P2"]').classList.contains("marked"));
+  await page.waitForFunction(() => document.querySelector("#place").textContent === "P2");
+  await page.waitForFunction(() => document.querySelector("#events").textContent.includes("T1: P1 → P2"));
   await page.screenshot({ path: `${artifacts}/03-fired-T1.png` });
   // A transition that is not enabled: the page says so.
   await page.selectOption("#transition", "T9");

@@ -8,6 +8,7 @@ import {
   getState,
   getWorld,
   type CycleState,
+  type Net,
   type State,
 } from "./api";
 import { ArenaView } from "./arena_view";
@@ -16,6 +17,38 @@ import { NetView } from "./net_view";
 import { SeriesView } from "./series_view";
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
+
+// What each transition does to the tokens, e.g. "P2 → P9": the places it consumes from and
+// produces into (a place it only reads, an arc both ways, is left out of both sides).
+function tokenMoves(net: Net): Map<string, string> {
+  const transitions = new Set(net.transitions.map((t) => t.id));
+  const inputs = new Map<string, string[]>(), outputs = new Map<string, string[]>();
+  const add = (m: Map<string, string[]>, key: string, place: string) => m.set(key, [...(m.get(key) ?? []), place]);
+  for (const a of net.arcs) {
+    if (transitions.has(a.to)) add(inputs, a.to, a.from);
+    else if (transitions.has(a.from)) add(outputs, a.from, a.to);
+  }
+  const moves = new Map<string, string>();
+  for (const t of transitions) {
+    const ins = inputs.get(t) ?? [], outs = outputs.get(t) ?? [];
+    const from = ins.filter((p) => !outs.includes(p)), to = outs.filter((p) => !ins.includes(p));
+    moves.set(t, `${from.join(" + ") || "–"} → ${to.join(" + ") || "–"}`);
+  }
+  return moves;
+}
+
+function markedPlaces(marking: Record<string, number>): string {
+  const marked = Object.entries(marking).filter(([, n]) => n > 0);
+  return marked.map(([p, n]) => (n > 1 ? `${n}×${p}` : p)).join(" + ") || "–";
+}
+
+// Reset restarts the world being served unless the user picks another: the menu shows it (a
+// world given to `pfnav serve --world FILE` joins the menu by its name).
+function keepWorldSelected(world: string) {
+  const menu = $<HTMLSelectElement>("reset-world");
+  if (![...menu.options].some((o) => o.value === world)) menu.add(new Option(world, world));
+  menu.value = world;
+}
 
 async function main() {
   const [net, world, first] = await Promise.all([getNet(), getWorld(), getState()]);
@@ -27,6 +60,7 @@ async function main() {
   const select = $<HTMLSelectElement>("transition");
   for (const t of net.transitions) select.add(new Option(`${t.id} — ${t.name}`, t.id));
   let lastSequence = 0;
+  const moves = tokenMoves(net);
 
   const show = (s: CycleState, running?: boolean) => {
     netView.update(s.marking ?? net.initial_marking, s.fired);
@@ -34,12 +68,14 @@ async function main() {
     series.push(s.variables);
     fis.update(s);
     showLink(s.link);
-    $("place").textContent = s.place ?? "–";
+    // The header names what the net shows: the places marked after this cycle's firing (the
+    // log's `place` is where the cycle ran, before it).
+    $("place").textContent = s.marking ? markedPlaces(s.marking) : s.place ?? "–";
     $("cycle").textContent = String(s.cycle);
     $("time").textContent = (s.time_s ?? 0).toFixed(1);
     if (s.fired) {
       const li = document.createElement("li");
-      li.textContent = `cycle ${s.cycle}: ${s.fired} → ${s.place}`;
+      li.textContent = `cycle ${s.cycle}: ${s.fired}: ${moves.get(s.fired) ?? "?"}`;
       events.prepend(li);
       while (events.children.length > 200) events.lastChild?.remove();
     }
@@ -70,6 +106,7 @@ async function main() {
   const showState = (st: State) => {
     lastSequence = st.sequence;
     $("world").textContent = st.world;
+    keepWorldSelected(st.world);
     $<HTMLInputElement>("speed").value = String(st.speed);
     show(st.state, st.running);
   };
