@@ -1,9 +1,10 @@
 # The map mission (--mission map; docs/navigation.md): the robust net and activities, but the
 # exploring moves come from the robot's map instead of the FIS — frontier and unsearched-floor
 # goals, planned walks on an inflated costmap, the front beam's veto — and the pose from the
-# map's particle filter. In progress: with its own map the pose estimate is not yet good enough
-# to beat the wall follower; with the true map given (--oracle-map) it is the oracle that
-# navigation is compared against.
+# map's particle filter. In progress: on generated arenas it beats the wall follower (success and
+# collisions), but its pose drifts by decimetres and it fails more in the shipped cluttered and
+# corridor arenas, so it is not yet the default; with the true map given (--oracle-map) it is the
+# oracle that navigation is compared against.
 name: map
 net: supervisor-robust.pnml
 fis: wall-follower-near.fll
@@ -12,15 +13,20 @@ navigator: map
 # round to one), so a metre takes less time than in long walks, drifts less, and the map and
 # the pose are updated every 5 cm (docs/navigation.md).
 walk_in_steps: true
-map: { cell_cm: 4, extent_m: 10, particles: 150 }
+# A map for each of 50 particles (Rao-Blackwellised; 150 with one shared map measured no better
+# and 2.3x slower: docs/navigation.md).
+map: { cell_cm: 4, extent_m: 10, particles: 50, maps: per_particle }
 places:
   P1: wait                                   # Robot waiting instruction
-  P2: { activity: search, sweep_deg: [0, 40, -40, 80, -80] }   # searching goal (pan sweep)
+  # The pans whose floor the camera has searched twice are skipped (min_new_cm).
+  P2: { activity: search, sweep_deg: [0, 40, -40, 80, -80], min_new_cm: 4 }   # searching goal (pan sweep)
   P3: turn_to_goal                           # turning
   P4: { activity: focus, tolerance_deg: 6 }  # camera focusing goal
   P5: compute_distance                       # calculating distance (eq. 1)
   # Something before the target: one exploring move, then search again (docs/supervisor.md).
-  P6: { activity: walk_to_goal, reach_cm: 19, explore_moves: 1 }   # walking towards goal
+  # The corridor to the target is scanned ±20° before a longer walk: the front beam, on the
+  # target, misses a corner beside the way that the body's width would hit.
+  P6: { activity: walk_to_goal, reach_cm: 19, explore_moves: 1, scan_deg: 20 }   # walking towards goal
   P7: knock_down                             # knocking down goal
   P8: done                                   # task done
   P9: { activity: explore, search_every: 1 }                   # exploring (map)

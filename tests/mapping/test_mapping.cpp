@@ -12,6 +12,7 @@
 #include "pfnav/mapping/localizer.hpp"
 #include "pfnav/mapping/mapper.hpp"
 #include "pfnav/mapping/occupancy_grid.hpp"
+#include "pfnav/mapping/particle_maps.hpp"
 #include "pfnav/mapping/planner.hpp"
 
 namespace pfnav::mapping {
@@ -190,6 +191,76 @@ TEST(Mapper, TheStartIsFreeAndReadingsBuildTheMap) {
   EXPECT_TRUE(m.grid().occupied(m.grid().index(0.0, -0.35)));
   EXPECT_GT(m.updates(), 0);
   EXPECT_LT(m.planner().clearance(m.grid().index(0.45, 0.0)), 0.2);
+}
+
+TEST(OccupancyGrid, AViewIsWorthTakingUntilItsFloorHasBeenLookedAtTwice) {
+  OccupancyGrid g({0.04, 4});
+  const double half_fov = 0.3, range = 1.0;
+  const double fresh = g.unlooked_in_view(0, 0, 0, half_fov, range);
+  EXPECT_NEAR(fresh, range / 0.04, 2);  // a cell every 4 cm along each ray
+  g.add_view(0, 0, 0, half_fov, range);
+  EXPECT_NEAR(g.unlooked_in_view(0, 0, 0, half_fov, range), fresh, 1e-9);  // one frame: not yet
+  g.add_view(0, 0, 0, half_fov, range);
+  EXPECT_LT(g.unlooked_in_view(0, 0, 0, half_fov, range), 0.5);
+  EXPECT_NEAR(g.unlooked_in_view(0, 0, 3.14, half_fov, range), fresh, 1);  // behind: all new
+  // A wall half a metre ahead: the view ends there, so there is less to see.
+  OccupancyGrid walled({0.04, 4});
+  for (int k = 0; k < 3; ++k)
+    for (double y = -0.4; y <= 0.4; y += 0.02) walled.add_contact(0.5, y);
+  EXPECT_LT(walled.unlooked_in_view(0, 0, 0, half_fov, range), 0.6 * fresh);
+}
+
+TEST(ParticleMaps, EachParticleMapsAloneAndResamplingCopiesTheParent) {
+  OccupancyGrid g({0.04, 4});
+  ParticleMaps maps(g, 3);
+  RangerModel m;
+  for (int k = 0; k < 3; ++k) maps.add_reading(0, 0, 0, 0, 0.80, m);
+  maps.add_contact(2, 0, 0.5);
+  const int wall = g.index(0.81, 0.0), beam = g.index(0.40, 0.0), contact = g.index(0, 0.5);
+  EXPECT_GT(maps.klass(0, wall), 0);
+  EXPECT_LT(maps.klass(0, beam), 0);
+  EXPECT_EQ(maps.klass(1, wall), 0);
+  EXPECT_GT(maps.klass(2, contact), 0);
+  const std::array<int, 3> parents{2, 0, 0};
+  maps.follow(parents);
+  EXPECT_GT(maps.klass(0, contact), 0);
+  EXPECT_EQ(maps.klass(0, wall), 0);
+  EXPECT_GT(maps.klass(1, wall), 0);
+  EXPECT_GT(maps.klass(2, wall), 0);
+  maps.copy_to(1, g);
+  EXPECT_TRUE(g.occupied(wall));
+  EXPECT_TRUE(g.free(beam));
+  EXPECT_FALSE(g.known(contact));
+  maps.clear();
+  for (int p = 0; p < 3; ++p) EXPECT_EQ(maps.klass(p, wall), 0);
+}
+
+TEST(Mapper, WithoutNoiseOneMapAndTheParticlesMapsAgree) {
+  // Every particle at the same pose: their maps, and the one the planner gets, are the shared
+  // map's, cell by cell. (Lengths off the cells' edges: the estimate, a weighted mean, may
+  // differ from a particle's pose in the last bit.)
+  MapSpec shared, own;
+  shared.grid = own.grid = {0.04, 4};
+  shared.particle_maps = false;
+  shared.particles = own.particles = 20;
+  Mapper a(shared, {0, 0, 0, 0, 0}, 1), b(own, {0, 0, 0, 0, 0}, 1);
+  for (auto* m : {&a, &b}) {
+    m->start(0.10);
+    for (int k = 0; k < 6; ++k) {
+      m->walked(0.037, 1);
+      if (k == 3) m->turned(kPi / 7);
+      m->sensed({Beam{0, -0.06, 0.653}, Beam{kPi / 2, -0.06, -1}, Beam{-kPi / 2, -0.06, 0.411}});
+    }
+    m->bumped();
+  }
+  int known = 0;
+  for (int k = 0; k < static_cast<int>(a.grid().cells()); ++k) {
+    ASSERT_EQ(a.grid().occupied(k), b.grid().occupied(k)) << k;
+    ASSERT_EQ(a.grid().free(k), b.grid().free(k)) << k;
+    known += a.grid().known(k);
+  }
+  EXPECT_GT(known, 50);
+  EXPECT_NEAR(a.pose().x, b.pose().x, 1e-12);
 }
 
 }  // namespace

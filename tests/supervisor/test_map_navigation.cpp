@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 
 #include "pfnav/common/diagnostic.hpp"
@@ -116,6 +117,19 @@ TEST(MapNavigation, AnArenaSearchedWithoutSeeingTheTargetEndsTheRun) {
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.outcome, "target_not_found");
   EXPECT_LT(r.sim_time_s, 900);
+  // The map mission's search skips the pans whose floor the camera has searched (min_new_cm):
+  // without that, the same search looks again and again and takes longer.
+  std::ifstream mission_in(kModels + "mission-map.yaml");
+  std::string mission((std::istreambuf_iterator<char>(mission_in)),
+                      std::istreambuf_iterator<char>());
+  ASSERT_NE(mission.find(", min_new_cm: "), std::string::npos);
+  mission = std::regex_replace(mission, std::regex(", min_new_cm: [0-9.]+"), "");
+  mission = std::regex_replace(mission, std::regex("\\bnet: "), "net: " + kModels);
+  mission = std::regex_replace(mission, std::regex("\\bfis: "), "fis: " + kModels);
+  o.mission = dir.file("look-always.yaml", mission);
+  const auto always = run_mission(o);
+  EXPECT_EQ(always.outcome, "target_not_found");
+  EXPECT_GT(always.sim_time_s, r.sim_time_s * 1.2);
 }
 
 TEST(MapNavigation, TheOracleNeedsAMissionMap) {
@@ -151,6 +165,19 @@ TEST(MapNavigation, TheMissionFileSaysWhatNavigates) {
   const auto m = read_mission(head + "navigator: map\nmap: true\n", "m.yaml");
   EXPECT_TRUE(m.navigate_by_map);
   EXPECT_TRUE(m.map.enabled);
+  EXPECT_TRUE(m.map.particle_maps);  // one map for each particle unless told
+  EXPECT_FALSE(read_mission(head + "map: { maps: shared }\n", "m.yaml").map.particle_maps);
+  for (const auto& [text, message] :
+       {std::pair{"map: { maps: some }\n", "m.yaml:4:14: error: [mission] 'map.maps' is shared"},
+        std::pair{"map: { particles: 5000, extent_m: 40, cell_cm: 4 }\n",
+                  "the particles' maps would take more than 256 MB"}}) {
+    try {
+      read_mission(head + text, "m.yaml");
+      ADD_FAILURE() << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
   EXPECT_FALSE(read_mission(head, "m.yaml").navigate_by_map);
 }
 

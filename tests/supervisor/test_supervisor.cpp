@@ -790,7 +790,7 @@ TEST(Activities, UnknownActivitiesAndParametersAreErrors) {
     activity("search", {{"sweep", {0}}});
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("has no parameter 'sweep' (it has sweep_deg)"),
+    EXPECT_NE(std::string(e.what()).find("has no parameter 'sweep' (it has min_new_cm, sweep_deg)"),
               std::string::npos)
         << e.what();
   }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "pfnav/mapping/ray_model.hpp"
+
 namespace pfnav::mapping {
 
 namespace {
@@ -20,7 +22,8 @@ Localizer::Localizer(int particles, MotionNoiseModel noise, std::uint64_t seed)
     : noise_(noise),
       rng_(seed),
       particles_(static_cast<std::size_t>(std::max(1, particles))),
-      scratch_(particles_.size()) {
+      scratch_(particles_.size()),
+      parents_(particles_.size()) {
   reset(0, 0, 0);
 }
 
@@ -54,19 +57,6 @@ void Localizer::scatter_heading(double sigma) {
 
 namespace {
 
-// What the map says a beam from (x, y) along `angle` should read: the distance to the first
-// occupied cell (or `max_m` when none is within it), or, negative, minus the distance at which
-// the ray enters unknown space first.
-double expected_range(const OccupancyGrid& grid, double x, double y, double angle, double max_m) {
-  const double step = grid.cell_m() / 2, c = std::cos(angle), s = std::sin(angle);
-  for (double t = 0; t < max_m; t += step) {
-    const int k = grid.index(x + t * c, y + t * s);
-    if (k < 0 || grid.occupied(k)) return t;
-    if (!grid.known(k)) return -std::max(t, step);
-  }
-  return max_m;
-}
-
 // The beam model (Probabilistic Robotics §6.3) on the map as known so far: a reading near the
 // expected range is likely, one far from it unlikely; a far reading where the map has a wall
 // within range is unlikely; where the ray runs into unknown space, a reading beyond the known
@@ -88,26 +78,42 @@ double beam_likelihood(double expected, double reading, const RangerModel& m) {
 
 }  // namespace
 
-void Localizer::weigh(const OccupancyGrid& grid, const std::array<Beam, 3>& beams,
-                      const RangerModel& model) {
+template <class Klass>
+bool Localizer::weigh_with(const OccupancyGrid& grid, const std::array<Beam, 3>& beams,
+                           const RangerModel& model, Klass&& klass) {
   double total = 0;
-  for (auto& p : particles_) {
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    auto& p = particles_[i];
+    const auto of_this = [&](int cell) { return klass(static_cast<int>(i), cell); };
     double likelihood = 1;
     for (const auto& b : beams) {
       if (b.range_m < model.min_m) continue;  // no reading (or the fold-back, never here)
       const double a = p.heading + b.angle;
-      const double e = expected_range(grid, p.x + b.offset_m * std::cos(a),
-                                      p.y + b.offset_m * std::sin(a), a, model.max_m);
+      const double e = ray::expected_range(grid, p.x + b.offset_m * std::cos(a),
+                                           p.y + b.offset_m * std::sin(a), a, model.max_m, of_this);
       const double reading = std::min(b.range_m, model.max_m);
       likelihood *= kRandomShare + (1 - kRandomShare) * beam_likelihood(e, reading, model);
     }
     p.weight *= likelihood;
     total += p.weight;
   }
-  normalise(total);
+  return normalise(total);
 }
 
-void Localizer::weigh_contact(const OccupancyGrid& grid, const Planner& planner, double radius_m) {
+bool Localizer::weigh(const OccupancyGrid& grid, const std::array<Beam, 3>& beams,
+                      const RangerModel& model) {
+  return weigh_with(grid, beams, model, [&](int, int cell) {
+    return grid.occupied(cell) ? 1 : (grid.free(cell) ? -1 : 0);
+  });
+}
+
+bool Localizer::weigh(const ParticleMaps& maps, const OccupancyGrid& geometry,
+                      const std::array<Beam, 3>& beams, const RangerModel& model) {
+  return weigh_with(geometry, beams, model,
+                    [&](int particle, int cell) { return maps.klass(particle, cell); });
+}
+
+bool Localizer::weigh_contact(const OccupancyGrid& grid, const Planner& planner, double radius_m) {
   constexpr double kContactSigmaM = 0.04, kContactNoise = 0.05;
   double total = 0;
   for (auto& p : particles_) {
@@ -121,20 +127,22 @@ void Localizer::weigh_contact(const OccupancyGrid& grid, const Planner& planner,
     p.weight *= kContactNoise + (1 - kContactNoise) * std::exp(-0.5 * d * d);
     total += p.weight;
   }
-  normalise(total);
+  return normalise(total);
 }
 
-void Localizer::normalise(double total) {
+bool Localizer::normalise(double total) {
   if (!(total > 0)) {  // every particle impossible: start the weights again
     for (auto& p : particles_) p.weight = 1.0 / static_cast<double>(particles_.size());
-    return;
+    return false;
   }
   double squares = 0;
   for (auto& p : particles_) {
     p.weight /= total;
     squares += p.weight * p.weight;
   }
-  if (1 / squares < 0.5 * static_cast<double>(particles_.size())) resample();
+  if (1 / squares >= 0.5 * static_cast<double>(particles_.size())) return false;
+  resample();
+  return true;
 }
 
 void Localizer::resample() {
@@ -148,6 +156,7 @@ void Localizer::resample() {
     while (u > c && i + 1 < particles_.size()) c += particles_[++i].weight;
     scratch_[m] = particles_[i];
     scratch_[m].weight = 1 / n;
+    parents_[m] = static_cast<int>(i);
   }
   std::swap(particles_, scratch_);
 }
@@ -163,6 +172,7 @@ Estimate Localizer::estimate() const {
            std::fabs(std::remainder(p.heading - top.heading, 2 * std::numbers::pi)) < kModeRad;
   };
   Estimate e;
+  e.particle = static_cast<int>(&top - particles_.data());
   double s = 0, c = 0, total = 0;
   for (const auto& p : particles_) {
     if (!near(p)) continue;

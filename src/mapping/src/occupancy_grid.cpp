@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pfnav/mapping/ray_model.hpp"
+
 namespace pfnav::mapping {
 
 OccupancyGrid::OccupancyGrid(GridSpec spec)
@@ -10,7 +12,8 @@ OccupancyGrid::OccupancyGrid(GridSpec spec)
       half_(std::max(spec.extent_m, 1.0) / 2),
       side_(static_cast<int>(std::ceil(2 * half_ / cell_))),
       log_odds_(static_cast<std::size_t>(side_) * static_cast<std::size_t>(side_), 0.0f),
-      looked_(log_odds_.size(), 0) {
+      looked_(log_odds_.size(), 0),
+      seen_in_frame_(log_odds_.size(), 0) {
   half_ = side_ * cell_ / 2;
   per_cell_ = 1 / cell_;
   touched_ = {side_, side_, -1, -1};
@@ -30,56 +33,27 @@ bool OccupancyGrid::take_changes() {
 
 void OccupancyGrid::add(int cell, float delta) {
   if (cell < 0) return;
+  store(cell, std::clamp(log_odds(cell) + delta, -kClamp, kClamp));
+}
+
+void OccupancyGrid::store(int cell, float value) {
   auto& l = log_odds_[static_cast<std::size_t>(cell)];
-  const float before = l;
   const int i = column(cell), j = row(cell);
   touched_ = {std::min(touched_.lo_i, i), std::min(touched_.lo_j, j), std::max(touched_.hi_i, i),
               std::max(touched_.hi_j, j)};
-  l = std::clamp(l + delta, -kClamp, kClamp);
   // Only a change of class (free, unknown, occupied) changes a plan.
   const auto klass = [](float v) { return v > kOccupied ? 1 : (v < kFree ? -1 : 0); };
-  if (klass(before) != klass(l)) changed_ = true;
-}
-
-void OccupancyGrid::trace(double x, double y, double angle, double skip, double length, float delta,
-                          bool stop_at_obstacle, bool look) {
-  // Half-cell steps: every cell the ray crosses is visited at least once; each once.
-  const double step = cell_ / 2, c = std::cos(angle), s = std::sin(angle);
-  int last = -2;
-  for (double t = skip; t < length; t += step) {
-    const int k = index(x + t * c, y + t * s);
-    if (k < 0) return;
-    if (k == last) continue;
-    last = k;
-    if (stop_at_obstacle && occupied(k)) return;
-    if (look) {
-      auto& n = looked_[static_cast<std::size_t>(k)];
-      if (n < 255) ++n;
-    } else {
-      add(k, delta);
-    }
-  }
+  if (klass(l) != klass(value)) changed_ = true;
+  l = value;
 }
 
 void OccupancyGrid::add_reading(double x, double y, double angle, double range_m,
                                 const RangerModel& m) {
-  if (!(range_m >= 0) || !std::isfinite(range_m)) return;
-  if (range_m >= m.max_m) {
-    // Nothing within range, or (when the body does not cover it) something in the fold-back.
-    const double skip = m.blind_m >= m.min_m ? 0.0 : m.min_m;
-    trace(x, y, angle, skip, m.clear_m, static_cast<float>(m.free_log_odds), false, false);
-    return;
-  }
-  const double r = std::max(range_m, m.min_m);
-  trace(x, y, angle, 0, r - cell_ / 2, static_cast<float>(m.free_log_odds), false, false);
-  const double c = std::cos(angle), s = std::sin(angle);
-  int last = -2;
-  for (double t = r; t <= r + m.hit_depth_m; t += cell_ / 2) {
-    const int k = index(x + t * c, y + t * s);
-    if (k == last) continue;
-    last = k;
-    add(k, static_cast<float>(m.hit_log_odds));
-  }
+  ray::reading(*this, x, y, angle, range_m, m, [this](int k, float delta) { add(k, delta); });
+}
+
+void OccupancyGrid::set_log_odds(int cell, float value) {
+  if (cell >= 0) store(cell, std::clamp(value, -kClamp, kClamp));
 }
 
 void OccupancyGrid::forget_looks() {
@@ -94,32 +68,58 @@ void OccupancyGrid::clear() {
 }
 
 void OccupancyGrid::add_footprint(double x, double y, double radius_m) {
-  const int n = static_cast<int>(std::ceil(radius_m / cell_));
-  for (int dj = -n; dj <= n; ++dj) {
-    for (int di = -n; di <= n; ++di) {
-      const double px = x + di * cell_, py = y + dj * cell_;
-      if (std::hypot(px - x, py - y) > radius_m) continue;
-      const int k = index(px, py);
-      if (k >= 0 && log_odds(k) > -kClamp) add(k, -kClamp);
-    }
-  }
+  ray::disk(*this, x, y, radius_m, [this](int k) {
+    if (log_odds(k) > -kClamp) add(k, -kClamp);
+  });
 }
 
 void OccupancyGrid::add_contact(double x, double y) {
   add(index(x, y), kClamp);
 }
 
+namespace {
+// One ray per cell width at the far end of a camera's view.
+int view_rays(double half_fov, double range_m, double cell_m) {
+  return std::max(3, static_cast<int>(std::ceil(2 * half_fov * range_m / cell_m)));
+}
+}  // namespace
+
 void OccupancyGrid::add_view(double x, double y, double angle, double half_fov, double range_m) {
-  // One ray per cell width at the far end.
-  const int rays = std::max(3, static_cast<int>(std::ceil(2 * half_fov * range_m / cell_)));
-  for (int k = 0; k < rays; ++k) {
-    const double a = angle - half_fov + 2 * half_fov * k / (rays - 1);
-    trace(x, y, a, 0, range_m, 0, true, true);
+  const int rays = view_rays(half_fov, range_m, cell_);
+  ++frame_;  // a cell many rays cross near the camera is still seen once a frame
+  for (int r = 0; r < rays; ++r) {
+    const double a = angle - half_fov + 2 * half_fov * r / (rays - 1);
+    ray::trace(*this, x, y, a, 0, range_m, [this](int k) {
+      if (occupied(k)) return false;
+      const auto cell = static_cast<std::size_t>(k);
+      if (seen_in_frame_[cell] == frame_) return true;
+      seen_in_frame_[cell] = frame_;
+      if (looked_[cell] < 255) ++looked_[cell];
+      return true;
+    });
   }
 }
 
+double OccupancyGrid::unlooked_in_view(double x, double y, double angle, double half_fov,
+                                       double range_m) const {
+  const int rays = view_rays(half_fov, range_m, cell_);
+  long unlooked = 0;
+  for (int r = 0; r < rays; ++r) {
+    const double a = angle - half_fov + 2 * half_fov * r / (rays - 1);
+    ray::trace(*this, x, y, a, 0, range_m, [&](int k) {
+      if (occupied(k)) return false;
+      unlooked += !looked(k);
+      return true;
+    });
+  }
+  return static_cast<double>(unlooked) / rays;
+}
+
 void OccupancyGrid::add_target_ray(double x, double y, double angle, double distance_m) {
-  trace(x, y, angle, 0, distance_m - 2 * cell_, -kClamp / 4, false, false);
+  ray::trace(*this, x, y, angle, 0, distance_m - 2 * cell_, [this](int k) {
+    add(k, kTargetRayLogOdds);
+    return true;
+  });
 }
 
 }  // namespace pfnav::mapping

@@ -287,9 +287,19 @@ struct Wait final : Activity {
 // the sweep is skipped for a few exploration moves.
 struct Search final : Activity {
   std::vector<double> angles;
+  double min_new_cm;
   std::size_t next = 0;
-  explicit Search(std::vector<double> a) : angles(std::move(a)) {}
+  Search(std::vector<double> a, double m) : angles(std::move(a)), min_new_cm(m) {}
   void enter(Context&) override { next = 0; }
+  // With a map, a pan is worth its time when its view holds floor the camera has not searched
+  // (at least min_new_cm a ray): the rest of the sweep would only look again.
+  bool worth_looking(const Context& c, double pan_deg) const {
+    if (!c.map || min_new_cm <= 0) return true;
+    const auto& g = c.map->grid();
+    const double cells = g.unlooked_in_view(c.x, c.y, c.heading + pan_deg * kDeg, c.half_fov_rad,
+                                            c.map->spec().view_range_m);
+    return 100 * cells * g.cell_m() >= min_new_cm;
+  }
   void step(Context& c) override {
     if (c.ignore_target_moves > 0) {
       c.command({Motion::kPanCamera, 0});
@@ -297,11 +307,19 @@ struct Search final : Activity {
       c.vars[Var::kSweepDone] = 1;
       return;
     }
-    c.command({Motion::kPanCamera, angles[next++]});
-    if (c.vars[Var::kTargetVisible] == 0 && next >= angles.size()) {
-      c.command({Motion::kPanCamera, 0});
-      c.vars[Var::kSweepDone] = 1;
+    while (next < angles.size() && !worth_looking(c, angles[next])) ++next;
+    if (next < angles.size()) {
+      c.command({Motion::kPanCamera, angles[next++]});
+      if (c.vars[Var::kTargetVisible] == 0 && next >= angles.size()) {
+        c.command({Motion::kPanCamera, 0});
+        c.vars[Var::kSweepDone] = 1;
+      }
+      return;
     }
+    // The rest of the sweep skipped: the camera to the front, a frame that says whether the
+    // target is in sight after all.
+    c.command({Motion::kPanCamera, 0});
+    if (c.vars[Var::kTargetVisible] == 0) c.vars[Var::kSweepDone] = 1;
   }
 };
 
@@ -679,9 +697,12 @@ std::unique_ptr<Activity> make_activity(const ActivityBinding& b, const std::str
     return std::make_unique<Wait>();
   }
   if (a == "search")
-    return std::make_unique<Search>(
-        with({{"sweep_deg", {-90, 90, false, "° (the pan servo's range)"}}})
-            .list("sweep_deg", {0, 40, -40, 80, -80}));
+  {
+    const auto p = with({{"sweep_deg", {-90, 90, false, "° (the pan servo's range)"}},
+                         {"min_new_cm", {0, 1000, false, " cm"}}});
+    return std::make_unique<Search>(p.list("sweep_deg", {0, 40, -40, 80, -80}),
+                                    p.get("min_new_cm", 0));
+  }
   if (a == "turn_to_goal")
     return std::make_unique<TurnToGoal>(with({{"min_deg", {0, 90, false, "°"}}}).get("min_deg", 2));
   if (a == "focus")

@@ -56,6 +56,7 @@ void Context::set_mission(const MissionFile& mission, std::uint64_t seed) {
   mapping::MapSpec spec;
   spec.grid = {mission.map.cell_cm / 100, mission.map.extent_m};
   spec.particles = mission.map.particles;
+  spec.particle_maps = mission.map.particle_maps;
   spec.ranger.blind_m = radius_m - ir_offset_m;
   // The lethal band: the body's radius, the sideways error of a long walk (±4 cm) and a little.
   spec.cost.lethal_m = radius_m + 0.05;

@@ -73,7 +73,7 @@ void escape_on_map(Context& c) {
 constexpr int kGoalMoves = 40;
 constexpr double kGoalReachedM = 0.12, kBlacklistM = 0.16, kWaypointReachM = 0.30;
 constexpr double kTargetApproachM = 0.30;
-constexpr int kSearches = 3;
+constexpr int kSearches = 6;
 
 namespace {
 
@@ -102,12 +102,17 @@ void explore_on_map(Context& c) {
   auto& p = c.map->planner();
   const auto& g = c.map->grid();
   p.plan_from(c.x, c.y);
-  const bool to_target = c.target_seen && c.ignore_target_moves > 0;
+  const bool blocked_approach = c.target_seen && c.ignore_target_moves > 0;
+  bool to_target = blocked_approach;
   int goal = to_target ? approach_cell(c, p, g) : -1;
   if (goal < 0) goal = p.best_goal().cell;
+  if (goal < 0 && c.target_seen) {  // nothing left to explore, but the target was seen: go there
+    goal = approach_cell(c, p, g);
+    to_target = goal >= 0;
+  }
   if (goal < 0 && c.map_searches < kSearches) {  // the camera may have missed it: once more
     ++c.map_searches;
-    c.map->search_again(c.map_searches == kSearches);  // the last time, with a new map
+    c.map->search_again(c.map_searches >= kSearches / 2);  // the later times, with a new map
     c.map->planner().plan_from(c.x, c.y);              // on the map as it is now
     goal = p.best_goal().cell;
   }
@@ -121,8 +126,10 @@ void explore_on_map(Context& c) {
   }
   const double gx = g.x_of(g.column(goal)), gy = g.y_of(g.row(goal));
   const int w = p.waypoint(goal, c.x, c.y, kWaypointReachM, walk_widening(c));
-  if (w < 0 || ++c.map_goal_moves > kGoalMoves ||
-      (!to_target && std::hypot(gx - c.x, gy - c.y) < kGoalReachedM)) {
+  const bool reached = std::hypot(gx - c.x, gy - c.y) < kGoalReachedM;
+  // Where it was seen, and the searches from there did not find it: it is not there after all.
+  if (to_target && !blocked_approach && reached) c.target_seen = false;
+  if (w < 0 || ++c.map_goal_moves > kGoalMoves || (!to_target && reached)) {
     p.blacklist(goal, kBlacklistM);
     c.map_goal = -1;
     c.pending = {navigation::Action::kTurnLeft, 0};

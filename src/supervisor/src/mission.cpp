@@ -106,7 +106,7 @@ class MissionReader {
   }
 
  private:
-  // map: { cell_cm, extent_m, particles } (each optional; {} or true: the defaults).
+  // map: { cell_cm, extent_m, particles, maps } (each optional; {} or true: the defaults).
   void map_block(const YAML::Node& v, MissionFile::Map& map) const {
     map.enabled = true;
     if (v.IsScalar() && boolean(v, "map")) return;
@@ -114,9 +114,17 @@ class MissionReader {
       map.enabled = false;
       return;
     }
-    if (!v.IsMap()) fail(v, "'map' is a mapping (cell_cm, extent_m, particles) or true/false");
+    if (!v.IsMap())
+      fail(v, "'map' is a mapping (cell_cm, extent_m, particles, maps) or true/false");
     for (const auto& kv : v) {
       const auto key = kv.first.as<std::string>();
+      if (key == "maps") {
+        const auto kind = kv.second.IsScalar() ? kv.second.as<std::string>() : "";
+        if (kind != "shared" && kind != "per_particle")
+          fail(kv.second, "'map.maps' is shared (one map) or per_particle (one for each particle)");
+        map.particle_maps = kind == "per_particle";
+        continue;
+      }
       const double x = number(kv.second, "map." + key);
       if (key == "cell_cm") {
         if (!(x >= 1 && x <= 20)) fail(kv.second, "'map.cell_cm' is a size from 1 to 20 cm");
@@ -129,7 +137,8 @@ class MissionReader {
           fail(kv.second, "'map.particles' is a whole number from 1 to 5000");
         map.particles = static_cast<int>(x);
       } else {
-        fail(kv.first, "unknown key 'map." + key + "' (expected cell_cm, extent_m, particles)");
+        fail(kv.first,
+             "unknown key 'map." + key + "' (expected cell_cm, extent_m, particles, maps)");
       }
     }
     // A million cells (about 40 MB of map and planner arrays a mission) at most: a mission
@@ -138,6 +147,12 @@ class MissionReader {
       fail(v,
            "the map would have more than 1000 cells a side (a larger cell_cm or a smaller "
            "extent_m)");
+    // The particles' own maps are a byte a cell each, twice (resampling): 256 MB at most.
+    const double side = std::ceil(map.extent_m / (map.cell_cm / 100));
+    if (map.particle_maps && side * side * map.particles > 128e6)
+      fail(v,
+           "the particles' maps would take more than 256 MB (fewer particles, a larger cell_cm, "
+           "a smaller extent_m or maps: shared)");
   }
   [[noreturn]] void fail(const YAML::Node& at, const std::string& message) const {
     throw InputError(Diagnostic{file_, mark(at), "mission", message, {}});

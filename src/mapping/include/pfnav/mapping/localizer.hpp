@@ -9,8 +9,10 @@
 #include <array>
 #include <cstdint>
 #include <random>
+#include <span>
 #include <vector>
 
+#include "pfnav/mapping/particle_maps.hpp"
 #include "pfnav/mapping/planner.hpp"
 
 namespace pfnav::mapping {
@@ -26,6 +28,11 @@ struct MotionNoiseModel {
 struct Estimate {
   double x = 0, y = 0, heading = 0;
   double spread_m = 0, spread_rad = 0;  // the particles' standard deviations
+  int particle = 0;                      // the heaviest particle (whose map is believed)
+};
+
+struct Pose {
+  double x = 0, y = 0, heading = 0;
 };
 
 struct Beam {
@@ -45,11 +52,20 @@ class Localizer {
   // A fall: the heading is unknown within `sigma` more.
   void scatter_heading(double sigma);
   // Weighs the particles by the readings against the map (each beam's expected range by ray
-  // casting) and resamples when the weights have become uneven.
-  void weigh(const OccupancyGrid& grid, const std::array<Beam, 3>& beams, const RangerModel& model);
+  // casting) and resamples when the weights have become uneven; true when it resampled
+  // (parents() then says which particle each one was drawn from).
+  bool weigh(const OccupancyGrid& grid, const std::array<Beam, 3>& beams, const RangerModel& model);
+  // The same, each particle against its own map (`geometry`: the cells' layout).
+  bool weigh(const ParticleMaps& maps, const OccupancyGrid& geometry,
+             const std::array<Beam, 3>& beams, const RangerModel& model);
   // A bump: the body's front (a `radius_m` footprint) touches something. Particles whose map
   // has nothing there become unlikely (it is where the estimate is most wrong).
-  void weigh_contact(const OccupancyGrid& grid, const Planner& planner, double radius_m);
+  bool weigh_contact(const OccupancyGrid& grid, const Planner& planner, double radius_m);
+  std::span<const int> parents() const { return parents_; }
+  Pose particle(int i) const {
+    const auto& p = particles_[static_cast<std::size_t>(i)];
+    return {p.x, p.y, p.heading};
+  }
   Estimate estimate() const;
   int size() const { return static_cast<int>(particles_.size()); }
 
@@ -58,13 +74,17 @@ class Localizer {
     double x, y, heading, bias, weight;
   };
   double gauss() { return normal_(rng_); }
+  template <class Klass>
+  bool weigh_with(const OccupancyGrid& grid, const std::array<Beam, 3>& beams,
+                  const RangerModel& model, Klass&& klass);
   void resample();
-  void normalise(double total);
+  bool normalise(double total);
 
   MotionNoiseModel noise_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   std::vector<Particle> particles_, scratch_;
+  std::vector<int> parents_;
 };
 
 }  // namespace pfnav::mapping

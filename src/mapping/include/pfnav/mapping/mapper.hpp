@@ -18,6 +18,8 @@ struct MapSpec {
   CostSpec cost;
   RangerModel ranger;
   int particles = 150;
+  // A map per particle (Rao-Blackwellised; ParticleMaps) rather than one map for all.
+  bool particle_maps = true;
   double view_range_m = 1.5;  // how far the camera is trusted to find the target
 };
 
@@ -66,12 +68,20 @@ class Mapper {
 
  private:
   void refresh();
+  // The estimate from the particles and, with maps of their own, the believed particle's map
+  // as the grid.
+  void believe();
+  bool own_maps() const;
+  bool mapped(const Beam& b) const;
+  template <class Each>
+  void each_particle(Each&& each);
 
   MapSpec spec_;
   OccupancyGrid grid_;
   mutable Planner planner_;
   mutable bool stale_ = true;
   Localizer localizer_;
+  ParticleMaps maps_;
   Estimate pose_;
   double radius_ = 0.10;
   bool oracle_ = false, moved_ = true;

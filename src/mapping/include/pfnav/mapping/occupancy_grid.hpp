@@ -76,6 +76,9 @@ class OccupancyGrid {
   // the ray to the target is free up to it.
   void add_view(double x, double y, double angle, double half_fov, double range_m);
   void add_target_ray(double x, double y, double angle, double distance_m);
+  // What a camera frame from there would add: the floor in view (as add_view traces it) not
+  // yet looked at, in cells per ray (a cell seen by several rays counts for each).
+  double unlooked_in_view(double x, double y, double angle, double half_fov, double range_m) const;
   // Everything set from a truth (the oracle map): each cell occupied or free as `occupied`
   // says, none looked at yet (the target is for the camera to find).
   template <class Occupied>
@@ -89,21 +92,25 @@ class OccupancyGrid {
     changed_ = true;
   }
 
+  // One cell's evidence replaced (a particle's own map copied in: ParticleMaps).
+  void set_log_odds(int cell, float value);
+
   static constexpr float kOccupied = 0.6f, kFree = -0.6f, kClamp = 4.0f;
+  // A sighting's ray to the target: free floor, though less sure than a footprint.
+  static constexpr float kTargetRayLogOdds = -kClamp / 4;
   static constexpr std::uint8_t kLooks = 2;
 
  private:
-  // Adds `delta` to every cell the segment from (x0, y0) runs through for `length` along
-  // `angle`, starting `skip` from its origin; stops early at an occupied cell when asked.
-  void trace(double x, double y, double angle, double skip, double length, float delta,
-             bool stop_at_obstacle, bool look);
   void add(int cell, float delta);
+  void store(int cell, float value);
 
   double cell_, half_, per_cell_;
   int side_;
   Extent touched_;
   std::vector<float> log_odds_;
   std::vector<std::uint8_t> looked_;
+  std::vector<std::uint32_t> seen_in_frame_;  // the camera frame that last counted the cell
+  std::uint32_t frame_ = 0;
   bool changed_ = true;
 };
 

@@ -76,6 +76,7 @@ struct MissionFile {
     bool enabled = false;
     double cell_cm = 4, extent_m = 8;
     int particles = 150;
+    bool particle_maps = true;  // maps: per_particle (true) | shared
   } map;
 };
 
