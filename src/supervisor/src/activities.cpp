@@ -696,8 +696,7 @@ std::unique_ptr<Activity> make_activity(const ActivityBinding& b, const std::str
     with({});
     return std::make_unique<Wait>();
   }
-  if (a == "search")
-  {
+  if (a == "search") {
     const auto p = with({{"sweep_deg", {-90, 90, false, "° (the pan servo's range)"}},
                          {"min_new_cm", {0, 1000, false, " cm"}}});
     return std::make_unique<Search>(p.list("sweep_deg", {0, 40, -40, 80, -80}),

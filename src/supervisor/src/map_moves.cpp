@@ -113,7 +113,7 @@ void explore_on_map(Context& c) {
   if (goal < 0 && c.map_searches < kSearches) {  // the camera may have missed it: once more
     ++c.map_searches;
     c.map->search_again(c.map_searches >= kSearches / 2);  // the later times, with a new map
-    c.map->planner().plan_from(c.x, c.y);              // on the map as it is now
+    c.map->planner().plan_from(c.x, c.y);                  // on the map as it is now
     goal = p.best_goal().cell;
   }
   if (goal < 0) {

@@ -28,7 +28,7 @@ struct MotionNoiseModel {
 struct Estimate {
   double x = 0, y = 0, heading = 0;
   double spread_m = 0, spread_rad = 0;  // the particles' standard deviations
-  int particle = 0;                      // the heaviest particle (whose map is believed)
+  int particle = 0;                     // the heaviest particle (whose map is believed)
 };
 
 struct Pose {
