@@ -153,6 +153,17 @@ TEST(Localizer, WithoutNoiseItFollowsTheOdometryExactly) {
   EXPECT_NEAR(e.spread_m, 0, 1e-9);
 }
 
+TEST(Localizer, AWalkWithoutOdometryTakesTheStepNoise) {
+  const MotionNoiseModel noise{0.15, 0, 0, 0, 0};
+  Localizer measured(200, noise, 5), nominal(200, noise, 5);
+  measured.walk(0.5, 12);
+  nominal.walk(0.5, 12, false);
+  EXPECT_NEAR(measured.estimate().x, 0.5, 1e-9);
+  EXPECT_NEAR(measured.estimate().spread_m, 0, 1e-9);
+  EXPECT_NEAR(nominal.estimate().x, 0.5, 0.05);
+  EXPECT_NEAR(nominal.estimate().spread_m, 0.5 * 0.15, 0.02);  // σ of the length
+}
+
 TEST(Localizer, ReadingsOfAKnownWallPullTheEstimateBack) {
   // A wall at 45° across the robot's front right (the line y = x - 0.6); the robot at the origin,
   // facing +x. Its front and right beams meet the wall obliquely, so their ranges change fast

@@ -8,10 +8,12 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <string>
+#include <vector>
 
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/supervisor/mission.hpp"
@@ -130,6 +132,30 @@ TEST(MapNavigation, AnArenaSearchedWithoutSeeingTheTargetEndsTheRun) {
   const auto always = run_mission(o);
   EXPECT_EQ(always.outcome, "target_not_found");
   EXPECT_GT(always.sim_time_s, r.sim_time_s * 1.2);
+}
+
+TEST(MapNavigation, OverTheStockLinkTheMapFollowsTheNominalWalks) {
+  // The RC-100 status has no step count and no measured distance: the localizer moves each walk
+  // by its nominal length (with the step noise). It once did not move at all: the estimate
+  // stayed at the start and the map piled up there.
+  TempDir dir;
+  RunOptions o;
+  o.mission = kModels + "mission-map.yaml";
+  o.world = "config1";
+  o.faults = dir.file("link.yaml",
+                      "name: link-only\n"
+                      "link: { loss: 0, outage_every_s: 0, outage_s: 0, status_timeout_s: 15 }\n");
+  std::vector<double> errors;
+  int successes = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    o.seed = seed;
+    const auto r = run_mission(o);
+    successes += r.success;
+    errors.push_back(r.pose_error_m);
+  }
+  std::sort(errors.begin(), errors.end());
+  EXPECT_GE(successes, 5);
+  EXPECT_LT(errors[errors.size() / 2], 0.6);
 }
 
 TEST(MapNavigation, TheOracleNeedsAMissionMap) {

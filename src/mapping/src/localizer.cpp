@@ -32,17 +32,18 @@ void Localizer::reset(double x, double y, double heading) {
   for (auto& p : particles_) p = {x, y, heading, gauss() * noise_.heading_bias_sigma_deg * kDeg, w};
 }
 
-void Localizer::walk(double moved_m, int steps) {
+void Localizer::walk(double moved_m, int steps, bool measured) {
   if (steps <= 0) return;
   const double n = steps;
   for (auto& p : particles_) {
+    const double moved = measured ? moved_m : moved_m * (1 + gauss() * noise_.step_sigma);
     // The heading turns by the bias and a random walk each step; the walk goes along the mean
     // of its start and end headings, and drifts sideways.
     const double turn = n * p.bias + gauss() * noise_.heading_sigma_deg * kDeg * std::sqrt(n);
     const double mid = p.heading + turn / 2;
     const double drift = gauss() * noise_.drift_sigma_m * std::sqrt(n);
-    p.x += moved_m * std::cos(mid) - drift * std::sin(mid);
-    p.y += moved_m * std::sin(mid) + drift * std::cos(mid);
+    p.x += moved * std::cos(mid) - drift * std::sin(mid);
+    p.y += moved * std::sin(mid) + drift * std::cos(mid);
     p.heading += turn;
   }
 }

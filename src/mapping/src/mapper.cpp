@@ -51,8 +51,8 @@ void Mapper::refresh() {
   }
 }
 
-void Mapper::walked(double moved_m, int steps) {
-  localizer_.walk(moved_m, steps);
+void Mapper::walked(double moved_m, int steps, bool measured) {
+  localizer_.walk(moved_m, steps, measured);
   pose_ = localizer_.estimate();
   moved_ = true;
 }

@@ -33,6 +33,7 @@ bool LoopDetector::visit(double x, double y, int limit) {
 
 void Context::set_body(const robot::BodyParams& body) {
   radius_m = body.footprint_radius_m;
+  step_m = body.motion.step_m;
   ir_offset_m = body.ir.mount_offset_m;
   ir_deg = {body.ir.front_deg, body.ir.left_deg, body.ir.right_deg};
   edge_cm = 100 * (radius_m - ir_offset_m);
@@ -154,6 +155,8 @@ robot::Outcome Context::execute(const robot::Command& c, bool counts_as_motion) 
       map->turned(std::numbers::pi);
     else if (o.steps > 0)
       map->walked(o.moved_m, o.steps);
+    else if (o.moved_m > 0)  // a link that reports no steps (RC-100): nominal, unmeasured
+      map->walked(o.moved_m, std::max(1, static_cast<int>(std::lround(o.moved_m / step_m))), false);
     if (o.bumped) map->bumped();
     if (c.motion == robot::Motion::kGetUp && o.duration_s > 0) map->fell();
   }

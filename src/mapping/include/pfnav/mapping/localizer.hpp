@@ -18,7 +18,7 @@
 namespace pfnav::mapping {
 
 struct MotionNoiseModel {
-  double step_sigma = 0.15;  // unused when the odometry reports the distance
+  double step_sigma = 0.15;  // a walk's length, relative: only when the odometry has none
   double drift_sigma_m = 0.01;
   double heading_sigma_deg = 3.0;
   double heading_bias_sigma_deg = 0.8;
@@ -46,8 +46,9 @@ class Localizer {
   Localizer(int particles, MotionNoiseModel noise, std::uint64_t seed);
 
   void reset(double x, double y, double heading);
-  // A walk that moved `moved_m` (odometry) in `steps` steps; a turn commanded by `angle`.
-  void walk(double moved_m, int steps);
+  // A walk that moved `moved_m` (odometry; when not `measured`, the nominal length, each
+  // particle's off by the step noise) in `steps` steps; a turn commanded by `angle`.
+  void walk(double moved_m, int steps, bool measured = true);
   void turn(double angle);
   // A fall: the heading is unknown within `sigma` more.
   void scatter_heading(double sigma);

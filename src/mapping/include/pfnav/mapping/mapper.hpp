@@ -29,7 +29,9 @@ class Mapper {
 
   // The start: the pose is (0, 0, 0) in the map's frame, the footprint free.
   void start(double footprint_radius_m);
-  void walked(double moved_m, int steps);
+  // `measured`: the distance is the robot's odometry; otherwise the walk's nominal length
+  // (the body's step noise applies).
+  void walked(double moved_m, int steps, bool measured = true);
   void turned(double angle);
   void fell();
   // A frame's three readings (the localizer weighs them, then the map takes them).

@@ -96,6 +96,7 @@ struct Context {
   int map_goal = -1, map_goal_moves = 0;
   int map_searches = 1;  // whole searches of the arena begun
   double half_fov_rad = 0.65;
+  double step_m = 0.04;  // the body's step, for walks whose steps the link does not report
   Stats stats;
   const char* finished = nullptr;  // the outcome, once the mission has ended (a literal: no
                                    // allocation in the control cycle)
