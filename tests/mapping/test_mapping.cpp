@@ -153,7 +153,7 @@ TEST(Localizer, WithoutNoiseItFollowsTheOdometryExactly) {
   EXPECT_NEAR(e.spread_m, 0, 1e-9);
 }
 
-TEST(Localizer, AWalkWithoutOdometryTakesTheStepNoise) {
+TEST(Localizer, AWalkWithNoMeasuredLengthTakesTheStepNoise) {
   const MotionNoiseModel noise{0.15, 0, 0, 0, 0};
   Localizer measured(200, noise, 5), nominal(200, noise, 5);
   measured.walk(0.5, 12);

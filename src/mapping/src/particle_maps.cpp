@@ -60,35 +60,32 @@ void ParticleMaps::add_target_ray(int particle, double x, double y, double angle
   });
 }
 
+template <class Row>
+void ParticleMaps::each_touched_row(Row&& row_at) const {
+  if (touched_.lo_i > touched_.hi_i) return;
+  const auto side = static_cast<std::size_t>(geometry_.side());
+  const auto width = static_cast<std::size_t>(touched_.hi_i - touched_.lo_i + 1);
+  for (int j = touched_.lo_j; j <= touched_.hi_j; ++j)
+    row_at(static_cast<std::size_t>(j) * side + static_cast<std::size_t>(touched_.lo_i), width);
+}
+
 void ParticleMaps::follow(std::span<const int> parents) {
   if (touched_.lo_i > touched_.hi_i) return;  // nothing mapped yet: all maps equal
-  const int side = geometry_.side();
-  const auto width = static_cast<std::size_t>(touched_.hi_i - touched_.lo_i + 1);
   const int n = std::min(particles_, static_cast<int>(parents.size()));
   for (int m = 0; m < n; ++m) {
     const std::int8_t* from = row(maps_.get(), parents[static_cast<std::size_t>(m)]);
     std::int8_t* to = row(scratch_.get(), m);
-    for (int j = touched_.lo_j; j <= touched_.hi_j; ++j) {
-      const std::size_t at = static_cast<std::size_t>(j) * static_cast<std::size_t>(side) +
-                             static_cast<std::size_t>(touched_.lo_i);
-      std::memcpy(to + at, from + at, width);
-    }
+    each_touched_row(
+        [&](std::size_t at, std::size_t width) { std::memcpy(to + at, from + at, width); });
   }
   std::swap(maps_, scratch_);
 }
 
 void ParticleMaps::clear() {
-  if (touched_.lo_i <= touched_.hi_i) {
-    const int side = geometry_.side();
-    const auto width = static_cast<std::size_t>(touched_.hi_i - touched_.lo_i + 1);
-    for (auto* base : {maps_.get(), scratch_.get()}) {
-      for (int p = 0; p < particles_; ++p) {
-        for (int j = touched_.lo_j; j <= touched_.hi_j; ++j) {
-          std::memset(row(base, p) + static_cast<std::size_t>(j) * static_cast<std::size_t>(side) +
-                          static_cast<std::size_t>(touched_.lo_i),
-                      0, width);
-        }
-      }
+  for (auto* base : {maps_.get(), scratch_.get()}) {
+    for (int p = 0; p < particles_; ++p) {
+      std::int8_t* map = row(base, p);
+      each_touched_row([&](std::size_t at, std::size_t width) { std::memset(map + at, 0, width); });
     }
   }
   touched_ = {geometry_.side(), geometry_.side(), -1, -1};

@@ -53,6 +53,9 @@ class ParticleMaps {
     return base + static_cast<std::size_t>(particle) * cells_;
   }
   void add(int particle, int cell, float delta);
+  // row_at(offset, width) for each row of the part any map has touched.
+  template <class Row>
+  void each_touched_row(Row&& row_at) const;
 
   const OccupancyGrid& geometry_;
   int particles_;
