@@ -191,3 +191,23 @@ TEST(LinkFaults, BadProfilesNameTheLineAndKey) {
 
 }  // namespace
 }  // namespace pfnav::link
+
+namespace pfnav::link {
+namespace {
+
+// Found by the fuzzer: a name that is a mapping, a key that is a sequence — yaml-cpp's own
+// exceptions escaped as internal errors.
+TEST(LinkFaults, KeysAndNamesThatAreNotTextAreLocatedErrors) {
+  for (const auto& [text, where] : {std::pair{"name: { per_step: 1.01 }\n", "f.yaml:1:7: error"},
+                                    std::pair{"name: x\n[a]: 1\n", "f.yaml:2:1: error"}}) {
+    try {
+      (void)parse_link_faults(text, "f.yaml");
+      ADD_FAILURE() << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pfnav::link

@@ -82,17 +82,23 @@ LinkFaults parse_link_faults(const std::string& text, const std::string& file) {
     for (const auto& s : settings) known += std::string(", ") + s.key;
     fail(key_node, "unknown key '" + key + "' (expected " + known + ")");
   };
-  for (const auto& kv : root) {
-    const auto key = kv.first.as<std::string>();
-    if (key == "name") {
-      f.name = kv.second.as<std::string>();
-    } else if (key == "loss" || key == "outage") {
-      if (!kv.second.IsMap()) fail(kv.second, "'" + key + "' is a mapping of settings");
-      for (const auto& sub : kv.second)
-        set(sub.first, key + "." + sub.first.as<std::string>(), sub.second);
-    } else {
-      set(kv.first, key, kv.second);
+  try {
+    for (const auto& kv : root) {
+      const auto key = kv.first.as<std::string>();
+      if (key == "name") {
+        if (!kv.second.IsScalar()) fail(kv.second, "'name' is a text");
+        f.name = kv.second.as<std::string>();
+      } else if (key == "loss" || key == "outage") {
+        if (!kv.second.IsMap()) fail(kv.second, "'" + key + "' is a mapping of settings");
+        for (const auto& sub : kv.second)
+          set(sub.first, key + "." + sub.first.as<std::string>(), sub.second);
+      } else {
+        set(kv.first, key, kv.second);
+      }
     }
+  } catch (const YAML::Exception& e) {  // a key that is not a text, and the like
+    throw InputError(
+        Diagnostic{file, {e.mark.line + 1, e.mark.column + 1}, "link faults", e.msg, {}});
   }
   return f;
 }
