@@ -1,0 +1,2 @@
+# Hary.
+name: { per_stP3: 1.01, on_bump: 5 }
