@@ -64,12 +64,13 @@ async function run() {
   await page.waitForFunction(() => document.querySelector("#place").textContent !== "P1");
   await page.waitForFunction((x) => document.querySelector("#arena .robot").dataset.x !== x, x0,
     { timeout: 20000 });
+  // Sampled until two places are seen: a loaded CI machine may keep one place for seconds.
   const visited = new Set();
-  for (let i = 0; i < 20; ++i) {
+  for (let i = 0; i < 400 && visited.size < 2; ++i) {
     visited.add(await page.textContent("#place"));
     await sleep(100);
   }
-  if (visited.size < 2) fail(`the token did not move through the places: ${[...visited]}`);
+  if (visited.size < 2) fail(`the token did not move through the places in 40 s: ${[...visited]}`);
   await page.screenshot({ path: `${artifacts}/02-running.png` });
 
   // Pause: nothing moves; step: one cycle.
