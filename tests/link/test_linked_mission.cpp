@@ -169,6 +169,27 @@ TEST(Rc100Mission, StatusPacketsCarryTheOutcome) {
   EXPECT_FALSE(back.slipped);
 }
 
+// The status of a fall may be lost; the refusals that follow tell the PC the robot lies down.
+TEST(Rc100Mission, ARefusedStatusSaysTheRobotIsDown) {
+  auto [pc_end, robot_end] = make_inproc_pair();
+  supervisor::RunOptions o;
+  const auto setup = supervisor::load_setup(o);
+  Rc100Robot robot(*pc_end, setup.body.motion, kSpeed);
+  const auto answer = [&](const robot::Outcome& outcome) {
+    std::uint8_t p[PFL_RC100_SIZE];
+    pfl_rc100_encode(rc100_status_word(outcome), p);
+    robot_end->send(p);
+  };
+  robot::Outcome refused;
+  refused.refused = true;
+  answer(refused);
+  EXPECT_TRUE(robot.execute({robot::Motion::kWalkShort}).refused);
+  EXPECT_TRUE(robot.sense().fallen);
+  answer(robot::Outcome{});
+  EXPECT_FALSE(robot.execute({robot::Motion::kGetUp}).refused);
+  EXPECT_FALSE(robot.sense().fallen);
+}
+
 TEST(Watchdog, TheRobotStopsWithinItsTimeoutWhenThePcGoesAway) {
   auto [pc, robot_end] = make_inproc_pair();
   supervisor::RunOptions o;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -169,6 +170,24 @@ TEST(SimulatedLink, ARefusedWalkMovesNothingInTheDeadReckoning) {
   EXPECT_EQ(r.falls, 1);
   EXPECT_EQ(r.outcome, "timeout");  // the paper's net cannot get up
   EXPECT_LT(r.pose_error_m, 0.5);
+}
+
+// A fall whose status packet is lost: the robot refuses every command after it, and each
+// refusal that arrives tells the PC it lies on the floor; the robust net gets it up (T23).
+// Without that, a run whose fall status was lost refused its way to the time limit.
+TEST(SimulatedLink, AFallWhoseStatusIsLostIsLearntFromTheRefusals) {
+  RunOptions o;
+  o.world = "config1";  // the robust mission: it has the get-up places
+  o.faults = profile_file("lost-falls", "name: lost-falls\nfalls: { per_step: 1 }\nlink: { loss: 0.5 }\n");
+  int got_up = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    o.seed = seed;
+    const auto r = run_mission(o);
+    ASSERT_GE(r.falls, 1) << seed;
+    got_up += std::count(r.fired.begin(), r.fired.end(), "T23") > 0;
+  }
+  std::filesystem::remove(o.faults);
+  EXPECT_EQ(got_up, 8);
 }
 
 TEST(SimulatedLink, LossesAndOutagesAreReproducibleBySeedAndCounted) {
