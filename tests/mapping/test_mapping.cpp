@@ -208,7 +208,13 @@ TEST(OccupancyGrid, AViewIsWorthTakingUntilItsFloorHasBeenLookedAtTwice) {
   OccupancyGrid g({0.04, 4});
   const double half_fov = 0.3, range = 1.0;
   const double fresh = g.unlooked_in_view(0, 0, 0, half_fov, range);
-  EXPECT_NEAR(fresh, range / 0.04, 2);  // a cell every 4 cm along each ray
+  // Each ray crosses range·(|cos| + |sin|) / cell cells; over ±0.3 rad that is about 1.15×.
+  double crossed = 0;
+  for (int k = 0; k <= 100; ++k) {
+    const double a = -half_fov + 2 * half_fov * k / 100;
+    crossed += range * (std::fabs(std::cos(a)) + std::fabs(std::sin(a))) / 0.04 / 101;
+  }
+  EXPECT_NEAR(fresh, crossed, 2);
   g.add_view(0, 0, 0, half_fov, range);
   EXPECT_NEAR(g.unlooked_in_view(0, 0, 0, half_fov, range), fresh, 1e-9);  // one frame: not yet
   g.add_view(0, 0, 0, half_fov, range);

@@ -115,10 +115,20 @@ TEST(MapNavigation, AnArenaSearchedWithoutSeeingTheTargetEndsTheRun) {
   o.world = "empty";
   o.body = dir.file("blind.yaml", body);
   o.oracle_map = true;
-  const auto r = run_mission(o);
-  EXPECT_FALSE(r.success);
-  EXPECT_EQ(r.outcome, "target_not_found");
-  EXPECT_LT(r.sim_time_s, 900);
+  // Times over a few seeds: one run's search may be lucky or not either way.
+  const auto total_time = [&o] {
+    double total = 0;
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      o.seed = seed;
+      const auto r = run_mission(o);
+      EXPECT_FALSE(r.success);
+      EXPECT_EQ(r.outcome, "target_not_found") << seed;
+      EXPECT_LT(r.sim_time_s, 900);
+      total += r.sim_time_s;
+    }
+    return total;
+  };
+  const double skipping = total_time();
   // The map mission's search skips the pans whose floor the camera has searched (min_new_cm):
   // without that, the same search looks again and again and takes longer.
   std::ifstream mission_in(kModels + "mission-map.yaml");
@@ -129,9 +139,7 @@ TEST(MapNavigation, AnArenaSearchedWithoutSeeingTheTargetEndsTheRun) {
   mission = std::regex_replace(mission, std::regex("\\bnet: "), "net: " + kModels);
   mission = std::regex_replace(mission, std::regex("\\bfis: "), "fis: " + kModels);
   o.mission = dir.file("look-always.yaml", mission);
-  const auto always = run_mission(o);
-  EXPECT_EQ(always.outcome, "target_not_found");
-  EXPECT_GT(always.sim_time_s, r.sim_time_s * 1.2);
+  EXPECT_GT(total_time(), skipping * 1.15);
 }
 
 TEST(MapNavigation, OverTheStockLinkTheMapFollowsTheNominalWalks) {

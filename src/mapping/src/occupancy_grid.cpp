@@ -19,32 +19,10 @@ OccupancyGrid::OccupancyGrid(GridSpec spec)
   touched_ = {side_, side_, -1, -1};
 }
 
-int OccupancyGrid::index(double x, double y) const {
-  const double fi = std::floor((x + half_) * per_cell_), fj = std::floor((y + half_) * per_cell_);
-  if (!(fi >= 0 && fj >= 0 && fi < side_ && fj < side_)) return -1;
-  return at(static_cast<int>(fi), static_cast<int>(fj));
-}
-
 bool OccupancyGrid::take_changes() {
   const bool c = changed_;
   changed_ = false;
   return c;
-}
-
-void OccupancyGrid::add(int cell, float delta) {
-  if (cell < 0) return;
-  store(cell, std::clamp(log_odds(cell) + delta, -kClamp, kClamp));
-}
-
-void OccupancyGrid::store(int cell, float value) {
-  auto& l = log_odds_[static_cast<std::size_t>(cell)];
-  const int i = column(cell), j = row(cell);
-  touched_ = {std::min(touched_.lo_i, i), std::min(touched_.lo_j, j), std::max(touched_.hi_i, i),
-              std::max(touched_.hi_j, j)};
-  // Only a change of class (free, unknown, occupied) changes a plan.
-  const auto klass = [](float v) { return v > kOccupied ? 1 : (v < kFree ? -1 : 0); };
-  if (klass(l) != klass(value)) changed_ = true;
-  l = value;
 }
 
 void OccupancyGrid::add_reading(double x, double y, double angle, double range_m,

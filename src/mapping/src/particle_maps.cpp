@@ -24,27 +24,56 @@ ParticleMaps::ParticleMaps(const OccupancyGrid& geometry, int particles)
       cells_(geometry.cells()),
       maps_(zeroed(cells_ * static_cast<std::size_t>(particles_))),
       scratch_(zeroed(cells_ * static_cast<std::size_t>(particles_))),
-      touched_{geometry.side(), geometry.side(), -1, -1} {}
+      touched_{geometry.side(), geometry.side(), -1, -1},
+      written_(touched_) {}
 
-void ParticleMaps::add(int particle, int cell, float delta) {
+void ParticleMaps::change(int particle, int cell, float delta) {
   auto& v = row(maps_.get(), particle)[cell];
-  const int steps = static_cast<int>(std::lround(delta / kStep));
+  const float q = delta / kStep;  // rounded half away from zero, as lround (not a libm call)
+  const int steps = static_cast<int>(q + (q >= 0 ? 0.5f : -0.5f));
   v = static_cast<std::int8_t>(std::clamp(v + steps, -kClamp, kClamp));
-  const int i = geometry_.column(cell), j = geometry_.row(cell);
-  touched_ = {std::min(touched_.lo_i, i), std::min(touched_.lo_j, j), std::max(touched_.hi_i, i),
-              std::max(touched_.hi_j, j)};
 }
 
+void ParticleMaps::mark(int cell) {
+  const int i = geometry_.column(cell), j = geometry_.row(cell);
+  const auto grow = [i, j](OccupancyGrid::Extent& e) {
+    e = {std::min(e.lo_i, i), std::min(e.lo_j, j), std::max(e.hi_i, i), std::max(e.hi_j, j)};
+  };
+  grow(touched_);
+  grow(written_);
+}
+
+void ParticleMaps::add(int particle, int cell, float delta) {
+  change(particle, cell, delta);
+  mark(cell);
+}
+
+// The cells of one ray lie in the box of its first and last cell: only those two are marked.
 void ParticleMaps::add_reading(int particle, double x, double y, double angle, double range_m,
                                const RangerModel& m) {
-  ray::reading(geometry_, x, y, angle, range_m, m,
-               [&](int k, float delta) { add(particle, k, delta); });
+  int first = -1, last = -1;
+  ray::reading(geometry_, x, y, angle, range_m, m, [&](int k, float delta) {
+    change(particle, k, delta);
+    if (first < 0) first = k;
+    last = k;
+  });
+  if (first >= 0) {
+    mark(first);
+    mark(last);
+  }
 }
 
 void ParticleMaps::add_footprint(int particle, double x, double y, double radius_m) {
-  ray::disk(geometry_, x, y, radius_m, [&](int k) {
-    if (row(maps_.get(), particle)[k] > -kClamp) add(particle, k, -OccupancyGrid::kClamp);
+  std::int8_t* map = row(maps_.get(), particle);
+  const int n = ray::disk(geometry_, x, y, radius_m, [&](int k) {
+    if (map[k] > -kClamp) change(particle, k, -OccupancyGrid::kClamp);
   });
+  // The disk's square, clipped to the grid, in the boxes (two corners mark it).
+  const int centre = geometry_.index(x, y), last = geometry_.side() - 1;
+  if (centre < 0) return;
+  const int i = geometry_.column(centre), j = geometry_.row(centre);
+  mark(geometry_.at(std::max(0, i - n), std::max(0, j - n)));
+  mark(geometry_.at(std::min(last, i + n), std::min(last, j + n)));
 }
 
 void ParticleMaps::add_contact(int particle, double x, double y) {
@@ -54,10 +83,17 @@ void ParticleMaps::add_contact(int particle, double x, double y) {
 
 void ParticleMaps::add_target_ray(int particle, double x, double y, double angle,
                                   double distance_m) {
+  int first = -1, last = -1;
   ray::trace(geometry_, x, y, angle, 0, distance_m - 2 * geometry_.cell_m(), [&](int k) {
-    add(particle, k, OccupancyGrid::kTargetRayLogOdds);
+    change(particle, k, OccupancyGrid::kTargetRayLogOdds);
+    if (first < 0) first = k;
+    last = k;
     return true;
   });
+  if (first >= 0) {
+    mark(first);
+    mark(last);
+  }
 }
 
 template <class Row>
@@ -79,6 +115,7 @@ void ParticleMaps::follow(std::span<const int> parents) {
         [&](std::size_t at, std::size_t width) { std::memcpy(to + at, from + at, width); });
   }
   std::swap(maps_, scratch_);
+  copied_ = -1;  // every map may have changed
 }
 
 void ParticleMaps::clear() {
@@ -89,16 +126,18 @@ void ParticleMaps::clear() {
     }
   }
   touched_ = {geometry_.side(), geometry_.side(), -1, -1};
+  written_ = touched_;
+  copied_ = -1;
 }
 
-void ParticleMaps::copy_to(int particle, OccupancyGrid& grid) const {
+void ParticleMaps::copy_to(int particle, OccupancyGrid& grid) {
   const std::int8_t* from = row(maps_.get(), particle);
-  for (int j = touched_.lo_j; j <= touched_.hi_j; ++j) {
-    for (int i = touched_.lo_i; i <= touched_.hi_i; ++i) {
-      const int k = grid.at(i, j);
-      grid.set_log_odds(k, static_cast<float>(from[k]) * kStep);
-    }
-  }
+  const bool again = copied_ == particle && copied_to_ == &grid;
+  grid.assign(again ? written_ : touched_,
+              [from](int k) { return static_cast<float>(from[k]) * kStep; });
+  copied_ = particle;
+  copied_to_ = &grid;
+  written_ = {geometry_.side(), geometry_.side(), -1, -1};
 }
 
 }  // namespace pfnav::mapping

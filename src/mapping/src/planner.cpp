@@ -10,6 +10,14 @@ constexpr float kFar = 1e6f;
 constexpr double kDiagonal = 1.41421356237309515;
 }  // namespace
 
+template <class T>
+void Planner::fill_box(std::vector<T>& cells, OccupancyGrid::Extent box, T value) const {
+  for (int j = box.lo_j; j <= box.hi_j; ++j) {
+    const auto row = cells.begin() + static_cast<std::ptrdiff_t>(j) * side_;
+    std::fill(row + box.lo_i, row + box.hi_i + 1, value);
+  }
+}
+
 Planner::Planner(const OccupancyGrid& grid, CostSpec spec)
     : grid_(grid),
       spec_(spec),
@@ -34,31 +42,29 @@ void Planner::update_costmap() {
   const int margin = static_cast<int>(std::ceil(spec_.inflate_m / grid_.cell_m())) + 2;
   const int i0 = std::max(0, t.lo_i - margin), j0 = std::max(0, t.lo_j - margin);
   const int i1 = std::min(side_ - 1, t.hi_i + margin), j1 = std::min(side_ - 1, t.hi_j + margin);
-  std::fill(distance_.begin(), distance_.end(), kFar);
+  // Only the last box holds distances (elsewhere all are kFar): reset it, not the whole grid.
+  fill_box(distance_, costmap_box_, kFar);
+  costmap_box_ = {i0, j0, i1, j1};
   for (int j = j0; j <= j1; ++j)
-    for (int i = i0; i <= i1; ++i)
-      if (grid_.occupied(grid_.at(i, j))) at(i, j) = 0;
+    for (int i = i0; i <= i1; ++i) at(i, j) = grid_.occupied(grid_.at(i, j)) ? 0 : kFar;
+  // Row by row: the terms from the neighbouring row first (loops without a dependency, which
+  // the compiler vectorises), then the one along the row (serial). The minimum does not depend
+  // on the order its terms are taken in, so this is the classic raster scan's result.
+  const auto n = static_cast<std::size_t>(i1 - i0 + 1);
+  const auto from_row = [n](float* d, const float* other) {
+    for (std::size_t k = 0; k < n; ++k) d[k] = std::min(d[k], other[k] + 3);
+    for (std::size_t k = 1; k < n; ++k) d[k] = std::min(d[k], other[k - 1] + 4);
+    for (std::size_t k = 0; k + 1 < n; ++k) d[k] = std::min(d[k], other[k + 1] + 4);
+  };
   for (int j = j0; j <= j1; ++j) {
-    for (int i = i0; i <= i1; ++i) {
-      float& d = at(i, j);
-      if (i > i0) d = std::min(d, at(i - 1, j) + 3);
-      if (j > j0) {
-        d = std::min(d, at(i, j - 1) + 3);
-        if (i > i0) d = std::min(d, at(i - 1, j - 1) + 4);
-        if (i < i1) d = std::min(d, at(i + 1, j - 1) + 4);
-      }
-    }
+    float* d = &at(i0, j);
+    if (j > j0) from_row(d, &at(i0, j - 1));
+    for (std::size_t k = 1; k < n; ++k) d[k] = std::min(d[k], d[k - 1] + 3);
   }
   for (int j = j1; j >= j0; --j) {
-    for (int i = i1; i >= i0; --i) {
-      float& d = at(i, j);
-      if (i < i1) d = std::min(d, at(i + 1, j) + 3);
-      if (j < j1) {
-        d = std::min(d, at(i, j + 1) + 3);
-        if (i < i1) d = std::min(d, at(i + 1, j + 1) + 4);
-        if (i > i0) d = std::min(d, at(i - 1, j + 1) + 4);
-      }
-    }
+    float* d = &at(i0, j);
+    if (j < j1) from_row(d, &at(i0, j + 1));
+    for (std::size_t k = n - 1; k > 0; --k) d[k - 1] = std::min(d[k - 1], d[k] + 3);
   }
 }
 
@@ -67,12 +73,20 @@ double Planner::clearance(int cell) const {
 }
 
 void Planner::plan_from(double x, double y) {
-  std::fill(cost_.begin(), cost_.end(), kInfinity);
-  std::fill(parent_.begin(), parent_.end(), -1);
-  std::fill(heap_at_.begin(), heap_at_.end(), -1);
+  // The search writes only within the known cells and their neighbours (the touched box and
+  // one cell more): the last search's box is all there is to reset.
+  fill_box(cost_, plan_box_, kInfinity);
+  fill_box(parent_, plan_box_, -1);
+  fill_box(heap_at_, plan_box_, -1);
+  plan_box_ = kNoBox;
   heap_.clear();
   start_ = grid_.index(x, y);
   if (start_ < 0) return;
+  const auto t = grid_.touched();
+  const int si = grid_.column(start_), sj = grid_.row(start_);
+  plan_box_ = {std::max(0, std::min(t.lo_i, si) - 1), std::max(0, std::min(t.lo_j, sj) - 1),
+               std::min(side_ - 1, std::max(t.hi_i, si) + 1),
+               std::min(side_ - 1, std::max(t.hi_j, sj) + 1)};
   const auto less = [&](int a, int b) { return cost_to(a) < cost_to(b); };
   const auto place = [&](std::size_t k, int c) {
     heap_[k] = c;
@@ -198,40 +212,51 @@ bool Planner::goal_cell(int c) const {
 }
 
 Goal Planner::best_goal() {
-  std::fill(cluster_.begin(), cluster_.end(), -1);
+  // Goal cells are free, so within the touched box; so is every cluster.
+  fill_box(cluster_, cluster_box_, -1);
+  const auto t = grid_.touched();
+  cluster_box_ = t;
   Goal best;
   double best_score = -kInfinity;
   const double cell = grid_.cell_m();
-  for (int c = 0; c < side_ * side_; ++c) {
-    if (cluster_[static_cast<std::size_t>(c)] != -1 || !goal_cell(c)) continue;
-    // One cluster by breadth-first search over 8-neighbours.
-    queue_.clear();
-    queue_.push_back(c);
-    cluster_[static_cast<std::size_t>(c)] = c;
-    Goal g{c, cost_to(c), 0};
-    for (std::size_t q = 0; q < queue_.size(); ++q) {
-      const int k = queue_[q];
-      ++g.size;
-      if (cost_to(k) < g.cost) g = {k, cost_to(k), g.size};
-      const int i = grid_.column(k), j = grid_.row(k);
-      for (int dj = -1; dj <= 1; ++dj) {
-        for (int di = -1; di <= 1; ++di) {
-          const int a = i + di, b = j + dj;
-          if (a < 0 || b < 0 || a >= side_ || b >= side_) continue;
-          const int n = grid_.at(a, b);
-          if (cluster_[static_cast<std::size_t>(n)] != -1 || !goal_cell(n)) continue;
-          cluster_[static_cast<std::size_t>(n)] = c;
-          queue_.push_back(n);
-        }
+  for (int j = t.lo_j; j <= t.hi_j; ++j) {
+    for (int i = t.lo_i; i <= t.hi_i; ++i) {
+      const int c = grid_.at(i, j);
+      if (cluster_[static_cast<std::size_t>(c)] != -1 || !goal_cell(c)) continue;
+      const Goal g = grow_cluster(c);
+      const double score = spec_.gain_weight * std::sqrt(g.size * cell * cell) * 10 - g.cost;
+      if (score > best_score) {
+        best_score = score;
+        best = g;
       }
-    }
-    const double score = spec_.gain_weight * std::sqrt(g.size * cell * cell) * 10 - g.cost;
-    if (score > best_score) {
-      best_score = score;
-      best = g;
     }
   }
   return best;
+}
+
+Goal Planner::grow_cluster(int c) {
+  // One cluster by breadth-first search over 8-neighbours.
+  queue_.clear();
+  queue_.push_back(c);
+  cluster_[static_cast<std::size_t>(c)] = c;
+  Goal g{c, cost_to(c), 0};
+  for (std::size_t q = 0; q < queue_.size(); ++q) {
+    const int k = queue_[q];
+    ++g.size;
+    if (cost_to(k) < g.cost) g = {k, cost_to(k), g.size};
+    const int i = grid_.column(k), j = grid_.row(k);
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        const int a = i + di, b = j + dj;
+        if (a < 0 || b < 0 || a >= side_ || b >= side_) continue;
+        const int n = grid_.at(a, b);
+        if (cluster_[static_cast<std::size_t>(n)] != -1 || !goal_cell(n)) continue;
+        cluster_[static_cast<std::size_t>(n)] = c;
+        queue_.push_back(n);
+      }
+    }
+  }
+  return g;
 }
 
 void Planner::clear_blacklist() {

@@ -5,6 +5,7 @@
 // every camera frame and every bump updates it; nothing allocates after construction.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -35,8 +36,14 @@ class OccupancyGrid {
 
   int side() const { return side_; }
   double cell_m() const { return cell_; }
-  // The cell of a point (robot frame), or -1 outside the grid.
-  int index(double x, double y) const;
+  // Half the grid's side: cell (0, 0) has its corner at (-half_extent, -half_extent).
+  double half_extent() const { return half_; }
+  // The cell of a point (robot frame), or -1 outside the grid. Inline: every ray step calls it.
+  int index(double x, double y) const {
+    const double fi = std::floor((x + half_) * per_cell_), fj = std::floor((y + half_) * per_cell_);
+    if (!(fi >= 0 && fj >= 0 && fi < side_ && fj < side_)) return -1;
+    return at(static_cast<int>(fi), static_cast<int>(fj));
+  }
   int at(int i, int j) const { return j * side_ + i; }
   double x_of(int i) const { return (i + 0.5) * cell_ - half_; }
   double y_of(int j) const { return (j + 0.5) * cell_ - half_; }
@@ -94,6 +101,25 @@ class OccupancyGrid {
 
   // One cell's evidence replaced (a particle's own map copied in: ParticleMaps).
   void set_log_odds(int cell, float value);
+  // The evidence of every cell of `box` replaced by value_at(cell), in one pass (a particle's
+  // whole map copied in after each frame).
+  template <class ValueAt>
+  void assign(Extent box, ValueAt&& value_at) {
+    if (box.lo_i > box.hi_i || box.lo_j > box.hi_j) return;
+    touched_ = {std::min(touched_.lo_i, box.lo_i), std::min(touched_.lo_j, box.lo_j),
+                std::max(touched_.hi_i, box.hi_i), std::max(touched_.hi_j, box.hi_j)};
+    bool changed = false;
+    for (int j = box.lo_j; j <= box.hi_j; ++j) {
+      for (int i = box.lo_i; i <= box.hi_i; ++i) {
+        const int cell = at(i, j);
+        auto& l = log_odds_[static_cast<std::size_t>(cell)];
+        const float value = std::clamp(static_cast<float>(value_at(cell)), -kClamp, kClamp);
+        changed |= klass(l) != klass(value);
+        l = value;
+      }
+    }
+    changed_ = changed_ || changed;
+  }
 
   static constexpr float kOccupied = 0.6f, kFree = -0.6f, kClamp = 4.0f;
   // A sighting's ray to the target: free floor, though less sure than a footprint.
@@ -101,8 +127,20 @@ class OccupancyGrid {
   static constexpr std::uint8_t kLooks = 2;
 
  private:
-  void add(int cell, float delta);
-  void store(int cell, float value);
+  // Free, unknown, occupied: only a change of class changes a plan.
+  static int klass(float v) { return v > kOccupied ? 1 : (v < kFree ? -1 : 0); }
+  void add(int cell, float delta) {
+    if (cell < 0) return;
+    store(cell, std::clamp(log_odds(cell) + delta, -kClamp, kClamp));
+  }
+  void store(int cell, float value) {
+    auto& l = log_odds_[static_cast<std::size_t>(cell)];
+    const int i = column(cell), j = row(cell);
+    touched_ = {std::min(touched_.lo_i, i), std::min(touched_.lo_j, j),
+                std::max(touched_.hi_i, i), std::max(touched_.hi_j, j)};
+    if (klass(l) != klass(value)) changed_ = true;
+    l = value;
+  }
 
   double cell_, half_, per_cell_;
   int side_;

@@ -36,8 +36,10 @@ class ParticleMaps {
   void follow(std::span<const int> parents);
   // Every map unknown again.
   void clear();
-  // The grid takes `particle`'s map (its looked-at layer stays).
-  void copy_to(int particle, OccupancyGrid& grid) const;
+  // The grid takes `particle`'s map (its looked-at layer stays). The grid's evidence must come
+  // from copy_to alone: when it last took the same particle's map and no resampling or clear()
+  // came between, only the cells written since are copied.
+  void copy_to(int particle, OccupancyGrid& grid);
 
   static constexpr float kStep = 0.05f;  // log-odds per byte step
 
@@ -52,7 +54,9 @@ class ParticleMaps {
   const std::int8_t* row(const std::int8_t* base, int particle) const {
     return base + static_cast<std::size_t>(particle) * cells_;
   }
-  void add(int particle, int cell, float delta);
+  void add(int particle, int cell, float delta);  // change() and mark()
+  void change(int particle, int cell, float delta);
+  void mark(int cell);  // the cell is in the touched and the written box
   // row_at(offset, width) for each row of the part any map has touched.
   template <class Row>
   void each_touched_row(Row&& row_at) const;
@@ -62,6 +66,10 @@ class ParticleMaps {
   std::size_t cells_;
   Cells maps_, scratch_;
   OccupancyGrid::Extent touched_;
+  // The cells written since the last copy_to, and what that copy was.
+  OccupancyGrid::Extent written_;
+  const OccupancyGrid* copied_to_ = nullptr;
+  int copied_ = -1;
 };
 
 }  // namespace pfnav::mapping

@@ -70,6 +70,10 @@ class Planner {
  private:
   bool goal_cell(int cell) const;
   bool open_unknown(int i, int j) const;
+  // The cluster of goal cells around `cell` (8-neighbours), with its cheapest cell.
+  Goal grow_cluster(int cell);
+  template <class T>
+  void fill_box(std::vector<T>& cells, OccupancyGrid::Extent box, T value) const;
 
   const OccupancyGrid& grid_;
   CostSpec spec_;
@@ -81,6 +85,10 @@ class Planner {
   std::vector<int> cluster_, queue_;
   std::vector<std::uint8_t> blacklisted_;
   int start_ = -1;
+  // The parts of the arrays the last costmap, search and clustering wrote (the rest holds the
+  // initial values): each resets only its own box.
+  static constexpr OccupancyGrid::Extent kNoBox{0, 0, -1, -1};
+  OccupancyGrid::Extent costmap_box_ = kNoBox, plan_box_ = kNoBox, cluster_box_ = kNoBox;
 };
 
 }  // namespace pfnav::mapping

@@ -5,24 +5,53 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pfnav::mapping::ray {
 
-// Calls visit(cell) once for every cell of `grid` the segment from (x, y) along `angle` crosses
-// from `skip` to `length` (half-cell steps: none is missed); stops when the segment leaves the
-// grid or visit returns false.
+// Calls visit(cell, t) for every cell of `grid` the segment from (x, y) along `angle` crosses
+// from `skip` to `length`, in order, with t the distance at which the segment enters it (skip
+// for the first): the cell-by-cell traversal of Amanatides & Woo (1987), no cell missed or
+// visited twice. Stops when the segment leaves the grid or visit returns false.
+template <class Grid, class Visit>
+void cells_along(const Grid& grid, double x, double y, double angle, double skip, double length,
+                 Visit&& visit) {
+  if (!(skip < length)) return;
+  const double c = std::cos(angle), s = std::sin(angle), per_cell = 1 / grid.cell_m();
+  const double gx = (x + skip * c + grid.half_extent()) * per_cell;
+  const double gy = (y + skip * s + grid.half_extent()) * per_cell;
+  const double fi = std::floor(gx), fj = std::floor(gy);
+  const int side = grid.side();
+  if (!(fi >= 0 && fj >= 0 && fi < side && fj < side)) return;
+  int i = static_cast<int>(fi), j = static_cast<int>(fj);
+  const int di = c > 0 ? 1 : -1, dj = s > 0 ? 1 : -1;
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  // Distances along the segment between column (row) boundaries, and to the next one.
+  const double across_i = c != 0 ? grid.cell_m() / std::fabs(c) : kNever;
+  const double across_j = s != 0 ? grid.cell_m() / std::fabs(s) : kNever;
+  double next_i = c != 0 ? skip + (c > 0 ? fi + 1 - gx : gx - fi) * across_i : kNever;
+  double next_j = s != 0 ? skip + (s > 0 ? fj + 1 - gy : gy - fj) * across_j : kNever;
+  double t = skip;
+  for (;;) {
+    if (!visit(j * side + i, t)) return;
+    if (next_i < next_j) {
+      t = next_i;
+      next_i += across_i;
+      i += di;
+    } else {
+      t = next_j;
+      next_j += across_j;
+      j += dj;
+    }
+    if (t >= length || i < 0 || j < 0 || i >= side || j >= side) return;
+  }
+}
+
+// visit(cell) for each cell cells_along() crosses.
 template <class Grid, class Visit>
 void trace(const Grid& grid, double x, double y, double angle, double skip, double length,
            Visit&& visit) {
-  const double step = grid.cell_m() / 2, c = std::cos(angle), s = std::sin(angle);
-  int last = -2;
-  for (double t = skip; t < length; t += step) {
-    const int k = grid.index(x + t * c, y + t * s);
-    if (k < 0) return;
-    if (k == last) continue;
-    last = k;
-    if (!visit(k)) return;
-  }
+  cells_along(grid, x, y, angle, skip, length, [&](int k, double) { return visit(k); });
 }
 
 // One IR reading of `range_m` from a sensor at (x, y) along `angle`: add(cell, delta) for each
@@ -52,19 +81,25 @@ void reading(const Grid& grid, double x, double y, double angle, double range_m,
   }
 }
 
-// visit(cell) for every cell whose centre-offset from (x, y) is within `radius_m`.
+// visit(cell) for every cell whose offset (in whole cells) from the cell of (x, y) is within
+// `radius_m`; nothing when (x, y) is off the grid. Returns the offset's bound, in cells.
 template <class Grid, class Visit>
-void disk(const Grid& grid, double x, double y, double radius_m, Visit&& visit) {
+int disk(const Grid& grid, double x, double y, double radius_m, Visit&& visit) {
   const double cell = grid.cell_m();
   const int n = static_cast<int>(std::ceil(radius_m / cell));
+  const int centre = grid.index(x, y), side = grid.side();
+  if (centre < 0) return n;
+  const int ci = centre % side, cj = centre / side;
+  const double r2 = radius_m * radius_m;
   for (int dj = -n; dj <= n; ++dj) {
     for (int di = -n; di <= n; ++di) {
-      const double px = x + di * cell, py = y + dj * cell;
-      if (std::hypot(px - x, py - y) > radius_m) continue;
-      const int k = grid.index(px, py);
-      if (k >= 0) visit(k);
+      const double dx = di * cell, dy = dj * cell;
+      const int i = ci + di, j = cj + dj;
+      if (dx * dx + dy * dy > r2 || i < 0 || j < 0 || i >= side || j >= side) continue;
+      visit(j * side + i);
     }
   }
+  return n;
 }
 
 // What a beam from (x, y) along `angle` should read on a map whose cells are told apart by
@@ -74,15 +109,15 @@ void disk(const Grid& grid, double x, double y, double radius_m, Visit&& visit) 
 template <class Grid, class Klass>
 double expected_range(const Grid& grid, double x, double y, double angle, double max_m,
                       Klass&& klass) {
-  const double step = grid.cell_m() / 2, c = std::cos(angle), s = std::sin(angle);
-  for (double t = 0; t < max_m; t += step) {
-    const int k = grid.index(x + t * c, y + t * s);
-    if (k < 0) return t;
+  const double least = grid.cell_m() / 2;
+  double range = max_m;  // also when the beam leaves the grid first (never within a beam's reach)
+  cells_along(grid, x, y, angle, 0, max_m, [&](int k, double t) {
     const int kind = klass(k);
-    if (kind > 0) return t;
-    if (kind == 0) return -std::max(t, step);
-  }
-  return max_m;
+    if (kind > 0) range = t + least;  // the surface is, on average, half a cell in
+    if (kind == 0) range = -std::max(t, least);
+    return kind < 0;
+  });
+  return range;
 }
 
 }  // namespace pfnav::mapping::ray
