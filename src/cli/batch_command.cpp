@@ -383,6 +383,8 @@ void add_batch_command(CLI::App& app, int& exit_code) {
       out << std::flush;
       if (!out) throw InputError(Diagnostic{o->out, {}, "io", "cannot append to the file", {}});
     }
+    // The files are read once for the whole batch (a bad one fails here, before any run).
+    if (o->link.empty() && !to_run.empty()) o->run.inputs = supervisor::load_inputs(o->run);
     std::atomic<std::size_t> next{0};
     std::exception_ptr error;
     std::mutex mutex;

@@ -102,6 +102,22 @@ TEST(MapNavigation, MapNavigatedRunsReplay) {
   EXPECT_NE(replayed.mismatch.find("the map changed"), std::string::npos) << replayed.mismatch;
 }
 
+// A batch reads its files once (RunOptions::inputs): each run built from them is the run that
+// reads them itself, whatever ran before it from the same inputs.
+TEST(MapNavigation, RunsFromFilesReadOnceAreTheRunsThatReadThem) {
+  RunOptions o;
+  o.mission = "map";
+  o.world = "config2";
+  o.faults = "paper";
+  RunOptions shared = o;
+  shared.inputs = load_inputs(o);
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    o.seed = shared.seed = seed;
+    const auto alone = run_mission(o), read_once = run_mission(shared);
+    EXPECT_EQ(run_json(alone), run_json(read_once)) << seed;
+  }
+}
+
 TEST(MapNavigation, AnArenaSearchedWithoutSeeingTheTargetEndsTheRun) {
   TempDir dir;
   // The bioloid body with a camera that filters out every region: the target is never seen.

@@ -16,13 +16,18 @@ std::string shipped_model(const std::string& file) {
   return std::string(PFNAV_SOURCE_DIR) + "/models/" + file;
 }
 
-MissionModels::MissionModels(const std::string& mission_name_or_path)
+MissionSources::MissionSources(const std::string& mission_name_or_path)
     : mission(read_mission_file(resolve_mission(mission_name_or_path))),
       ir(perception::read_ir_calibration(shipped_model("ir-calibration.csv"))),
       fis_path(fis_of(mission)),
-      navigator(read_named_file(mission, "fis", fis_path, mission.fis_at,
-                                [](const std::string& p) { return fuzzy::read_fll_file(p); }),
-                fis_path,
+      fis(read_named_file(mission, "fis", fis_path, mission.fis_at,
+                          [](const std::string& p) { return fuzzy::read_fll_file(p); })) {}
+
+MissionModels::MissionModels(const MissionSources& s)
+    : mission(s.mission),
+      ir(s.ir),
+      fis_path(s.fis_path),
+      navigator(s.fis, fis_path,
                 mission.fis_paper_semantics ? fuzzy::WeightedSemantics::kPerTerm
                                             : fuzzy::WeightedSemantics::kPerRule) {}
 

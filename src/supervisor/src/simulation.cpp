@@ -183,12 +183,16 @@ SimulationSetup load_setup(const RunOptions& o) {
   return s;
 }
 
+std::shared_ptr<const RunInputs> load_inputs(const RunOptions& o) {
+  return std::make_shared<const RunInputs>(RunInputs{MissionSources(o.mission), load_setup(o)});
+}
+
 // Everything one mission needs, in the order it is built (members refer to earlier ones).
 struct MissionRun::Impl {
   explicit Impl(const RunOptions& o)
       : options(o),
-        models(o.mission),
-        setup(load_setup(o)),
+        models(o.inputs ? o.inputs->models : MissionSources(o.mission)),
+        setup(o.inputs ? o.inputs->setup : load_setup(o)),
         body(setup.body, setup.world, o.seed),
         simulated(body),
         rc100(setup.link.enabled && !o.robot

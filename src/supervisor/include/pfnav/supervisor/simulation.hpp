@@ -10,11 +10,14 @@
 
 #include "pfnav/mapping/mapper.hpp"
 #include "pfnav/robot/body_params.hpp"
+#include "pfnav/supervisor/mission_models.hpp"
 #include "pfnav/supervisor/robot_port.hpp"
 #include "pfnav/world/svg.hpp"
 #include "pfnav/world/world.hpp"
 
 namespace pfnav::supervisor {
+
+struct RunInputs;
 
 struct RunOptions {
   std::string mission = "robust";  // a mission file or shipped name
@@ -33,6 +36,10 @@ struct RunOptions {
   // The result carries a picture of the map at the end (RunResult::map_cells, last_plan) for
   // --svg; off in batches (it costs a plan over the whole grid).
   bool map_picture = false;
+  // The mission, world, body and fault files as load_inputs() read them for these options:
+  // a batch reads its files once, not once a run (they were most of a short run's time).
+  // When set, the names above are not read again.
+  std::shared_ptr<const RunInputs> inputs;
 };
 
 struct TrajectoryPoint {
@@ -116,6 +123,13 @@ struct SimulationSetup {
   SimulatedLink link;  // the fault profile's (a simulated run only; over a link, the link's)
 };
 SimulationSetup load_setup(const RunOptions& options);
+
+// Everything a run reads from files, read once (RunOptions::inputs); each run copies it.
+struct RunInputs {
+  MissionSources models;
+  SimulationSetup setup;
+};
+std::shared_ptr<const RunInputs> load_inputs(const RunOptions& options);  // InputError
 
 // A fault profile (models/faults-NAME.yaml): what it sets in a body's parameters, and the link
 // a simulated run goes through.
