@@ -178,7 +178,8 @@ TEST(SimulatedLink, ARefusedWalkMovesNothingInTheDeadReckoning) {
 TEST(SimulatedLink, AFallWhoseStatusIsLostIsLearntFromTheRefusals) {
   RunOptions o;
   o.world = "config1";  // the robust mission: it has the get-up places
-  o.faults = profile_file("lost-falls", "name: lost-falls\nfalls: { per_step: 1 }\nlink: { loss: 0.5 }\n");
+  o.faults =
+      profile_file("lost-falls", "name: lost-falls\nfalls: { per_step: 1 }\nlink: { loss: 0.5 }\n");
   int got_up = 0;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     o.seed = seed;

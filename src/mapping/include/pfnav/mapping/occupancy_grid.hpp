@@ -136,8 +136,8 @@ class OccupancyGrid {
   void store(int cell, float value) {
     auto& l = log_odds_[static_cast<std::size_t>(cell)];
     const int i = column(cell), j = row(cell);
-    touched_ = {std::min(touched_.lo_i, i), std::min(touched_.lo_j, j),
-                std::max(touched_.hi_i, i), std::max(touched_.hi_j, j)};
+    touched_ = {std::min(touched_.lo_i, i), std::min(touched_.lo_j, j), std::max(touched_.hi_i, i),
+                std::max(touched_.hi_j, j)};
     if (klass(l) != klass(value)) changed_ = true;
     l = value;
   }
