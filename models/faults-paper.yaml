@@ -9,5 +9,6 @@ name: paper
 falls: { per_step: 0.001, on_bump: 0.1 }
 # The stock RC-100 link (no retransmission), simulated in the robot's time. Ranges: packet loss
 # 1-5 %; outages (link lost) of 0.5-3 s, one every 5-20 s (the notes' 0.5-2 % per frame, read at
-# 10 frames a second); 15 s: how long the PC waits for a motion's status (Rc100Robot's).
+# 10 frames a second); 15 s: the longest the PC waits for a motion's status (it waits twice the
+# motion's nominal duration and a second: robot::status_wait_s, as Rc100Robot does).
 link: { loss: 0.03, outage_every_s: 12.5, outage_s: 1.75, status_timeout_s: 15 }

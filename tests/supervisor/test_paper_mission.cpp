@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -13,6 +14,7 @@
 #include <sstream>
 
 #include "pfnav/common/diagnostic.hpp"
+#include "pfnav/robot/body.hpp"
 #include "pfnav/supervisor/mission.hpp"
 #include "pfnav/supervisor/simulation.hpp"
 
@@ -152,9 +154,12 @@ TEST(SimulatedLink, ALinkThatLosesEverythingLeavesTheRobotStandingAndCostsTheTim
   EXPECT_DOUBLE_EQ(r.path_m, 0);  // no command ever reached the body
   EXPECT_GT(stat(r, "commands_lost"), 0);
   EXPECT_EQ(stat(r, "statuses_lost"), 0);
-  // Each lost command costs the 15 s status timeout.
+  // Each lost command costs the wait for its motion's status: twice its nominal duration and a
+  // second (robot::status_wait_s), never the 15 s of the longest; at least 1 s, so the number
+  // of commands fits in the time.
   EXPECT_GE(r.sim_time_s, 900);
-  EXPECT_LE(stat(r, "commands_lost"), 900 / 15 + 3);  // a cycle may send more than one
+  EXPECT_GT(stat(r, "commands_lost"), 900 / 15 + 3);
+  EXPECT_LE(stat(r, "commands_lost"), 900 / 1 + 3);
 }
 
 // A fallen robot refuses its walks; over the RC-100 link the refusal arrives as a status, and
@@ -189,6 +194,25 @@ TEST(SimulatedLink, AFallWhoseStatusIsLostIsLearntFromTheRefusals) {
   }
   std::filesystem::remove(o.faults);
   EXPECT_EQ(got_up, 8);
+}
+
+TEST(SimulatedLink, ThePcWaitsForAStatusAsLongAsTheMotionShouldTake) {
+  const robot::MotionTimes m;
+  EXPECT_DOUBLE_EQ(robot::nominal_duration_s(m, {robot::Motion::kWalkShort, 0}), m.step_s);
+  EXPECT_DOUBLE_EQ(robot::nominal_duration_s(m, {robot::Motion::kWalkLong, 0}),
+                   std::round(m.walk_long_m / m.step_m) * m.step_s);
+  EXPECT_DOUBLE_EQ(robot::nominal_duration_s(m, {robot::Motion::kTurnLeft, 30}),
+                   30 / m.turn_deg_per_s);
+  EXPECT_DOUBLE_EQ(robot::status_wait_s(m, {robot::Motion::kWalkShort, 0}, 15), 2 * m.step_s + 1);
+  EXPECT_DOUBLE_EQ(robot::status_wait_s(m, {robot::Motion::kGetUp, 0}, 15), 15);  // the longest
+  // In a mission over a lossy link, every wait is at most the longest one.
+  RunOptions o;
+  o.world = "config1";
+  o.faults = profile_file("waits", "name: waits\nlink: { loss: 0.2, status_timeout_s: 15 }\n");
+  const auto r = run_mission(o);
+  std::filesystem::remove(o.faults);
+  EXPECT_GT(stat(r, "commands_lost") + stat(r, "statuses_lost"), 0);
+  EXPECT_TRUE(r.success) << r.outcome;  // the losses cost seconds, not quarter minutes
 }
 
 TEST(SimulatedLink, LossesAndOutagesAreReproducibleBySeedAndCounted) {

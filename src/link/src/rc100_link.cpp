@@ -86,7 +86,10 @@ robot::Outcome Rc100Robot::execute(const robot::Command& c) {
   status_seen_ = false;
   send_word(pfl_rc100_command_word(&w));  // once: a resent command might run twice
   if (c.motion == robot::Motion::kPanCamera) pan_deg_ = std::clamp(c.angle_deg, -90.0, 90.0);
-  const auto end = Clock::now() + status_timeout_ / static_cast<long>(std::max(1.0, speed_));
+  const auto wait = std::chrono::duration<double>(
+      robot::status_wait_s(motions_, c, std::chrono::duration<double>(status_timeout_).count()));
+  const auto end =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(wait / std::max(speed_, 1e-3));
   while (!status_seen_ && Clock::now() < end) pump(std::chrono::milliseconds(2));
   if (!status_seen_) {
     robot::Outcome refused;

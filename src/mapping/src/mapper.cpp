@@ -45,10 +45,9 @@ void Mapper::start(double footprint_radius_m) {
 }
 
 void Mapper::refresh() {
-  if (grid_.take_changes()) {
-    stale_ = true;
-    ++updates_;
-  }
+  const auto changes = grid_.take_changes();
+  if (changes.any) ++updates_;
+  if (changes.obstacles) stale_ = true;  // the costmap depends on the obstacles alone
 }
 
 void Mapper::walked(double moved_m, int steps, bool measured) {

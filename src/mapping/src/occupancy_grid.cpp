@@ -19,9 +19,9 @@ OccupancyGrid::OccupancyGrid(GridSpec spec)
   touched_ = {side_, side_, -1, -1};
 }
 
-bool OccupancyGrid::take_changes() {
-  const bool c = changed_;
-  changed_ = false;
+OccupancyGrid::Changes OccupancyGrid::take_changes() {
+  const Changes c = changes_;
+  changes_ = {};
   return c;
 }
 
@@ -42,7 +42,7 @@ void OccupancyGrid::clear() {
   std::fill(log_odds_.begin(), log_odds_.end(), 0.0f);
   touched_ = {side_, side_, -1, -1};
   forget_looks();
-  changed_ = true;
+  changes_ = {true, true};
 }
 
 void OccupancyGrid::add_footprint(double x, double y, double radius_m) {

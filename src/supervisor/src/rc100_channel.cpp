@@ -50,15 +50,16 @@ robot::Outcome Rc100Channel::execute(const robot::Command& c) {
   robot::Outcome refused;
   refused.refused = true;
   const double sent = body_.time_s();
+  const double wait = robot::status_wait_s(body_.params().motion, c, link_.status_timeout_s);
   if (lost()) {  // the robot never heard it
     ++commands_lost_;
-    body_.wait(link_.status_timeout_s);
+    body_.wait(wait);
     return refused;
   }
   auto o = body_.execute(c);
   if (lost()) {  // it ran, but the PC does not know
     ++statuses_lost_;
-    body_.wait(std::max(0.0, sent + link_.status_timeout_s - body_.time_s()));
+    body_.wait(std::max(0.0, sent + wait - body_.time_s()));
     return refused;
   }
   // A received refusal says the robot lies on the floor (the only reason it refuses): the

@@ -3,8 +3,10 @@
 // the supervisor and the simulated body, in the robot's simulated time: a run stays as fast
 // and as reproducible (by its seed) as one without a link. It does what Rc100Robot and
 // Rc100Emulator (src/link) do over a real transport: a command is one packet, sent once; its
-// answer is one status packet; when either is lost the PC waits out the status timeout and
-// takes the motion as refused (a lost status: it ran all the same); a walk's length is the
+// answer is one status packet; when either is lost the PC waits for it as long as the motion
+// should take (robot::status_wait_s, at most the status timeout) and takes the motion as
+// refused (a lost status: it ran all the same); a refusal it receives says the robot is down;
+// a walk's length is the
 // nominal one (the Task program cannot measure it); sensors come as packets of their own, and
 // during an outage the PC keeps the last values it got. Packets are lost in outages (a link
 // lost for seconds, beginning at random) and, outside them, each with a fixed probability.

@@ -6,7 +6,8 @@
 // `pfnav robot --protocol rc100`.
 //
 // What this mode cannot do (no sequence numbers, no CRC, no acknowledgements): a lost command is
-// reported refused after a timeout and never resent (a resent one might run twice); a lost
+// reported refused after a wait (twice the motion's nominal duration and a second, at most the
+// status timeout: robot::status_wait_s) and never resent (a resent one might run twice); a lost
 // status makes a motion look refused; a sensor snapshot is five packets and can tear; the
 // distance walked is the motion's nominal length; there is no watchdog.
 

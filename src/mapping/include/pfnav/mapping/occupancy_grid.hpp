@@ -63,8 +63,12 @@ class OccupancyGrid {
   void forget_looks();
   // Forget everything: unknown and unsearched again.
   void clear();
-  // Changes since the last take_changes(): the costmap recomputes only then.
-  bool take_changes();
+  // Changes of a cell's class (free, unknown, occupied) since the last take_changes(), and
+  // whether any was into or out of occupied (the costmap recomputes only then).
+  struct Changes {
+    bool any = false, obstacles = false;
+  };
+  Changes take_changes();
   // The columns and rows that have ever held evidence (inclusive; empty when lo > hi): the
   // rest of the grid is unknown and empty, and the costmap need not look there.
   struct Extent {
@@ -96,7 +100,7 @@ class OccupancyGrid {
             occupied_at(x_of(i), y_of(j)) ? kClamp : -kClamp;
     std::fill(looked_.begin(), looked_.end(), std::uint8_t{0});
     touched_ = {0, 0, side_ - 1, side_ - 1};
-    changed_ = true;
+    changes_ = {true, true};
   }
 
   // One cell's evidence replaced (a particle's own map copied in: ParticleMaps).
@@ -108,17 +112,19 @@ class OccupancyGrid {
     if (box.lo_i > box.hi_i || box.lo_j > box.hi_j) return;
     touched_ = {std::min(touched_.lo_i, box.lo_i), std::min(touched_.lo_j, box.lo_j),
                 std::max(touched_.hi_i, box.hi_i), std::max(touched_.hi_j, box.hi_j)};
-    bool changed = false;
+    bool changed = false, obstacles = false;
     for (int j = box.lo_j; j <= box.hi_j; ++j) {
       for (int i = box.lo_i; i <= box.hi_i; ++i) {
         const int cell = at(i, j);
         auto& l = log_odds_[static_cast<std::size_t>(cell)];
         const float value = std::clamp(static_cast<float>(value_at(cell)), -kClamp, kClamp);
         changed |= klass(l) != klass(value);
+        obstacles |= (l > kOccupied) != (value > kOccupied);
         l = value;
       }
     }
-    changed_ = changed_ || changed;
+    changes_.any = changes_.any || changed;
+    changes_.obstacles = changes_.obstacles || obstacles;
   }
 
   static constexpr float kOccupied = 0.6f, kFree = -0.6f, kClamp = 4.0f;
@@ -138,7 +144,8 @@ class OccupancyGrid {
     const int i = column(cell), j = row(cell);
     touched_ = {std::min(touched_.lo_i, i), std::min(touched_.lo_j, j), std::max(touched_.hi_i, i),
                 std::max(touched_.hi_j, j)};
-    if (klass(l) != klass(value)) changed_ = true;
+    if (klass(l) != klass(value)) changes_.any = true;
+    if ((l > kOccupied) != (value > kOccupied)) changes_.obstacles = true;
     l = value;
   }
 
@@ -149,7 +156,7 @@ class OccupancyGrid {
   std::vector<std::uint8_t> looked_;
   std::vector<std::uint32_t> seen_in_frame_;  // the camera frame that last counted the cell
   std::uint32_t frame_ = 0;
-  bool changed_ = true;
+  Changes changes_{true, true};
 };
 
 }  // namespace pfnav::mapping

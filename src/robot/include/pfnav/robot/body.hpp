@@ -45,6 +45,15 @@ struct Command {
   double angle_deg = 0;
 };
 
+// How long a motion takes as the body file says, without noise or mishap: what a PC can expect
+// before the motion's status arrives. A pan is taken at its longest (a half turn of the camera).
+double nominal_duration_s(const MotionTimes& m, const Command& c);
+// How long a PC waits for a motion's status before it takes the command or its status as lost
+// (the stock RC-100 link resends nothing): twice the nominal duration and a second, never
+// longer than `longest_s`. A fixed wait as long as the longest motion made every lost 5 cm
+// walk cost 15 s (docs/navigation.md).
+double status_wait_s(const MotionTimes& m, const Command& c, double longest_s);
+
 struct Outcome {
   double duration_s = 0;
   double moved_m = 0;
