@@ -72,6 +72,20 @@ TEST(MonitorApi, StepAndFireChangeTheState) {
   ASSERT_EQ(s.control({{"command", "fault"}, {"fault", "fall"}})->status, 200);
   ASSERT_EQ(s.control({{"command", "speed"}, {"speed", 5}})->status, 200);
   EXPECT_EQ(json::parse(c.Get("/api/state")->body)["speed"], 5.0);
+  EXPECT_TRUE(fresh["map"].is_null());  // the robust mission keeps no map
+}
+
+TEST(MonitorApi, AMapMissionsStateCarriesItsMap) {
+  auto run = Served::options();
+  run.mission = "map";
+  Served s({}, 1000, run);
+  for (int k = 0; k < 20; ++k) ASSERT_EQ(s.control({{"command", "step"}})->status, 200);
+  const auto state = json::parse(s.client().Get("/api/state")->body);
+  const auto& map = state["map"];
+  ASSERT_TRUE(map.is_object());
+  const auto cells = map["cells"].get<std::string>();
+  EXPECT_EQ(cells.size(), map["columns"].get<std::size_t>() * map["rows"].get<std::size_t>());
+  EXPECT_NE(cells.find('.'), std::string::npos);
 }
 
 TEST(MonitorApi, BadRequestsGetA4xxWithAReason) {

@@ -5,6 +5,8 @@
 // limit; --oracle-map needs a mission map.
 
 #include <gtest/gtest.h>
+#include <cmath>
+#include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
@@ -100,6 +102,33 @@ TEST(MapNavigation, MapNavigatedRunsReplay) {
   const auto replayed = replay_log(path);
   EXPECT_FALSE(replayed.matches);
   EXPECT_NE(replayed.mismatch.find("the map changed"), std::string::npos) << replayed.mismatch;
+}
+
+// The compact map the monitor serves: one character a cell over the part with evidence.
+TEST(MapNavigation, TheMapIsServedOneCharacterACell) {
+  RunOptions o;
+  o.mission = "map";
+  o.world = "config2";
+  MissionRun run(o);
+  for (int k = 0; k < 40 && run.step(); ++k) {
+  }
+  const auto j = nlohmann::json::parse(run.map_json());
+  const auto cells = j.at("cells").get<std::string>();
+  ASSERT_GT(j.at("columns").get<int>(), 10);
+  EXPECT_EQ(cells.size(), static_cast<std::size_t>(j["columns"].get<int>() * j["rows"].get<int>()));
+  EXPECT_EQ(cells.find_first_not_of("?.,#"), std::string::npos);
+  EXPECT_NE(cells.find('#'), std::string::npos);  // walls seen
+  EXPECT_NE(cells.find('.'), std::string::npos);  // floor crossed
+  EXPECT_DOUBLE_EQ(j.at("cell_m").get<double>(), 0.04);
+  EXPECT_DOUBLE_EQ(j.at("frame")[0].get<double>(), run.world().start().x);
+  // The start is free floor: the cell under the corner-relative origin.
+  const auto corner = j.at("corner");
+  const int c = static_cast<int>(std::floor(-corner[0].get<double>() / 0.04));
+  const int r = static_cast<int>(std::floor(-corner[1].get<double>() / 0.04));
+  const char at_start = cells[static_cast<std::size_t>(r * j["columns"].get<int>() + c)];
+  EXPECT_TRUE(at_start == '.' || at_start == ',') << at_start;
+  RunOptions robust;
+  EXPECT_EQ(MissionRun(robust).map_json(), "null");
 }
 
 // A batch reads its files once (RunOptions::inputs): each run built from them is the run that

@@ -236,6 +236,11 @@ std::string LiveMission::summary_json() const {
   return supervisor::run_json(run_->result());
 }
 
+std::string LiveMission::map_json() const {
+  std::lock_guard lock(run_mutex_);
+  return run_->map_json();
+}
+
 std::string LiveMission::world_name() const {
   std::lock_guard lock(run_mutex_);
   return run_->world().name();

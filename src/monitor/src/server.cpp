@@ -232,6 +232,7 @@ void MonitorServer::routes() {
     j["running"] = mission_.running();
     j["speed"] = mission_.speed();
     j["world"] = mission_.world_name();
+    j["map"] = nlohmann::json::parse(mission_.map_json());
     res.set_content(j.dump(), "application/json");
   });
   s.Get("/api/events", [this](const httplib::Request&, httplib::Response& res) {

@@ -405,6 +405,38 @@ std::string MissionRun::state_json() const {
   return impl_->state_json();
 }
 
+std::string MissionRun::map_json() const {
+  const auto& ctx = impl_->ctx;
+  if (!ctx.map) return "null";
+  const auto& g = ctx.map->grid();
+  const auto box = g.touched();
+  nlohmann::json j;
+  const auto& start = impl_->setup.world.start();
+  j["cell_m"] = g.cell_m();
+  // The map's frame is the robot's at the start: its origin and heading in the world.
+  j["frame"] = {start.x, start.y, start.heading};
+  std::string cells;
+  if (box.lo_i <= box.hi_i && box.lo_j <= box.hi_j) {
+    // The box's lower-left corner in the map's frame.
+    j["corner"] = {g.x_of(box.lo_i) - g.cell_m() / 2, g.y_of(box.lo_j) - g.cell_m() / 2};
+    j["columns"] = box.hi_i - box.lo_i + 1;
+    j["rows"] = box.hi_j - box.lo_j + 1;
+    cells.reserve(static_cast<std::size_t>(j["columns"].get<int>() * j["rows"].get<int>()));
+    for (int r = box.lo_j; r <= box.hi_j; ++r) {
+      for (int c = box.lo_i; c <= box.hi_i; ++c) {
+        const int k = g.at(c, r);
+        cells += g.occupied(k) ? '#' : !g.free(k) ? '?' : g.looked(k) ? ',' : '.';
+      }
+    }
+  } else {
+    j["corner"] = {0.0, 0.0};
+    j["columns"] = 0;
+    j["rows"] = 0;
+  }
+  j["cells"] = cells;
+  return j.dump();
+}
+
 bool MissionRun::fire(const std::string& transition_id) {
   const auto& net = impl_->supervisor->net();
   for (std::uint32_t t = 0; t < net.transition_count(); ++t) {

@@ -66,6 +66,8 @@ class LiveMission {
   std::string net_json() const;
   std::string summary_json() const;
   std::string world_name() const;
+  // The robot's map now (MissionRun::map_json): "null" without one.
+  std::string map_json() const;
   // The arena: {"name", "width", "height", "obstacles": [[[x, y], ...]], "target", "start"}.
   std::string world_json() const;
 

@@ -100,6 +100,11 @@ class MissionRun {
   const world::World& world() const;
   // The last cycle as a JSON object with the keys of a log line (docs/cli.md).
   std::string state_json() const;
+  // The robot's map now, compact (the monitor's /api/state "map"; docs/monitor.md): the part of
+  // the grid with evidence, one character a cell, row after row from the lowest — '?' unknown,
+  // '.' free, ',' free and searched by the camera, '#' occupied — with where it lies in the
+  // world. "null" when the mission keeps no map.
+  std::string map_json() const;
 
  private:
   struct Impl;
