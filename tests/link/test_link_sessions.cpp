@@ -5,8 +5,10 @@
 
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
+
 #include <sys/socket.h>
 #include <unistd.h>
+#include <algorithm>
 
 #include <atomic>
 #include <mutex>
@@ -104,7 +106,11 @@ void a_restarted_pc_completes_a_mission(Transport& robot_end,
   }
   for (int run = 0; run < 2; ++run) {  // and again after a whole mission
     auto next = pc();
-    LinkedRobot linked(*next, LinkOptions{}.scaled(kSpeed));
+    // Given up only after 3 s of wall time: 8 s of robot time at 25× is 0.32 s, which a loaded
+    // CI machine's scheduler alone once exceeded (given_up 1, the mission a success).
+    auto options = LinkOptions{}.scaled(kSpeed);
+    options.give_up = std::max(options.give_up, std::chrono::milliseconds(3000));
+    LinkedRobot linked(*next, options);
     ASSERT_TRUE(linked.connect(milliseconds(2000))) << run;
     const auto r = mission(linked);
     EXPECT_TRUE(r.success) << r.outcome;
