@@ -14,6 +14,7 @@
 #include "pfnav/mapping/occupancy_grid.hpp"
 #include "pfnav/mapping/particle_maps.hpp"
 #include "pfnav/mapping/planner.hpp"
+#include "pfnav/mapping/ray_model.hpp"
 
 namespace pfnav::mapping {
 namespace {
@@ -202,6 +203,15 @@ TEST(Mapper, TheStartIsFreeAndReadingsBuildTheMap) {
   EXPECT_TRUE(m.grid().occupied(m.grid().index(0.0, -0.35)));
   EXPECT_GT(m.updates(), 0);
   EXPECT_LT(m.planner().clearance(m.grid().index(0.45, 0.0)), 0.2);
+}
+
+TEST(Ray, ADirectionTurnedIsTheDirectionOfTheSumOfTheAngles) {
+  for (const double a : {0.0, 0.3, -1.2, 2.9, 4.0})
+    for (const double b : {0.0, kPi / 2, -kPi / 2, 0.7}) {
+      const auto d = ray::Direction::of(a).turned(ray::Direction::of(b));
+      EXPECT_NEAR(d.c, std::cos(a + b), 1e-12);
+      EXPECT_NEAR(d.s, std::sin(a + b), 1e-12);
+    }
 }
 
 TEST(OccupancyGrid, AViewIsWorthTakingUntilItsFloorHasBeenLookedAtTwice) {

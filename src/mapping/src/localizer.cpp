@@ -83,15 +83,19 @@ template <class Klass>
 bool Localizer::weigh_with(const OccupancyGrid& grid, const std::array<Beam, 3>& beams,
                            const RangerModel& model, Klass&& klass) {
   double total = 0;
+  std::array<ray::Direction, 3> turn;
+  for (std::size_t k = 0; k < beams.size(); ++k) turn[k] = ray::Direction::of(beams[k].angle);
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     auto& p = particles_[i];
     const auto of_this = [&](int cell) { return klass(static_cast<int>(i), cell); };
+    const auto heading = ray::Direction::of(p.heading);
     double likelihood = 1;
-    for (const auto& b : beams) {
+    for (std::size_t k = 0; k < beams.size(); ++k) {
+      const auto& b = beams[k];
       if (b.range_m < model.min_m) continue;  // no reading (or the fold-back, never here)
-      const double a = p.heading + b.angle;
-      const double e = ray::expected_range(grid, p.x + b.offset_m * std::cos(a),
-                                           p.y + b.offset_m * std::sin(a), a, model.max_m, of_this);
+      const auto d = heading.turned(turn[k]);
+      const double e = ray::expected_range(grid, p.x + b.offset_m * d.c, p.y + b.offset_m * d.s, d,
+                                           model.max_m, of_this);
       const double reading = std::min(b.range_m, model.max_m);
       likelihood *= kRandomShare + (1 - kRandomShare) * beam_likelihood(e, reading, model);
     }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "pfnav/mapping/ray_model.hpp"
+
 namespace pfnav::mapping {
 
 namespace {
@@ -74,13 +76,17 @@ void Mapper::sensed(const std::array<Beam, 3>& beams) {
   if (own_maps()) {
     // Each particle is weighed against its own map and maps the frame from its own pose.
     if (localizer_.weigh(maps_, grid_, beams, spec_.ranger)) maps_.follow(localizer_.parents());
+    std::array<ray::Direction, 3> turn;
+    for (std::size_t k = 0; k < beams.size(); ++k) turn[k] = ray::Direction::of(beams[k].angle);
     each_particle([&](int p, Pose q) {
       maps_.add_footprint(p, q.x, q.y, radius_);
-      for (const auto& b : beams) {
+      const auto heading = ray::Direction::of(q.heading);
+      for (std::size_t k = 0; k < beams.size(); ++k) {
+        const auto& b = beams[k];
         if (!mapped(b)) continue;
-        const double a = q.heading + b.angle;
-        maps_.add_reading(p, q.x + b.offset_m * std::cos(a), q.y + b.offset_m * std::sin(a), a,
-                          b.range_m, spec_.ranger);
+        const auto d = heading.turned(turn[k]);
+        maps_.add_reading(p, q.x + b.offset_m * d.c, q.y + b.offset_m * d.s, d, b.range_m,
+                          spec_.ranger);
       }
     });
     believe();

@@ -49,10 +49,10 @@ void ParticleMaps::add(int particle, int cell, float delta) {
 }
 
 // The cells of one ray lie in the box of its first and last cell: only those two are marked.
-void ParticleMaps::add_reading(int particle, double x, double y, double angle, double range_m,
+void ParticleMaps::add_reading(int particle, double x, double y, ray::Direction d, double range_m,
                                const RangerModel& m) {
   int first = -1, last = -1;
-  ray::reading(geometry_, x, y, angle, range_m, m, [&](int k, float delta) {
+  ray::reading(geometry_, x, y, d, range_m, m, [&](int k, float delta) {
     change(particle, k, delta);
     if (first < 0) first = k;
     last = k;

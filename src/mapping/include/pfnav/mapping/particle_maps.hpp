@@ -12,6 +12,7 @@
 #include <span>
 
 #include "pfnav/mapping/occupancy_grid.hpp"
+#include "pfnav/mapping/ray_model.hpp"
 
 namespace pfnav::mapping {
 
@@ -26,8 +27,12 @@ class ParticleMaps {
     const int v = row(maps_.get(), particle)[cell];
     return v > kOccupied ? 1 : (v < -kOccupied ? -1 : 0);
   }
-  void add_reading(int particle, double x, double y, double angle, double range_m,
+  void add_reading(int particle, double x, double y, ray::Direction d, double range_m,
                    const RangerModel& m);
+  void add_reading(int particle, double x, double y, double angle, double range_m,
+                   const RangerModel& m) {
+    add_reading(particle, x, y, ray::Direction::of(angle), range_m, m);
+  }
   void add_footprint(int particle, double x, double y, double radius_m);
   void add_contact(int particle, double x, double y);
   void add_target_ray(int particle, double x, double y, double angle, double distance_m);
