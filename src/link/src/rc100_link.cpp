@@ -97,9 +97,7 @@ robot::Outcome Rc100Robot::execute(const robot::Command& c) {
     return refused;
   }
   auto o = rc100_outcome(status_);
-  // A received refusal: the robot lies on the floor, even if the status of its fall was lost.
-  if (o.fell || (o.refused && c.motion != robot::Motion::kGetUp)) fallen_ = true;
-  if (c.motion == robot::Motion::kGetUp && !o.refused) fallen_ = false;
+  fallen_ = robot::down_after(fallen_, c, o);  // a refusal too: the fall's status may be lost
   // The Task program cannot measure the walk: assume the nominal one.
   if (const double nominal = robot::nominal_walk_m(motions_, c.motion); nominal > 0 && !o.refused)
     o.moved_m = nominal;

@@ -30,10 +30,6 @@ void OccupancyGrid::add_reading(double x, double y, double angle, double range_m
   ray::reading(*this, x, y, angle, range_m, m, [this](int k, float delta) { add(k, delta); });
 }
 
-void OccupancyGrid::set_log_odds(int cell, float value) {
-  if (cell >= 0) store(cell, std::clamp(value, -kClamp, kClamp));
-}
-
 void OccupancyGrid::forget_looks() {
   std::fill(looked_.begin(), looked_.end(), std::uint8_t{0});
 }

@@ -43,24 +43,25 @@ void ParticleMaps::mark(int cell) {
   grow(written_);
 }
 
+void ParticleMaps::mark(RayEnds ends) {
+  if (ends.first < 0) return;
+  mark(ends.first);
+  mark(ends.last);
+}
+
 void ParticleMaps::add(int particle, int cell, float delta) {
   change(particle, cell, delta);
   mark(cell);
 }
 
-// The cells of one ray lie in the box of its first and last cell: only those two are marked.
 void ParticleMaps::add_reading(int particle, double x, double y, ray::Direction d, double range_m,
                                const RangerModel& m) {
-  int first = -1, last = -1;
+  RayEnds ends;
   ray::reading(geometry_, x, y, d, range_m, m, [&](int k, float delta) {
     change(particle, k, delta);
-    if (first < 0) first = k;
-    last = k;
+    ends.add(k);
   });
-  if (first >= 0) {
-    mark(first);
-    mark(last);
-  }
+  mark(ends);
 }
 
 void ParticleMaps::add_footprint(int particle, double x, double y, double radius_m) {
@@ -83,17 +84,13 @@ void ParticleMaps::add_contact(int particle, double x, double y) {
 
 void ParticleMaps::add_target_ray(int particle, double x, double y, double angle,
                                   double distance_m) {
-  int first = -1, last = -1;
+  RayEnds ends;
   ray::trace(geometry_, x, y, angle, 0, distance_m - 2 * geometry_.cell_m(), [&](int k) {
     change(particle, k, OccupancyGrid::kTargetRayLogOdds);
-    if (first < 0) first = k;
-    last = k;
+    ends.add(k);
     return true;
   });
-  if (first >= 0) {
-    mark(first);
-    mark(last);
-  }
+  mark(ends);
 }
 
 template <class Row>

@@ -62,10 +62,7 @@ robot::Outcome Rc100Channel::execute(const robot::Command& c) {
     body_.wait(std::max(0.0, sent + wait - body_.time_s()));
     return refused;
   }
-  // A received refusal says the robot lies on the floor (the only reason it refuses): the
-  // status of the fall itself may have been lost, and without this the PC never learns of it.
-  if (o.fell || (o.refused && c.motion != robot::Motion::kGetUp)) fallen_ = true;
-  if (c.motion == robot::Motion::kGetUp && !o.refused) fallen_ = false;
+  fallen_ = robot::down_after(fallen_, c, o);  // a refusal too: the fall's status may be lost
   // The Task program cannot measure a walk: the nominal length.
   if (const double nominal = robot::nominal_walk_m(body_.params().motion, c.motion);
       nominal > 0 && !o.refused)

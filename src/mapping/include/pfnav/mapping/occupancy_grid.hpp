@@ -103,8 +103,6 @@ class OccupancyGrid {
     changes_ = {true, true};
   }
 
-  // One cell's evidence replaced (a particle's own map copied in: ParticleMaps).
-  void set_log_odds(int cell, float value);
   // The evidence of every cell of `box` replaced by value_at(cell), in one pass (a particle's
   // whole map copied in after each frame).
   template <class ValueAt>
@@ -112,19 +110,17 @@ class OccupancyGrid {
     if (box.lo_i > box.hi_i || box.lo_j > box.hi_j) return;
     touched_ = {std::min(touched_.lo_i, box.lo_i), std::min(touched_.lo_j, box.lo_j),
                 std::max(touched_.hi_i, box.hi_i), std::max(touched_.hi_j, box.hi_j)};
-    bool changed = false, obstacles = false;
+    Changes changes;
     for (int j = box.lo_j; j <= box.hi_j; ++j) {
       for (int i = box.lo_i; i <= box.hi_i; ++i) {
         const int cell = at(i, j);
         auto& l = log_odds_[static_cast<std::size_t>(cell)];
         const float value = std::clamp(static_cast<float>(value_at(cell)), -kClamp, kClamp);
-        changed |= klass(l) != klass(value);
-        obstacles |= (l > kOccupied) != (value > kOccupied);
+        note(changes, l, value);
         l = value;
       }
     }
-    changes_.any = changes_.any || changed;
-    changes_.obstacles = changes_.obstacles || obstacles;
+    note(changes_, changes);
   }
 
   static constexpr float kOccupied = 0.6f, kFree = -0.6f, kClamp = 4.0f;
@@ -135,6 +131,14 @@ class OccupancyGrid {
  private:
   // Free, unknown, occupied: only a change of class changes a plan.
   static int klass(float v) { return v > kOccupied ? 1 : (v < kFree ? -1 : 0); }
+  static void note(Changes& c, float from, float to) {
+    c.any |= klass(from) != klass(to);
+    c.obstacles |= (from > kOccupied) != (to > kOccupied);
+  }
+  static void note(Changes& c, Changes more) {
+    c.any |= more.any;
+    c.obstacles |= more.obstacles;
+  }
   void add(int cell, float delta) {
     if (cell < 0) return;
     store(cell, std::clamp(log_odds(cell) + delta, -kClamp, kClamp));
@@ -144,8 +148,7 @@ class OccupancyGrid {
     const int i = column(cell), j = row(cell);
     touched_ = {std::min(touched_.lo_i, i), std::min(touched_.lo_j, j), std::max(touched_.hi_i, i),
                 std::max(touched_.hi_j, j)};
-    if (klass(l) != klass(value)) changes_.any = true;
-    if ((l > kOccupied) != (value > kOccupied)) changes_.obstacles = true;
+    note(changes_, l, value);
     l = value;
   }
 

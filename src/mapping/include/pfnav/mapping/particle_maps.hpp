@@ -62,6 +62,15 @@ class ParticleMaps {
   void add(int particle, int cell, float delta);  // change() and mark()
   void change(int particle, int cell, float delta);
   void mark(int cell);  // the cell is in the touched and the written box
+  // The cells one ray crossed lie in the box of its first and last: only those two are marked.
+  struct RayEnds {
+    int first = -1, last = -1;
+    void add(int cell) {
+      if (first < 0) first = cell;
+      last = cell;
+    }
+  };
+  void mark(RayEnds ends);
   // row_at(offset, width) for each row of the part any map has touched.
   template <class Row>
   void each_touched_row(Row&& row_at) const;

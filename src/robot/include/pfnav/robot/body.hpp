@@ -75,6 +75,14 @@ struct Outcome {
   }
 };
 
+// Whether a PC that got a motion's status holds the robot as lying on the floor: it fell, or it
+// refused (the body refuses only then, and the status of the fall itself may have been lost);
+// a get-up that was not refused stands it up.
+inline bool down_after(bool was_down, const Command& c, const Outcome& received) {
+  if (c.motion == Motion::kGetUp) return was_down && received.refused;
+  return was_down || received.fell || received.refused;
+}
+
 struct SensorFrame {
   double time_s = 0;
   std::array<std::uint16_t, 3> ir_adc{};  // front, left, right
