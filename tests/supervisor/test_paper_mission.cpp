@@ -17,6 +17,7 @@
 #include "pfnav/robot/body.hpp"
 #include "pfnav/supervisor/mission.hpp"
 #include "pfnav/supervisor/simulation.hpp"
+#include "rc100_channel.hpp"  // the simulated stock link (src/supervisor/src)
 
 namespace pfnav::supervisor {
 namespace {
@@ -233,6 +234,26 @@ TEST(SimulatedLink, LossesAndOutagesAreReproducibleBySeedAndCounted) {
   EXPECT_GT(stat(a, "outages"), 0);
   EXPECT_GT(stat(a, "commands_lost") + stat(a, "statuses_lost"), 0);
   EXPECT_LT(stat(a, "lost"), stat(a, "packets"));
+}
+
+// Over the stock link a pan is sent again when its status is lost (it goes to an absolute angle:
+// twice is as once), and the PC takes the camera to point where the last status it got says.
+// Taking every pan asked for as made, the PC's angle was wrong after each lost command (a fifth
+// of them here); now only when three sends in a row lose a packet.
+TEST(SimulatedLink, ThePcKnowsWhereTheCameraPointsThoughPansAreLost) {
+  auto setup = load_setup(RunOptions{});
+  robot::Body body(setup.body, setup.world, 3);
+  SimulatedLink link;
+  link.enabled = true;
+  link.loss = 0.2;
+  Rc100Channel channel(body, link, 3);
+  int wrong = 0;
+  constexpr int kPans = 400;
+  for (int k = 0; k < kPans; ++k) {
+    channel.execute({robot::Motion::kPanCamera, k % 2 == 0 ? 40.0 : -40.0});
+    wrong += std::fabs(channel.sense().pan_deg - body.pan_rad() * 180 / M_PI) > 1e-6;
+  }
+  EXPECT_LT(wrong, kPans / 12) << "the PC's pan differs from the camera's";
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "map_moves.hpp"  // the map navigator's moves (src/supervisor/src)
 #include "pfnav/fuzzy/fll.hpp"
 #include "pfnav/perception/ir_calibration.hpp"
 #include "pfnav/petri/firing.hpp"
@@ -1036,6 +1037,35 @@ TEST(MissionRun, StepsACycleAtATimeAndFiresByHand) {
   EXPECT_TRUE(run.finished());
   EXPECT_EQ(run.result().outcome, "target_knocked_down");
   EXPECT_FALSE(run.fire("T1"));  // the mission has ended
+}
+
+// The map navigator walks only over floor its beams have crossed across the body's whole
+// width: the costmap keeps the body off what the beams found, not off what they missed. Before
+// any reading only the footprint is known; one beam straight ahead frees a line, not the
+// corridor; a sweep of the front beam over ±70° (readings of a wall 80 cm away) frees the
+// corridor, and the walk may go its whole look-ahead.
+TEST(MapMoves, AWalkGoesOnlyOverFloorTheBeamsHaveCrossed) {
+  Harness h;
+  mapping::MapSpec spec;
+  spec.grid = {0.04, 4.0};
+  spec.particles = 1;
+  spec.particle_maps = false;
+  h.ctx.map = std::make_unique<mapping::Mapper>(spec, mapping::MotionNoiseModel{0, 0, 0, 0, 0}, 1);
+  h.ctx.map->start(h.ctx.radius_m);
+  h.ctx.navigate_by_map = true;
+  const navigation::Disk no_target{};
+  EXPECT_LT(map_room_cm(h.ctx, 0, no_target), 5);
+  const auto front = [&](double deg) {
+    h.ctx.map->turned(0);  // a frame counts after a motion
+    h.ctx.map->sensed({mapping::Beam{deg * M_PI / 180, h.ctx.ir_offset_m, 0.8}, mapping::Beam{},
+                       mapping::Beam{}});
+  };
+  front(0);
+  EXPECT_LT(map_room_cm(h.ctx, 0, no_target), 5) << "one line is not the body's width";
+  for (double deg = -70; deg <= 70; deg += 2) front(deg);
+  EXPECT_NEAR(map_room_cm(h.ctx, 0, no_target), 40, 1e-9);
+  // Facing 90° to the left, the floor the sweep crossed is behind the body's side.
+  EXPECT_LT(map_room_cm(h.ctx, M_PI / 2, no_target), 15);
 }
 
 }  // namespace

@@ -83,20 +83,25 @@ double Rc100Robot::time_s() const {
 
 robot::Outcome Rc100Robot::execute(const robot::Command& c) {
   const auto w = to_wire(c);
-  status_seen_ = false;
-  send_word(pfl_rc100_command_word(&w));  // once: a resent command might run twice
-  if (c.motion == robot::Motion::kPanCamera) pan_deg_ = std::clamp(c.angle_deg, -90.0, 90.0);
   const auto wait = std::chrono::duration<double>(
       robot::status_wait_s(motions_, c, std::chrono::duration<double>(status_timeout_).count()));
-  const auto end =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(wait / std::max(speed_, 1e-3));
-  while (!status_seen_ && Clock::now() < end) pump(std::chrono::milliseconds(2));
+  status_seen_ = false;
+  // Once, but for a pan (robot::repeatable): a resent walk might run twice.
+  for (int k = 0; k < (robot::repeatable(c) ? robot::kRepeatTries : 1) && !status_seen_; ++k) {
+    send_word(pfl_rc100_command_word(&w));
+    const auto end =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(wait / std::max(speed_, 1e-3));
+    while (!status_seen_ && Clock::now() < end) pump(std::chrono::milliseconds(2));
+  }
   if (!status_seen_) {
     robot::Outcome refused;
     refused.refused = true;
     return refused;
   }
   auto o = rc100_outcome(status_);
+  // The camera points where the last status says: a lost pan may not have been made.
+  if (c.motion == robot::Motion::kPanCamera && !o.refused)
+    pan_deg_ = std::clamp(c.angle_deg, -90.0, 90.0);
   fallen_ = robot::down_after(fallen_, c, o);  // a refusal too: the fall's status may be lost
   // The Task program cannot measure the walk: assume the nominal one.
   if (const double nominal = robot::nominal_walk_m(motions_, c.motion); nominal > 0 && !o.refused)

@@ -12,13 +12,28 @@ constexpr double kDeg = std::numbers::pi / 180;
 // With a map: how far (cm) the body's centre can walk along `heading` before the costmap's
 // lethal band, widened along the walk by the heading's uncertainty (the particles' spread and
 // the walk's own heading noise: a point t ahead may be t·tan(error) aside), but for the
-// `target` (its own IR hits are no obstacle to a walk towards it). A body already in the band
-// may walk out of it: only cells nearer to an obstacle than where it stands stop it.
+// `target` (its own IR hits are no obstacle to a walk towards it), or before floor across the
+// body's width that no beam has crossed yet. A body already in the band may walk out of it:
+// only cells nearer to an obstacle than where it stands stop it.
 constexpr double kMapWalkLookM = 0.40, kWalkHeadingSlackRad = 0.05, kSpreadCapRad = 0.10;
 namespace {
 
 double walk_widening(const Context& c) {
   return std::min(c.map->pose().spread_rad, kSpreadCapRad) + kWalkHeadingSlackRad;
+}
+// Whether a beam has said anything about every cell across the body's width (widened as the
+// lethal band is) at (px, py) on a walk along `heading`, `t` from its start. The costmap keeps
+// the body off what the beams found; floor no beam crossed may hold what they missed (the
+// side beams sample a passing wall's end only every step, the front beam sees one line).
+bool swept_floor_seen(const Context& c, double px, double py, double heading, double t) {
+  const auto& g = c.map->grid();
+  const double half = c.radius_m + t * walk_widening(c);
+  const double nx = -std::sin(heading), ny = std::cos(heading);
+  for (double u = -half; u <= half + 1e-9; u += g.cell_m() / 2) {
+    const int k = g.index(px + u * nx, py + u * ny);
+    if (k >= 0 && !g.observed(k)) return false;
+  }
+  return true;
 }
 }  // namespace
 
@@ -34,8 +49,11 @@ double map_room_cm(const Context& c, double heading, navigation::Disk target) {
     const int k = g.index(px, py);
     if (k < 0) return 100 * t;
     const double need = p.spec().lethal_m + t * widen;
+    const bool near_target =
+        target.radius > 0 && std::hypot(px - target.x, py - target.y) < target.radius;
+    if (!near_target && !swept_floor_seen(c, px, py, heading, t)) return 100 * t;
     if (k == here || p.clearance(k) >= std::min(need, standing)) continue;
-    if (target.radius > 0 && std::hypot(px - target.x, py - target.y) < target.radius) continue;
+    if (near_target) continue;
     return 100 * t;
   }
   return 100 * kMapWalkLookM;

@@ -45,23 +45,35 @@ bool Rc100Channel::link_ok() const {
   return last_rx_s_ >= 0 && body_.time_s() - last_rx_s_ < kLinkQuietS;
 }
 
-robot::Outcome Rc100Channel::execute(const robot::Command& c) {
-  if (c.motion == robot::Motion::kPanCamera) pan_deg_ = std::clamp(c.angle_deg, -90.0, 90.0);
-  robot::Outcome refused;
-  refused.refused = true;
+std::optional<robot::Outcome> Rc100Channel::send_once(const robot::Command& c) {
   const double sent = body_.time_s();
   const double wait = robot::status_wait_s(body_.params().motion, c, link_.status_timeout_s);
   if (lost()) {  // the robot never heard it
     ++commands_lost_;
     body_.wait(wait);
-    return refused;
+    return std::nullopt;
   }
   auto o = body_.execute(c);
   if (lost()) {  // it ran, but the PC does not know
     ++statuses_lost_;
     body_.wait(std::max(0.0, sent + wait - body_.time_s()));
+    return std::nullopt;
+  }
+  return o;
+}
+
+robot::Outcome Rc100Channel::execute(const robot::Command& c) {
+  std::optional<robot::Outcome> status;
+  for (int k = 0; k < (robot::repeatable(c) ? robot::kRepeatTries : 1) && !status; ++k)
+    status = send_once(c);
+  if (!status) {
+    robot::Outcome refused;
+    refused.refused = true;
     return refused;
   }
+  auto o = *status;
+  if (c.motion == robot::Motion::kPanCamera && !o.refused)
+    pan_deg_ = std::clamp(c.angle_deg, -90.0, 90.0);
   fallen_ = robot::down_after(fallen_, c, o);  // a refusal too: the fall's status may be lost
   // The Task program cannot measure a walk: the nominal length.
   if (const double nominal = robot::nominal_walk_m(body_.params().motion, c.motion);

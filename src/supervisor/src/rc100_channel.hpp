@@ -6,12 +6,14 @@
 // answer is one status packet; when either is lost the PC waits for it as long as the motion
 // should take (robot::status_wait_s, at most the status timeout) and takes the motion as
 // refused (a lost status: it ran all the same); a refusal it receives says the robot is down;
-// a walk's length is the
+// a pan (robot::repeatable) is sent again, up to three times, and the PC takes the camera to
+// point where the last status it got says; a walk's length is the
 // nominal one (the Task program cannot measure it); sensors come as packets of their own, and
 // during an outage the PC keeps the last values it got. Packets are lost in outages (a link
 // lost for seconds, beginning at random) and, outside them, each with a fixed probability.
 
 #include <cstdint>
+#include <optional>
 #include <random>
 
 #include "pfnav/robot/body.hpp"
@@ -31,6 +33,8 @@ class Rc100Channel final : public RobotPort {
 
  private:
   bool lost();  // the fate of a packet sent now
+  // One send of `c` and the wait for its status: nothing when either packet was lost.
+  std::optional<robot::Outcome> send_once(const robot::Command& c);
   bool in_outage();
 
   robot::Body& body_;

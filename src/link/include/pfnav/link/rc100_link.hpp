@@ -7,8 +7,10 @@
 //
 // What this mode cannot do (no sequence numbers, no CRC, no acknowledgements): a lost command is
 // reported refused after a wait (twice the motion's nominal duration and a second, at most the
-// status timeout: robot::status_wait_s) and never resent (a resent one might run twice); a lost
-// status makes a motion look refused; a sensor snapshot is five packets and can tear; the
+// status timeout: robot::status_wait_s) and never resent (a resent one might run twice) but for
+// a pan, which goes to an absolute angle and is sent up to three times (robot::repeatable); a
+// lost status makes a motion look refused, and the camera is taken to point where the last
+// status it got says; a sensor snapshot is five packets and can tear; the
 // distance walked is the motion's nominal length; there is no watchdog.
 
 #include <array>

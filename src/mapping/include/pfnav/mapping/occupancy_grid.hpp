@@ -55,6 +55,8 @@ class OccupancyGrid {
   bool occupied(int cell) const { return log_odds(cell) > kOccupied; }
   bool free(int cell) const { return log_odds(cell) < kFree; }
   bool known(int cell) const { return occupied(cell) || free(cell); }
+  // Some reading has said something about it (known or not yet sure).
+  bool observed(int cell) const { return log_odds(cell) != 0; }
   // Whether the camera has looked at the cell's floor without seeing the target there, in two
   // frames at least (a frame misses a far target now and then: the body file's
   // miss_probability).

@@ -75,6 +75,16 @@ struct Outcome {
   }
 };
 
+// Whether a command may be sent again when its status does not come: running it twice leaves
+// the robot as running it once (a pan goes to an absolute angle; walks and turns are relative,
+// a knock may have knocked). A link that resends nothing otherwise resends these, up to
+// `kRepeatTries` sends in all: a PC that took a lost pan as made computed every bearing after
+// it from the wrong angle (docs/protocol.md).
+inline bool repeatable(const Command& c) {
+  return c.motion == Motion::kPanCamera;
+}
+constexpr int kRepeatTries = 3;
+
 // Whether a PC that got a motion's status holds the robot as lying on the floor: it fell, or it
 // refused (the body refuses only then, and the status of the fall itself may have been lost);
 // a get-up that was not refused stands it up.
