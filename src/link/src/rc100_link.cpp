@@ -86,8 +86,10 @@ robot::Outcome Rc100Robot::execute(const robot::Command& c) {
   const auto wait = std::chrono::duration<double>(
       robot::status_wait_s(motions_, c, std::chrono::duration<double>(status_timeout_).count()));
   status_seen_ = false;
-  // Once, but for a pan (robot::repeatable): a resent walk might run twice.
+  // Once, but for a pan (robot::repeatable): a resent walk might run twice. A pan is sent again
+  // only while the sensor packets arrive (in an outage each send costs the wait).
   for (int k = 0; k < (robot::repeatable(c) ? robot::kRepeatTries : 1) && !status_seen_; ++k) {
+    if (k > 0 && !link_ok()) break;
     send_word(pfl_rc100_command_word(&w));
     const auto end =
         Clock::now() + std::chrono::duration_cast<Clock::duration>(wait / std::max(speed_, 1e-3));

@@ -64,8 +64,12 @@ std::optional<robot::Outcome> Rc100Channel::send_once(const robot::Command& c) {
 
 robot::Outcome Rc100Channel::execute(const robot::Command& c) {
   std::optional<robot::Outcome> status;
-  for (int k = 0; k < (robot::repeatable(c) ? robot::kRepeatTries : 1) && !status; ++k)
+  // Sent again only while the sensor stream flows: in an outage every send is lost, and each
+  // costs the wait.
+  for (int k = 0; k < (robot::repeatable(c) ? robot::kRepeatTries : 1) && !status; ++k) {
+    if (k > 0 && in_outage()) break;
     status = send_once(c);
+  }
   if (!status) {
     robot::Outcome refused;
     refused.refused = true;

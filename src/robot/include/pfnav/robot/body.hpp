@@ -78,8 +78,8 @@ struct Outcome {
 // Whether a command may be sent again when its status does not come: running it twice leaves
 // the robot as running it once (a pan goes to an absolute angle; walks and turns are relative,
 // a knock may have knocked). A link that resends nothing otherwise resends these, up to
-// `kRepeatTries` sends in all: a PC that took a lost pan as made computed every bearing after
-// it from the wrong angle (docs/protocol.md).
+// `kRepeatTries` sends in all while the link is up: a PC that took a lost pan as made computed
+// every bearing after it from the wrong angle (docs/protocol.md).
 inline bool repeatable(const Command& c) {
   return c.motion == Motion::kPanCamera;
 }
