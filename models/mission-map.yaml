@@ -1,10 +1,11 @@
-# The map mission (--mission map; docs/navigation.md): the robust net and activities, but the
-# exploring moves come from the robot's map instead of the FIS — frontier and unsearched-floor
-# goals, planned walks on an inflated costmap, the front beam's veto — and the pose from the
-# map's particle filter. In progress: on generated arenas it beats the wall follower (success and
-# collisions), but its pose drifts by decimetres and it fails more in the shipped cluttered and
-# corridor arenas, so it is not yet the default; with the true map given (--oracle-map) it is the
-# oracle that navigation is compared against.
+# The map mission (the default of pfnav run; docs/navigation.md): the robust net and activities,
+# but the exploring moves come from the robot's map instead of the FIS — frontier and
+# unsearched-floor goals, planned walks on an inflated costmap over floor the beams have seen, the
+# front beam's veto — and the pose from the map's particle filter. On 1000 generated arenas it
+# beats the wall follower (97.6 against 89.4 % success, 86.7 against 44.3 % collision-free) and in
+# the shipped worlds on collisions and in total; it is 1.3-1.5x slower at the paper's scale and
+# about ten times costlier to simulate. With the true map given (--oracle-map) it is the oracle
+# that navigation is compared against.
 name: map
 net: supervisor-robust.pnml
 fis: wall-follower-near.fll
@@ -97,3 +98,13 @@ transitions:
   T51: { guard: battery_low, priority: -30 }  # Battery low while exploring
   T52: { guard: battery_low, priority: -30 }  # Battery low while changing direction
   T53: { guard: battery_low, priority: -30 }  # Battery low while getting up
+# The robust net's design claims, as in mission-robust.yaml (the same net), checked before every
+# run (pfnav verify map prints each with its evidence; docs/queries.md).
+verify:
+  one_activity_at_a_time: AG P1 + P2 + P3 + P4 + P5 + P6 + P7 + P8 + P9 + P10 + P11 + P12 + P13 + P14 + P15 + P16 + P17 + P18 + P19 + P20 + P21 + P22 == 1
+  never_walks_while_fallen: AG !(P6 && P11)
+  a_fall_is_followed_by_search_hold_or_stop: AG (P11 -> AX (P2 || P12 || P22))
+  a_lost_link_resumes_what_it_interrupted: AG ((P14 -> AX P2) && (P18 -> AX P6) && (P20 -> AX P9) && (P22 -> AX P11))
+  the_task_can_always_be_finished: AG (P12 || EF P8)
+  the_only_deadlocks_are_done_and_safe_stop: AG (deadlock -> P8 || P12)
+  battery_low_always_stops_safely: G (P12 -> G P12)

@@ -1,4 +1,5 @@
-# The robust mission (the default of pfnav run): the paper's mission on the robust net
+# The robust mission (the default of pfnav run until 2026-12-20, now `map`: docs/navigation.md):
+# the paper's mission on the robust net
 # (supervisor-robust.pnml), which adds a fall (get up, then search again), a lost link (hold
 # still, resume the same activity when it returns) and a low battery (safe stop). Fault guards
 # have the highest priority: they fire before the activity's own outcome.

@@ -16,7 +16,9 @@ inline void add_mission_options(
     const char* seed_help = "random seed: the same seed gives the same run",
     MissionOptions which = MissionOptions::kAll) {
   if (which == MissionOptions::kAll)
-    cmd.add_option("--mission", o.mission, "a mission file, or paper / robust / careful / map")
+    cmd.add_option("--mission", o.mission,
+                   "a mission file, or map (the default: the robust net navigating by its own map) "
+                   "/ paper / paper-plus / robust / careful")
         ->capture_default_str();
   cmd.add_option("--world", o.world, "a world file, or a shipped world's name")
       ->capture_default_str();

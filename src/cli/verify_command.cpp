@@ -92,7 +92,8 @@ void add_verify_command(CLI::App& app, int& exit_code) {
       "docs/queries.md, e.g. 'AG !(P6 && P11)': the robot never walks while fallen) and print "
       "each verdict with its witness or counterexample. pfnav run and batch refuse a mission "
       "whose net fails one. Exit 0 all hold, 4 one fails, 3 one is undecided within the limits.");
-  cmd->add_option("mission", o->mission, "a mission file, or paper / robust / careful / map")
+  cmd->add_option("mission", o->mission,
+                  "a mission file, or map / paper / paper-plus / robust / careful")
       ->required();
   cmd->add_flag("--json", o->json,
                 "one JSON array: name, query, verdict (holds, FAILS, undecided), trace, cycle, "

@@ -72,7 +72,7 @@ TEST(MonitorApi, StepAndFireChangeTheState) {
   ASSERT_EQ(s.control({{"command", "fault"}, {"fault", "fall"}})->status, 200);
   ASSERT_EQ(s.control({{"command", "speed"}, {"speed", 5}})->status, 200);
   EXPECT_EQ(json::parse(c.Get("/api/state")->body)["speed"], 5.0);
-  EXPECT_TRUE(fresh["map"].is_null());  // the robust mission keeps no map
+  EXPECT_TRUE(fresh["map"].is_object());  // the default (map) mission keeps one
 }
 
 TEST(MonitorApi, AMapMissionsStateCarriesItsMap) {

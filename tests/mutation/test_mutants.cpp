@@ -359,7 +359,7 @@ TEST(Mutants, Body) {
   expect_no_failures({"body",
                       ".yaml",
                       {read(kSource + "/models/bioloid.yaml")},
-                      kBinary + " run --world empty --body {}"});
+                      kBinary + " run --world empty --mission robust --body {}"});
 }
 
 TEST(Mutants, Faults) {
@@ -367,7 +367,7 @@ TEST(Mutants, Faults) {
       {"faults",
        ".yaml",
        {read(kSource + "/models/faults-paper.yaml"), read(kSource + "/models/faults-harsh.yaml")},
-       kBinary + " run --world empty --faults {}"});
+       kBinary + " run --world empty --mission robust --faults {}"});
 }
 
 TEST(Mutants, LinkFaults) {
@@ -375,16 +375,16 @@ TEST(Mutants, LinkFaults) {
       {"link-faults",
        ".yaml",
        {read(kSource + "/models/link-flaky.yaml"), read(kSource + "/models/link-harsh.yaml")},
-       kBinary + " run --world empty --link inproc --speed 1000 --link-faults {}",
+       kBinary + " run --world empty --mission robust --link inproc --speed 1000 --link-faults {}",
        "[link] no robot opened a session"});
 }
 
 TEST(Mutants, RunLog) {
   const auto log = work_dir("seeds") / "u-trap.log";
-  ASSERT_EQ(
-      std::system(
-          (kBinary + " run --world u-trap --seed 3 --log " + log.string() + " >/dev/null").c_str()),
-      0);
+  ASSERT_EQ(std::system((kBinary + " run --world u-trap --mission robust --seed 3 --log " +
+                         log.string() + " >/dev/null")
+                            .c_str()),
+            0);
   expect_no_failures({"log", ".log", {read(log.string())}, kBinary + " replay {}"});
 }
 

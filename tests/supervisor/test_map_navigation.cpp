@@ -128,6 +128,7 @@ TEST(MapNavigation, TheMapIsServedOneCharacterACell) {
   const char at_start = cells[static_cast<std::size_t>(r * j["columns"].get<int>() + c)];
   EXPECT_TRUE(at_start == '.' || at_start == ',') << at_start;
   RunOptions robust;
+  robust.mission = "robust";
   EXPECT_EQ(MissionRun(robust).map_json(), "null");
 }
 

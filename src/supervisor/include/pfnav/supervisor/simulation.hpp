@@ -20,10 +20,10 @@ namespace pfnav::supervisor {
 struct RunInputs;
 
 struct RunOptions {
-  std::string mission = "robust";  // a mission file or shipped name
-  std::string world = "config1";   // a world file or shipped name
-  std::string body = "bioloid";    // a body file or shipped name
-  std::string faults = "none";     // a fault profile file or shipped name (none, paper, harsh)
+  std::string mission = "map";  // a mission file or shipped name (the default: docs/navigation.md)
+  std::string world = "config1";  // a world file or shipped name
+  std::string body = "bioloid";   // a body file or shipped name
+  std::string faults = "none";    // a fault profile file or shipped name (none, paper, harsh)
   std::uint64_t seed = 1;
   std::string log_path;  // one JSON line per control cycle, flushed as it goes
   // A robot to drive instead of the simulated body (a link to the real robot or the emulator):
