@@ -101,10 +101,8 @@ robot::Outcome Rc100Robot::execute(const robot::Command& c) {
     return refused;
   }
   auto o = rc100_outcome(status_);
-  // The camera points where the last status says: a lost pan may not have been made.
-  if (c.motion == robot::Motion::kPanCamera && !o.refused)
-    pan_deg_ = std::clamp(c.angle_deg, -90.0, 90.0);
-  fallen_ = robot::down_after(fallen_, c, o);  // a refusal too: the fall's status may be lost
+  pan_deg_ = robot::pan_after(pan_deg_, c, o);  // a lost pan may not have been made
+  fallen_ = robot::down_after(fallen_, c, o);   // a refusal too: the fall's status may be lost
   // The Task program cannot measure the walk: assume the nominal one.
   if (const double nominal = robot::nominal_walk_m(motions_, c.motion); nominal > 0 && !o.refused)
     o.moved_m = nominal;

@@ -76,8 +76,7 @@ robot::Outcome Rc100Channel::execute(const robot::Command& c) {
     return refused;
   }
   auto o = *status;
-  if (c.motion == robot::Motion::kPanCamera && !o.refused)
-    pan_deg_ = std::clamp(c.angle_deg, -90.0, 90.0);
+  pan_deg_ = robot::pan_after(pan_deg_, c, o);
   fallen_ = robot::down_after(fallen_, c, o);  // a refusal too: the fall's status may be lost
   // The Task program cannot measure a walk: the nominal length.
   if (const double nominal = robot::nominal_walk_m(body_.params().motion, c.motion);

@@ -84,6 +84,12 @@ inline bool repeatable(const Command& c) {
   return c.motion == Motion::kPanCamera;
 }
 constexpr int kRepeatTries = 3;
+// Where a PC that got a motion's status holds the camera to point (degrees): where a pan that
+// was not refused sent it, otherwise where it was.
+inline double pan_after(double was_deg, const Command& c, const Outcome& received) {
+  if (c.motion != Motion::kPanCamera || received.refused) return was_deg;
+  return std::clamp(c.angle_deg, -90.0, 90.0);
+}
 
 // Whether a PC that got a motion's status holds the robot as lying on the floor: it fell, or it
 // refused (the body refuses only then, and the status of the fall itself may have been lost);
