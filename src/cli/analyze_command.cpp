@@ -21,6 +21,7 @@ struct AnalyzeOptions {
   double invariant_seconds = 5;
   std::uint64_t max_memory_mib = 0;  // 0: half the memory available now
   bool no_graph = false;
+  unsigned jobs = default_jobs();
 };
 
 // Half of MemAvailable (/proc/meminfo): what the machine can give without swapping now, with
@@ -49,6 +50,7 @@ int run_analyze(const AnalyzeOptions& o) {
   options.exploration.max_memory_bytes =
       (o.max_memory_mib > 0 ? o.max_memory_mib : default_memory_mib()) << 20;
   options.exploration.build_graph = !o.no_graph;
+  options.exploration.jobs = o.jobs;
   options.invariants.max_seconds = o.invariant_seconds;
   options.max_coverability_nodes = std::min(o.max_states, options.max_coverability_nodes);
   const auto report = petri::analyse(net, options);
@@ -88,6 +90,7 @@ void add_analyze_command(CLI::App& app, int& exit_code) {
                   "the ones found, and a basis of all solutions; 0 for no time limit")
       ->check(CLI::Range(0.0, 1e7))
       ->capture_default_str();
+  add_jobs_option(*cmd, o->jobs);
   cmd->add_flag("--no-graph", o->no_graph,
                 "do not keep the reachability graph (less memory; no liveness or reversibility)");
   cmd->footer(

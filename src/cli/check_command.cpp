@@ -20,6 +20,7 @@ struct CheckOptions {
   bool json = false, trace = false;
   std::uint64_t max_states = 20'000'000;
   double max_seconds = 600;
+  unsigned jobs = default_jobs();
 };
 
 const char* verdict_word(petri::QueryAnswer::Verdict v) {
@@ -66,7 +67,7 @@ int run_check(const CheckOptions& o) {
   }
   if (queries.empty())
     throw InputError(Diagnostic{o.net, {}, "query", "no query: give one or --queries FILE", {}});
-  const petri::QueryLimits limits{o.max_states, o.max_seconds};
+  const petri::QueryLimits limits{o.max_states, o.max_seconds, o.jobs};
   nlohmann::json out = nlohmann::json::array();
   bool all_decided = true;
   const auto answers = petri::check_queries(net, queries, limits);
@@ -143,6 +144,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
                 "after each verdict, the witness or counterexample as a firing sequence "
                 "(`pfnav fire NET T...` replays it)");
   add_search_limits(*cmd, o->max_states, o->max_seconds);
+  add_jobs_option(*cmd, o->jobs);
   cmd->callback([o, &exit_code] { exit_code = run_check(*o); });
 }
 

@@ -2,7 +2,9 @@
 // Each subcommand registers its options on the app and stores its outcome in `exit_code`.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <string>
+#include <thread>
 
 namespace pfnav::cli {
 
@@ -25,6 +27,16 @@ inline CLI::Validator non_negative_integer() {
 }
 
 // --max-states and --max-seconds of the commands that search a state space (check, verify).
+// Threads for a state-space exploration: the cores this process may use.
+inline unsigned default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
+inline void add_jobs_option(CLI::App& cmd, unsigned& jobs) {
+  cmd.add_option("--jobs", jobs,
+                 "threads that explore the state space (default: the cores, here " +
+                     std::to_string(default_jobs()) +
+                     "); the markings, their numbering and every answer are the same for any")
+      ->check(CLI::Range(1u, 256u));
+}
+
 inline void add_search_limits(CLI::App& cmd, std::uint64_t& max_states, double& max_seconds) {
   cmd.add_option("--max-states", max_states, "stop a search after this many markings")
       ->check(non_negative_integer())

@@ -20,6 +20,7 @@ struct VerifyOptions {
   bool json = false;
   std::uint64_t max_states = supervisor::kPropertyLimits.max_states;
   double max_seconds = supervisor::kPropertyLimits.max_seconds;
+  unsigned jobs = default_jobs();
 };
 
 std::vector<std::string> ids(const petri::Net& net, const std::vector<std::uint32_t>& firings) {
@@ -44,7 +45,7 @@ int run_verify(const VerifyOptions& o) {
   const auto net =
       supervisor::read_named_file(mission, "net", mission.net_path, mission.net_at,
                                   [](const std::string& p) { return petri::read_pnml_file(p); });
-  const auto verdicts = supervisor::verify_properties(mission, net, {o.max_states, o.max_seconds});
+  const auto verdicts = supervisor::verify_properties(mission, net, {o.max_states, o.max_seconds, o.jobs});
   bool fails = false, undecided = false;
   nlohmann::json out = nlohmann::json::array();
   if (!o.json)
@@ -99,6 +100,7 @@ void add_verify_command(CLI::App& app, int& exit_code) {
                 "one JSON array: name, query, verdict (holds, FAILS, undecided), trace, cycle, "
                 "states, seconds, technique, reason");
   add_search_limits(*cmd, o->max_states, o->max_seconds);
+  add_jobs_option(*cmd, o->jobs);
   cmd->callback([o, &exit_code] { exit_code = run_verify(*o); });
 }
 

@@ -39,6 +39,7 @@ class Search final : public ExplorationVisitor {
     ExplorationLimits explore_limits;
     explore_limits.max_states = limits.max_states;
     explore_limits.max_seconds = limits.max_seconds;
+    explore_limits.jobs = limits.jobs;
     explore_limits.build_graph = false;
     const auto space = explore(net_, hints, explore_limits, this);
     if (space.stopped_by_visitor) return answers_;
@@ -182,6 +183,7 @@ std::vector<QueryAnswer> check_temporal(const Net& net, const std::vector<Query>
   ExplorationLimits explore_limits;
   explore_limits.max_states = limits.max_states;
   explore_limits.max_seconds = limits.max_seconds;
+  explore_limits.jobs = limits.jobs;
   const auto space = explore(net, hints, explore_limits);
   std::vector<QueryAnswer> answers(queries.size());
   if (!space.complete) {

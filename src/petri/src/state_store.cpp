@@ -54,8 +54,23 @@ void StateStore::add_block() {
   blocks_.emplace_back((std::size_t{1} << block_shift_) * bytes_ + 8);
 }
 
-void StateStore::grow() {
-  allocate_slots(slot_count_ * 2);
+void StateStore::grow() { grow_to(slot_count_ * 2); }
+
+void StateStore::reserve_pending(std::size_t pending) {
+  // Pending ids are indices to be: they must fit below the 2^32 - 2 states a slot can name.
+  if (size_ + pending >= std::size_t{0xFFFFFFFEu})
+    throw std::length_error("state store full (2^32 states)");
+  std::size_t count = slot_count_;
+  while ((size_ + pending) * 2 > count) count *= 2;
+  if (count != slot_count_) grow_to(count);
+}
+
+void StateStore::reserve_states(std::size_t count) {
+  while (((size_ + count + block_mask_) >> block_shift_) > blocks_.size()) add_block();
+}
+
+void StateStore::grow_to(std::size_t slot_count) {
+  allocate_slots(slot_count);
   ++generation_;
   // Re-insert every state; hashes are computed 32 states ahead and their slots prefetched,
   // so the random writes overlap.

@@ -93,6 +93,7 @@ std::vector<Query> parse_text_queries(const std::string& text, const std::string
 struct QueryLimits {
   std::uint64_t max_states = 20'000'000;
   double max_seconds = 600;
+  unsigned jobs = 1;  // threads of the exploration (the answers are the same for any)
 };
 
 struct QueryAnswer {

@@ -19,6 +19,9 @@ struct ExplorationLimits {
   bool build_graph = true;  // keep the edges (needed for liveness and reversibility)
   std::size_t max_deadlocks_kept = 10;
   double max_seconds = 0;  // 0: no time limit
+  // Threads. The states, their numbering and the graph are the same for any number (the
+  // parallel explorer numbers each round's new states in the sequential order).
+  unsigned jobs = 1;
 };
 
 // What the codec may assume: per-place bounds (UINT64_MAX = unknown) and one-hot groups, both

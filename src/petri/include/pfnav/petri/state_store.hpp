@@ -9,6 +9,7 @@
 // bytes. The table grows at 80 % load. Insertion order is breadth-first order: the store is its
 // own BFS queue.
 
+#include <atomic>
 #include <cstdint>
 #include <cstring>
 #include <memory>
@@ -79,6 +80,43 @@ class StateStore {
     return {index, true};
   }
   std::optional<std::uint32_t> find(const std::uint8_t* state) const;
+
+  // Rounds of insertion from several threads (the parallel explorer). A round has three steps:
+  // 1. `reserve_pending(n)` (one thread): room in the table for n more states.
+  // 2. `claim` (any threads at once): looks the state up; if it is new, a slot is claimed for it
+  //    with a *pending* id (size() + its position among the round's n candidates), and the
+  //    state stays in the caller's memory, which `pending_state(id)` finds for the others.
+  // 3. `reserve_states(k)` (one thread), then `commit` (any threads, distinct states) gives each
+  //    of the k new states its index and its bytes, and `end_round(k)` (one thread) adds them.
+  void reserve_pending(std::size_t pending);
+  template <typename PendingState>
+  std::uint32_t claim(const std::uint8_t* state, std::uint64_t h, std::uint32_t pending,
+                      PendingState&& pending_state, std::uint64_t& claimed_at) {
+    const std::uint32_t tag = tag_of(h);
+    for (std::uint64_t pos = h & slot_mask_;; pos = (pos + 1) & slot_mask_) {
+      std::atomic_ref<std::uint32_t> cell(slots_[pos]);
+      std::uint32_t slot = cell.load(std::memory_order_acquire);
+      if (slot == 0) {
+        // The pending state's bytes are written before the claim is published (release).
+        if (cell.compare_exchange_strong(slot, make_slot(tag, pending), std::memory_order_acq_rel,
+                                         std::memory_order_acquire)) {
+          claimed_at = pos;
+          return pending;
+        }
+      }
+      if (tag_matches(slot, tag)) {
+        const std::uint32_t index = (slot & index_mask_) - 1;
+        const std::uint8_t* other = index < size_ ? (*this)[index] : pending_state(index);
+        if (same_bytes(other, state)) return index;
+      }
+    }
+  }
+  void reserve_states(std::size_t count);
+  void commit(std::uint32_t index, const std::uint8_t* state, std::uint64_t claimed_at) {
+    std::memcpy(const_cast<std::uint8_t*>((*this)[index]), state, bytes_);
+    slots_[claimed_at] = make_slot(tag_bits(slots_[claimed_at]), index);
+  }
+  void end_round(std::size_t count) { size_ += count; }
   const std::uint8_t* operator[](std::uint32_t i) const {
     return blocks_[i >> block_shift_].data() + std::size_t{i & block_mask_} * bytes_;
   }
@@ -114,10 +152,14 @@ class StateStore {
     return static_cast<std::uint64_t>(r) ^ static_cast<std::uint64_t>(r >> 64);
   }
   void grow();
+  void grow_to(std::size_t slot_count);
   void add_block();
   void allocate_slots(std::size_t count);
   std::uint32_t tag_of(std::uint64_t h) const {
     return index_bits_ >= 32 ? 0 : static_cast<std::uint32_t>(h >> 32) >> index_bits_;
+  }
+  std::uint32_t tag_bits(std::uint32_t slot) const {
+    return index_bits_ >= 32 ? 0 : slot >> index_bits_;
   }
   bool tag_matches(std::uint32_t slot, std::uint32_t tag) const {
     return index_bits_ >= 32 || (slot >> index_bits_) == tag;
@@ -127,7 +169,9 @@ class StateStore {
   }
   // Word-wise compare; both sides have 8 readable bytes past the state.
   bool same(std::uint32_t index, const std::uint8_t* state) const {
-    const std::uint8_t* a = (*this)[index];
+    return same_bytes((*this)[index], state);
+  }
+  bool same_bytes(const std::uint8_t* a, const std::uint8_t* state) const {
     std::size_t i = 0;
     for (; i + 8 <= bytes_; i += 8) {
       std::uint64_t x, y;
