@@ -28,7 +28,9 @@ inline CLI::Validator non_negative_integer() {
 
 // --max-states and --max-seconds of the commands that search a state space (check, verify).
 // Threads for a state-space exploration: the cores this process may use.
-inline unsigned default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
+inline unsigned default_jobs() {
+  return std::max(1u, std::thread::hardware_concurrency());
+}
 inline void add_jobs_option(CLI::App& cmd, unsigned& jobs) {
   cmd.add_option("--jobs", jobs,
                  "threads that explore the state space (default: the cores, here " +

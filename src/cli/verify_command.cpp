@@ -45,7 +45,8 @@ int run_verify(const VerifyOptions& o) {
   const auto net =
       supervisor::read_named_file(mission, "net", mission.net_path, mission.net_at,
                                   [](const std::string& p) { return petri::read_pnml_file(p); });
-  const auto verdicts = supervisor::verify_properties(mission, net, {o.max_states, o.max_seconds, o.jobs});
+  const auto verdicts =
+      supervisor::verify_properties(mission, net, {o.max_states, o.max_seconds, o.jobs});
   bool fails = false, undecided = false;
   nlohmann::json out = nlohmann::json::array();
   if (!o.json)

@@ -133,8 +133,8 @@ class RecordingVisitor final : public ExplorationVisitor {
 TEST(ParallelExplore, ASearchSeesTheSameDiscoveriesAndStopsWhereItSays) {
   const auto net = read_pnml_file(kData + "/Philosophers-PT-000010/model.pnml");
   const auto hints = layout_from_invariants(net, p_invariants(net).vectors);
-  for (const std::size_t stop_after : {std::size_t{1}, std::size_t{7}, std::size_t{5000},
-                                       std::size_t{1'000'000}}) {
+  for (const std::size_t stop_after :
+       {std::size_t{1}, std::size_t{7}, std::size_t{5000}, std::size_t{1'000'000}}) {
     RecordingVisitor one(stop_after), two(stop_after);
     one.places = two.places = net.place_count();
     auto limits = with_jobs(1);

@@ -23,8 +23,7 @@ std::optional<Overflow> ExplorationRun::start(bool& go_on) {
   std::vector<std::uint64_t> packed(codec.words(), 0);
   if (!codec.encode(net.initial_marking().data(), packed.data())) {
     for (std::uint32_t p = 0; p < P; ++p) {
-      if (!codec.grouped(p) && !codec.implied(p) &&
-          net.initial_marking()[p] > codec.capacity(p)) {
+      if (!codec.grouped(p) && !codec.implied(p) && net.initial_marking()[p] > codec.capacity(p)) {
         return Overflow{p, net.initial_marking()[p]};
       }
     }

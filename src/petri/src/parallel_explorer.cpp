@@ -108,13 +108,21 @@ class ParallelExplorer {
     guarded([&] {
       if (error_) return;
       switch (step) {
-        case Step::kExpand: after_expansion(); break;
-        case Step::kClaim: number_new_states(); break;
-        case Step::kCommit: after_commit(); break;
+        case Step::kExpand:
+          after_expansion();
+          break;
+        case Step::kClaim:
+          number_new_states();
+          break;
+        case Step::kCommit:
+          after_commit();
+          break;
       }
     });
     if (error_) done_ = true;
-    step_ = step == Step::kExpand ? Step::kClaim : step == Step::kClaim ? Step::kCommit : Step::kExpand;
+    step_ = step == Step::kExpand  ? Step::kClaim
+            : step == Step::kClaim ? Step::kCommit
+                                   : Step::kExpand;
   }
 
   // The next round's slices: the states not yet expanded, up to kRoundStates.
@@ -178,9 +186,9 @@ class ParallelExplorer {
     const auto pending = [this](std::uint32_t id) { return pending_state(id); };
     for (std::size_t k = 0; k < n; ++k) {
       if (k + kAhead < n) s.prefetch_slot(w.batch.hashes[k + kAhead]);
-      w.found[k] = s.claim(w.batch.state(k), w.batch.hashes[k],
-                           static_cast<std::uint32_t>(w.first_pending + k), pending,
-                           w.claimed_at[k]);
+      w.found[k] =
+          s.claim(w.batch.state(k), w.batch.hashes[k],
+                  static_cast<std::uint32_t>(w.first_pending + k), pending, w.claimed_at[k]);
     }
   }
 
@@ -280,8 +288,8 @@ class ParallelExplorer {
   std::uint32_t next_state_ = 0;  // the first state no round has expanded
   std::uint32_t round_base_ = 0;  // the store's size when the round began
   std::size_t round_successors_ = 0;
-  std::vector<std::uint32_t> number_;      // per pending id - round_base_: its new index - base
-  std::vector<std::uint32_t> new_states_;  // pending ids in index order
+  std::vector<std::uint32_t> number_;         // per pending id - round_base_: its new index - base
+  std::vector<std::uint32_t> new_states_;     // pending ids in index order
   std::vector<std::uint32_t> parents_, via_;  // per new state, for the visitor
   std::vector<std::uint64_t> packed_;
 };

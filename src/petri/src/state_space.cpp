@@ -5,8 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "pfnav/petri/invariants.hpp"
 #include "exploration_run.hpp"
+#include "pfnav/petri/invariants.hpp"
 
 namespace pfnav::petri {
 

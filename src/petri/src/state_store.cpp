@@ -54,7 +54,9 @@ void StateStore::add_block() {
   blocks_.emplace_back((std::size_t{1} << block_shift_) * bytes_ + 8);
 }
 
-void StateStore::grow() { grow_to(slot_count_ * 2); }
+void StateStore::grow() {
+  grow_to(slot_count_ * 2);
+}
 
 void StateStore::reserve_pending(std::size_t pending) {
   // Pending ids are indices to be: they must fit below the 2^32 - 2 states a slot can name.
