@@ -1,34 +1,40 @@
 // Breadth-first exploration on several threads, with the sequential explorer's numbering.
 //
-// Rounds: the states [a, b) (b at most the states known) are split into one contiguous slice
-// per thread. (1) Each thread expands its slice into its own batch. (2) Each thread looks its
-// successors up in the shared table, claiming a slot for each new one with a pending id (its
-// position among the round's successors); the bytes stay in the batch. (3) One thread scans the
-// successors in slice order, which is the order the sequential explorer inserts them in, and
-// gives each pending state, at its first occurrence, the next index: exactly the sequential
-// index. (4) The threads copy the new states into the store and rewrite their slots, and
-// translate their successors' pending ids into indices for the graph. The steps are separated by
-// a barrier whose completion step runs on one thread.
+// Rounds: the next states to expand (up to kRoundStates of those known) are split into one
+// contiguous slice per thread; the successors of the round, slice after slice, are in the order
+// the sequential explorer inserts them, and a successor's *position* is its place in that order.
+// Five steps, each on every thread, separated by a barrier whose completion runs the short serial
+// part on one thread:
+//   expand  each thread makes its slice's successors in its own batch;
+//   rehash  when the table must grow for them, each thread re-inserts a share of the states;
+//   claim   each thread looks its successors up, claiming a slot for a new one under a pending
+//           id (its position; the bytes stay in the batch) and lowering the id's first position
+//           to its own (an atomic min);
+//   number  each thread numbers the successors that are their pending id's first position, in
+//           order: a new state's index is the threads' counts before it plus its number, which is
+//           exactly its sequential index;
+//   commit  each thread copies the new states it numbered into the store and rewrites their
+//           slots, and writes its part of the graph with every pending id translated.
 
 #include <algorithm>
-#include <barrier>
+#include <array>
 #include <exception>
-#include <functional>
 #include <mutex>
 #include <thread>
 
 #include "exploration_run.hpp"
+#include "spin_barrier.hpp"
 
 namespace pfnav::petri::detail {
 
 namespace {
 
-constexpr std::uint32_t kUnnumbered = 0xFFFFFFFFu;
-// States expanded per round: large enough that a barrier (a few microseconds) is noise, small
-// enough that a round's successors stay in the cache between their steps.
-constexpr std::size_t kRoundStates = 4096;
+constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+// States expanded per round: enough that a barrier (microseconds) is noise, few enough that a
+// round's successors stay in the cache from one step to the next.
+constexpr std::size_t kRoundStates = 8192;
 
-struct Worker {
+struct alignas(128) Worker {  // its own cache lines: no false sharing between threads
   Worker(const ExplorationRun& run, const TransitionProgram& program)
       : expander(run.net, run.codec, program, run.limits.max_deadlocks_kept,
                  run.visitor != nullptr) {}
@@ -36,10 +42,14 @@ struct Worker {
   SuccessorBatch batch;
   std::vector<std::uint32_t> successor_count;  // per state of the slice
   std::vector<std::uint32_t> found;            // per successor: its index, or its pending id
-  std::vector<std::uint64_t> claimed_at;       // per successor this worker claimed: the slot
+  std::vector<std::uint64_t> claimed_at;       // per successor this thread claimed: the slot
+  std::vector<std::uint32_t> pending;          // successors that have a pending id
+  std::vector<std::uint32_t> firsts;           // successors that are a new state's first
   std::optional<Overflow> overflow;
   std::uint32_t slice_begin = 0, slice_end = 0;
-  std::uint32_t first_pending = 0;  // the pending id of the batch's first successor
+  std::uint32_t first_position = 0;  // of the batch's first successor in the round
+  std::uint32_t first_new = 0;       // the index of the first new state it numbered
+  std::uint64_t first_edge = 0;      // where its edges start in the graph
 };
 
 class ParallelExplorer {
@@ -70,26 +80,41 @@ class ParallelExplorer {
   }
 
  private:
-  // The barrier's completion step: the serial part between two parallel steps.
+  enum Step { kExpand, kRehash, kClaim, kNumber, kCommit, kSteps };
+
+  // The barrier's completion: the serial part after a step.
   struct Completion {
     ParallelExplorer* self;
-    void operator()() noexcept { self->between_steps(); }
+    void operator()() noexcept { self->after_step(); }
   };
-  enum class Step { kExpand, kClaim, kCommit };
 
   StateStore& store() { return *run_.out.store; }
+  std::size_t index_of(const Worker& w) const {
+    return static_cast<std::size_t>(&w - workers_.data());
+  }
 
   void work(Worker& w) {
-    for (;;) {
-      guarded([&] { expand(w); });
+    for (int step = kExpand;; step = (step + 1) % kSteps) {
+      guarded([&] { run_step(static_cast<Step>(step), w); });
       barrier_.arrive_and_wait();
       if (done_) return;
-      guarded([&] { claim(w); });
-      barrier_.arrive_and_wait();
-      if (done_) return;
-      guarded([&] { commit(w); });
-      barrier_.arrive_and_wait();
-      if (done_) return;
+    }
+  }
+
+  void run_step(Step step, Worker& w) {
+    switch (step) {
+      case kExpand:
+        return expand(w);
+      case kRehash:
+        return rehash(w);
+      case kClaim:
+        return claim(w);
+      case kNumber:
+        return number(w);
+      case kCommit:
+        return commit(w);
+      case kSteps:
+        return;
     }
   }
 
@@ -103,26 +128,16 @@ class ParallelExplorer {
     }
   }
 
-  void between_steps() {
+  void after_step() {
     const Step step = step_;
+    step_ = static_cast<Step>((step + 1) % kSteps);
     guarded([&] {
       if (error_) return;
-      switch (step) {
-        case Step::kExpand:
-          after_expansion();
-          break;
-        case Step::kClaim:
-          number_new_states();
-          break;
-        case Step::kCommit:
-          after_commit();
-          break;
-      }
+      if (step == kExpand) after_expansion();
+      if (step == kNumber) after_numbering();
+      if (step == kCommit) after_commit();
     });
     if (error_) done_ = true;
-    step_ = step == Step::kExpand  ? Step::kClaim
-            : step == Step::kClaim ? Step::kCommit
-                                   : Step::kExpand;
   }
 
   // The next round's slices: the states not yet expanded, up to kRoundStates.
@@ -160,21 +175,35 @@ class ParallelExplorer {
         return;
       }
     }
-    round_base_ = static_cast<std::uint32_t>(store().size());
+    base_ = static_cast<std::uint32_t>(store().size());
     std::size_t successors = 0;
     for (auto& w : workers_) {
-      w.first_pending = static_cast<std::uint32_t>(round_base_ + successors);
+      w.first_position = static_cast<std::uint32_t>(successors);
       successors += w.batch.size();
     }
-    store().reserve_pending(successors);
-    round_successors_ = successors;
+    rehashing_ = store().reserve_pending(successors);
+    first_.resize(successors);
+    number_.resize(successors);
   }
 
-  // Where the bytes of a pending state are: in the batch of the worker whose range holds it.
-  const std::uint8_t* pending_state(std::uint32_t id) const {
+  void rehash(Worker& w) {
+    std::fill_n(first_.begin() + w.first_position, w.batch.size(), kNone);
+    if (!rehashing_) return;
+    const std::size_t n = base_, J = workers_.size(), j = index_of(w);
+    store().rehash(static_cast<std::uint32_t>(n * j / J),
+                   static_cast<std::uint32_t>(n * (j + 1) / J));
+  }
+
+  // The worker whose range of positions holds `position`.
+  const Worker& owner(std::uint32_t position) const {
     std::size_t j = workers_.size() - 1;
-    while (id < workers_[j].first_pending) --j;
-    return workers_[j].batch.state(id - workers_[j].first_pending);
+    while (position < workers_[j].first_position) --j;
+    return workers_[j];
+  }
+  const std::uint8_t* pending_state(std::uint32_t id) const {
+    const auto position = id - base_;
+    const auto& w = owner(position);
+    return w.batch.state(position - w.first_position);
   }
 
   void claim(Worker& w) {
@@ -183,73 +212,79 @@ class ParallelExplorer {
     const std::size_t n = w.batch.size();
     w.found.resize(n);
     w.claimed_at.resize(n);
+    w.pending.clear();
     const auto pending = [this](std::uint32_t id) { return pending_state(id); };
     for (std::size_t k = 0; k < n; ++k) {
       if (k + kAhead < n) s.prefetch_slot(w.batch.hashes[k + kAhead]);
-      w.found[k] =
-          s.claim(w.batch.state(k), w.batch.hashes[k],
-                  static_cast<std::uint32_t>(w.first_pending + k), pending, w.claimed_at[k]);
-    }
-  }
-
-  // Each pending state's index: the next one at its first occurrence in slice order.
-  void number_new_states() {
-    number_.assign(round_successors_, kUnnumbered);
-    new_states_.clear();
-    parents_.clear();
-    via_.clear();
-    const bool visited = run_.visitor != nullptr;
-    for (const auto& w : workers_) {
-      for (std::size_t k = 0; k < w.found.size(); ++k) {
-        const std::uint32_t id = w.found[k];
-        if (id < round_base_) continue;
-        auto& number = number_[id - round_base_];
-        if (number != kUnnumbered) continue;
-        number = static_cast<std::uint32_t>(new_states_.size());
-        new_states_.push_back(id);
-        if (visited) {
-          parents_.push_back(w.batch.parents[k]);
-          via_.push_back(w.batch.transitions[k]);
-        }
+      const auto position = static_cast<std::uint32_t>(w.first_position + k);
+      const auto id =
+          s.claim(w.batch.state(k), w.batch.hashes[k], base_ + position, pending, w.claimed_at[k]);
+      w.found[k] = id;
+      if (id < base_) continue;
+      w.pending.push_back(static_cast<std::uint32_t>(k));
+      std::atomic_ref<std::uint32_t> first(first_[id - base_]);
+      for (auto seen = first.load(std::memory_order_relaxed);
+           position < seen &&
+           !first.compare_exchange_weak(seen, position, std::memory_order_relaxed);) {
       }
     }
-    store().reserve_states(new_states_.size());
   }
 
-  void commit(Worker& w) {
-    auto& s = store();
-    const std::size_t J = workers_.size(), j = static_cast<std::size_t>(&w - workers_.data());
-    const std::size_t n = new_states_.size();
-    for (std::size_t i = n * j / J; i < n * (j + 1) / J; ++i) {
-      const std::uint32_t id = new_states_[i];
-      const std::uint32_t index = round_base_ + static_cast<std::uint32_t>(i);
-      s.commit(index, pending_state(id), claimed_slot(id));
+  void number(Worker& w) {
+    w.firsts.clear();
+    for (const std::uint32_t k : w.pending) {
+      const std::uint32_t id = w.found[k];
+      if (first_[id - base_] != w.first_position + k) continue;
+      number_[id - base_] = static_cast<std::uint32_t>(w.firsts.size());
+      w.firsts.push_back(static_cast<std::uint32_t>(k));
     }
-    for (auto& id : w.found) {
-      if (id >= round_base_) id = round_base_ + number_[id - round_base_];
+  }
+
+  void after_numbering() {
+    std::uint32_t next = base_;
+    for (auto& w : workers_) {
+      w.first_new = next;
+      next += static_cast<std::uint32_t>(w.firsts.size());
+    }
+    new_states_ = next - base_;
+    store().reserve_states(new_states_);
+    if (run_.limits.build_graph) {
+      auto& out = run_.out;
+      for (auto& w : workers_) w.first_edge = out.edge_target.size() + w.first_position;
+      out.edge_target.extend(first_.size());
+      out.edge_start.extend(workers_.back().slice_end - workers_.front().slice_begin);
     }
   }
 
   std::uint64_t claimed_slot(std::uint32_t id) const {
-    std::size_t j = workers_.size() - 1;
-    while (id < workers_[j].first_pending) --j;
-    return workers_[j].claimed_at[id - workers_[j].first_pending];
+    const auto position = id - base_;
+    const auto& w = owner(position);
+    return w.claimed_at[position - w.first_position];
+  }
+
+  void commit(Worker& w) {
+    auto& s = store();
+    for (std::size_t c = 0; c < w.firsts.size(); ++c) {
+      const std::uint32_t k = w.firsts[c];
+      s.commit(w.first_new + static_cast<std::uint32_t>(c), w.batch.state(k),
+               claimed_slot(w.found[k]));
+    }
+    // Only now that every claim is numbered; the other successors have their index already.
+    for (const std::uint32_t k : w.pending) {
+      auto& id = w.found[k];
+      id = owner(first_[id - base_]).first_new + number_[id - base_];
+    }
+    if (!run_.limits.build_graph) return;
+    auto& out = run_.out;
+    std::copy(w.found.begin(), w.found.end(), out.edge_target.data() + w.first_edge);
+    std::uint64_t end = w.first_edge;
+    std::uint64_t* start = out.edge_start.data() + w.slice_begin + 1;
+    for (const auto count : w.successor_count) *start++ = end += count;
   }
 
   void after_commit() {
     auto& s = store();
-    s.end_round(new_states_.size());
-    if (run_.limits.build_graph) {
-      auto& out = run_.out;
-      for (const auto& w : workers_) {
-        std::size_t k = 0;
-        for (const auto count : w.successor_count) {
-          out.edge_target.append(w.found.data() + k, w.found.data() + k + count);
-          k += count;
-          out.edge_start.push_back(out.edge_target.size());
-        }
-      }
-    }
+    s.end_round(new_states_);
     if (run_.visitor && !show_new_states()) {
       run_.stop_by_visitor();
       done_ = true;
@@ -265,13 +300,18 @@ class ParallelExplorer {
   // The round's new states to the visitor, in index order. False: it stopped the search.
   bool show_new_states() {
     auto& s = store();
-    std::vector<std::uint64_t>& packed = packed_;
-    packed.assign(run_.codec.words(), 0);
-    for (std::size_t i = 0; i < new_states_.size(); ++i) {
-      const auto index = static_cast<std::uint32_t>(round_base_ + i);
-      std::memcpy(packed.data(), s[index], run_.codec.bytes());
-      run_.codec.decode(packed.data(), run_.marking.data());
-      if (!run_.visitor->discovered(index, parents_[i], via_[i], run_.marking.data())) return false;
+    packed_.assign(run_.codec.words(), 0);
+    for (const auto& w : workers_) {
+      for (std::size_t c = 0; c < w.firsts.size(); ++c) {
+        const auto index = w.first_new + static_cast<std::uint32_t>(c);
+        std::memcpy(packed_.data(), s[index], run_.codec.bytes());
+        run_.codec.decode(packed_.data(), run_.marking.data());
+        const auto k = w.firsts[c];
+        if (!run_.visitor->discovered(index, w.batch.parents[k], w.batch.transitions[k],
+                                      run_.marking.data())) {
+          return false;
+        }
+      }
     }
     return true;
   }
@@ -279,18 +319,18 @@ class ParallelExplorer {
   ExplorationRun& run_;
   TransitionProgram program_;
   std::vector<Worker> workers_;
-  std::barrier<Completion> barrier_;
-  Step step_ = Step::kExpand;
-  bool done_ = false;  // written by the completion step only; read after the barrier
+  SpinBarrier<Completion> barrier_;
+  Step step_ = kExpand;  // the step the threads are in; changed by the completion only
+  bool done_ = false;    // written by the completion only, read after the barrier
   std::optional<Overflow> overflow_;
   std::exception_ptr error_;
   std::mutex error_mutex_;
-  std::uint32_t next_state_ = 0;  // the first state no round has expanded
-  std::uint32_t round_base_ = 0;  // the store's size when the round began
-  std::size_t round_successors_ = 0;
-  std::vector<std::uint32_t> number_;         // per pending id - round_base_: its new index - base
-  std::vector<std::uint32_t> new_states_;     // pending ids in index order
-  std::vector<std::uint32_t> parents_, via_;  // per new state, for the visitor
+  std::uint32_t next_state_ = 0;       // the first state no round has expanded
+  std::uint32_t base_ = 0;             // the store's size when the round began
+  bool rehashing_ = false;             // the table grew this round: the threads refill it
+  std::uint32_t new_states_ = 0;       // of the round
+  std::vector<std::uint32_t> first_;   // per pending id - base_: the first position it occurs at
+  std::vector<std::uint32_t> number_;  // per pending id - base_: its number at that position
   std::vector<std::uint64_t> packed_;
 };
 

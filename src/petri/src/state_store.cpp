@@ -58,13 +58,16 @@ void StateStore::grow() {
   grow_to(slot_count_ * 2);
 }
 
-void StateStore::reserve_pending(std::size_t pending) {
+bool StateStore::reserve_pending(std::size_t pending) {
   // Pending ids are indices to be: they must fit below the 2^32 - 2 states a slot can name.
   if (size_ + pending >= std::size_t{0xFFFFFFFEu})
     throw std::length_error("state store full (2^32 states)");
   std::size_t count = slot_count_;
   while ((size_ + pending) * 2 > count) count *= 2;
-  if (count != slot_count_) grow_to(count);
+  if (count == slot_count_) return false;
+  allocate_slots(count);
+  ++generation_;
+  return true;
 }
 
 void StateStore::reserve_states(std::size_t count) {

@@ -45,6 +45,13 @@ class GrowableArray {
     for (std::size_t i = 0; i < n; ++i) data_[size_ + i] = first[i];
     size_ += n;
   }
+  // n more elements, to be written through data() (by several threads at once: the memory is
+  // there before they start). They read as zero until written (fresh pages are zeroed).
+  void extend(std::size_t n) {
+    if (size_ + n > capacity_) grow(size_ + n);
+    size_ += n;
+  }
+  T* data() { return data_; }
   const T& operator[](std::size_t i) const { return data_[i]; }
   std::size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }

@@ -82,13 +82,28 @@ class StateStore {
   std::optional<std::uint32_t> find(const std::uint8_t* state) const;
 
   // Rounds of insertion from several threads (the parallel explorer). A round has three steps:
-  // 1. `reserve_pending(n)` (one thread): room in the table for n more states.
+  // 1. `reserve_pending(n)` (one thread): room in the table for n more states; true when the
+  //    table was replaced by a larger empty one, which `rehash(begin, end)` (any threads, each
+  //    its share of [0, size())) fills before any claim.
   // 2. `claim` (any threads at once): looks the state up; if it is new, a slot is claimed for it
   //    with a *pending* id (size() + its position among the round's n candidates), and the
   //    state stays in the caller's memory, which `pending_state(id)` finds for the others.
   // 3. `reserve_states(k)` (one thread), then `commit` (any threads, distinct states) gives each
   //    of the k new states its index and its bytes, and `end_round(k)` (one thread) adds them.
-  void reserve_pending(std::size_t pending);
+  bool reserve_pending(std::size_t pending);
+  void rehash(std::uint32_t begin, std::uint32_t end) {
+    for (std::uint32_t i = begin; i < end; ++i) {
+      const std::uint64_t h = hash((*this)[i]);
+      for (std::uint64_t pos = h & slot_mask_;; pos = (pos + 1) & slot_mask_) {
+        std::uint32_t empty = 0;
+        if (std::atomic_ref<std::uint32_t>(slots_[pos])
+                .compare_exchange_strong(empty, make_slot(tag_of(h), i),
+                                         std::memory_order_relaxed)) {
+          break;
+        }
+      }
+    }
+  }
   template <typename PendingState>
   std::uint32_t claim(const std::uint8_t* state, std::uint64_t h, std::uint32_t pending,
                       PendingState&& pending_state, std::uint64_t& claimed_at) {
