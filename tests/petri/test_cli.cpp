@@ -133,6 +133,34 @@ TEST(Cli, BadPnmlExitsWithTwoAndALocatedMessage) {
   EXPECT_EQ(run("analyze /nonexistent.pnml").exit_code, 2);
 }
 
+// Every field but the times, whatever the threads: the markings keep one thread's numbering,
+// so even the example deadlocks and home markings and the witness traces are the same.
+TEST(Cli, AnalyzeAndCheckGiveTheSameAnswersForAnyJobs) {
+  const auto net =
+      std::string(PFNAV_SOURCE_DIR) + "/tests/data/mcc/Philosophers-PT-000010/model.pnml";
+  const auto without_times = [](nlohmann::json j) {
+    j.erase("seconds");
+    j["reachability"].erase("seconds");
+    j["reachability"].erase("components_seconds");
+    return j;
+  };
+  const auto one = run("analyze --json --jobs 1 " + net);
+  const auto three = run("analyze --json --jobs 3 " + net);
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  ASSERT_EQ(three.exit_code, 0) << three.err;
+  const auto a = without_times(nlohmann::json::parse(one.out));
+  EXPECT_EQ(a["reachability"]["markings"], 59049);
+  EXPECT_EQ(a, without_times(nlohmann::json::parse(three.out)));
+  const std::string query = " 'EF (Eat_1 >= 1 && Eat_3 >= 1 && Eat_5 >= 1)' --json";
+  const auto trace = [](const ::Run& r) { return nlohmann::json::parse(r.out)[0]["trace"]; };
+  const auto t1 = run("check " + net + query + " --jobs 1"),
+             t2 = run("check " + net + query + " --jobs 2");
+  ASSERT_EQ(t1.exit_code, 0) << t1.err;
+  EXPECT_FALSE(trace(t1).empty());
+  EXPECT_EQ(trace(t1), trace(t2));
+  EXPECT_EQ(run("analyze --jobs 0 " + net).exit_code, 2);
+}
+
 TEST(Cli, LimitsMakeTheResultIncomplete) {
   const auto r = run("analyze --json --max-states 3 " + pfnav::testing::paper_net_path());
   EXPECT_EQ(r.exit_code, 3);

@@ -92,7 +92,7 @@ TEST(ParallelExplore, ContestModelsGiveTheSequentialNumberingAndGraph) {
     const auto hints = layout_from_invariants(net, p_invariants(net).vectors);
     const auto one = explore(net, hints, with_jobs(1));
     ASSERT_TRUE(one.complete) << model;
-    for (const unsigned jobs : {2u, 4u})
+    for (const unsigned jobs : {2u, 3u})
       expect_same_space(one, explore(net, hints, with_jobs(jobs)),
                         std::string(model) + ", " + std::to_string(jobs) + " threads");
   }

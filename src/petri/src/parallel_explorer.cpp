@@ -33,6 +33,10 @@ constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 // States expanded per round: enough that a barrier (microseconds) is noise, few enough that a
 // round's successors stay in the cache from one step to the next.
 constexpr std::size_t kRoundStates = 8192;
+// Fewer when the round's successors (each may be new) would not fit in half the table's free
+// slots: the table then grows only when a sequential exploration's would, and stays at most
+// three quarters full while claims probe it.
+constexpr std::size_t kFewestRoundStates = 64;
 
 struct alignas(128) Worker {  // its own cache lines: no false sharing between threads
   Worker(const ExplorationRun& run, const TransitionProgram& program)
@@ -73,6 +77,7 @@ class ParallelExplorer {
       if (error_) std::rethrow_exception(error_);
       if (overflow_) return overflow_;
     }
+    if (run_.out.store) run_.out.store->end_rounds();
     std::vector<const ExpansionTally*> tallies;
     for (const auto& w : workers_) tallies.push_back(&w.expander.tally);
     run_.finish(tallies);
@@ -140,11 +145,16 @@ class ParallelExplorer {
     if (error_) done_ = true;
   }
 
-  // The next round's slices: the states not yet expanded, up to kRoundStates.
+  // The next round's slices: the states not yet expanded, as many as fit (kRoundStates).
   void plan_round() {
     const auto known = static_cast<std::uint32_t>(store().size());
-    const auto end = static_cast<std::uint32_t>(
-        std::min<std::size_t>(known, std::size_t{next_state_} + kRoundStates));
+    std::size_t slots = store().slot_count();
+    while (known * std::size_t{2} > slots) slots *= 2;
+    const double degree = std::max(1.0, successors_per_state_);
+    const auto fit = static_cast<std::size_t>(static_cast<double>(slots - known) / 2 / degree);
+    const auto states = std::clamp(fit, kFewestRoundStates, kRoundStates);
+    const auto end =
+        static_cast<std::uint32_t>(std::min<std::size_t>(known, std::size_t{next_state_} + states));
     const std::size_t n = end - next_state_, J = workers_.size();
     for (std::size_t j = 0; j < J; ++j) {
       workers_[j].slice_begin = static_cast<std::uint32_t>(next_state_ + n * j / J);
@@ -181,6 +191,8 @@ class ParallelExplorer {
       w.first_position = static_cast<std::uint32_t>(successors);
       successors += w.batch.size();
     }
+    const auto expanded = workers_.back().slice_end - workers_.front().slice_begin;
+    if (expanded > 0) successors_per_state_ = static_cast<double>(successors) / expanded;
     rehashing_ = store().reserve_pending(successors);
     first_.resize(successors);
     number_.resize(successors);
@@ -328,6 +340,7 @@ class ParallelExplorer {
   std::uint32_t next_state_ = 0;       // the first state no round has expanded
   std::uint32_t base_ = 0;             // the store's size when the round began
   bool rehashing_ = false;             // the table grew this round: the threads refill it
+  double successors_per_state_ = 0;    // in the last round
   std::uint32_t new_states_ = 0;       // of the round
   std::vector<std::uint32_t> first_;   // per pending id - base_: the first position it occurs at
   std::vector<std::uint32_t> number_;  // per pending id - base_: its number at that position

@@ -62,8 +62,11 @@ bool StateStore::reserve_pending(std::size_t pending) {
   // Pending ids are indices to be: they must fit below the 2^32 - 2 states a slot can name.
   if (size_ + pending >= std::size_t{0xFFFFFFFEu})
     throw std::length_error("state store full (2^32 states)");
+  // At most half full, as after a sequential insert; and room for every pending state, so that a
+  // claim always finds an empty slot (the round's new states are usually far fewer than its
+  // successors: the load passes a half only for a round, and the next one grows the table).
   std::size_t count = slot_count_;
-  while ((size_ + pending) * 2 > count) count *= 2;
+  while (size_ * 2 > count || size_ + pending >= count) count *= 2;
   if (count == slot_count_) return false;
   allocate_slots(count);
   ++generation_;

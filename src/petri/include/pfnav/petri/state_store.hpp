@@ -132,10 +132,15 @@ class StateStore {
     slots_[claimed_at] = make_slot(tag_bits(slots_[claimed_at]), index);
   }
   void end_round(std::size_t count) { size_ += count; }
+  // After the last round: the table at most half full, as the sequential inserts leave it.
+  void end_rounds() {
+    if (size_ * 2 > slot_count_) grow();
+  }
   const std::uint8_t* operator[](std::uint32_t i) const {
     return blocks_[i >> block_shift_].data() + std::size_t{i & block_mask_} * bytes_;
   }
   std::size_t size() const { return size_; }
+  std::size_t slot_count() const { return slot_count_; }
   std::size_t state_bytes() const { return bytes_; }
   // Bytes held by states and the index table together (the pages touched; the unused tail of
   // the last block is reserved address space only).
