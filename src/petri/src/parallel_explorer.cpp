@@ -17,7 +17,7 @@
 //           slots, and writes its part of the graph with every pending id translated.
 
 #include <algorithm>
-#include <array>
+#include <atomic>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -70,8 +70,18 @@ class ParallelExplorer {
     if (go_on) {
       plan_round();
       std::vector<std::jthread> helpers;
-      for (std::size_t j = 1; j < workers_.size(); ++j)
-        helpers.emplace_back([this, j] { work(workers_[j]); });
+      try {
+        for (std::size_t j = 1; j < workers_.size(); ++j)
+          helpers.emplace_back([this, j] {
+            started_.wait(false);
+            if (!abandoned_) work(workers_[j]);
+          });
+      } catch (...) {  // no thread for them all: release those that started, then give up
+        abandoned_ = true;
+        release_helpers();
+        throw;
+      }
+      release_helpers();
       work(workers_[0]);
       helpers.clear();  // joins
       if (error_) std::rethrow_exception(error_);
@@ -92,6 +102,11 @@ class ParallelExplorer {
     ParallelExplorer* self;
     void operator()() noexcept { self->after_step(); }
   };
+
+  void release_helpers() {
+    started_ = true;
+    started_.notify_all();
+  }
 
   StateStore& store() { return *run_.out.store; }
   std::size_t index_of(const Worker& w) const {
@@ -335,6 +350,8 @@ class ParallelExplorer {
   Step step_ = kExpand;  // the step the threads are in; changed by the completion only
   bool done_ = false;    // written by the completion only, read after the barrier
   std::optional<Overflow> overflow_;
+  std::atomic<bool> started_{false};  // every helper thread exists: they may go
+  bool abandoned_ = false;            // written before `started_`
   std::exception_ptr error_;
   std::mutex error_mutex_;
   std::uint32_t next_state_ = 0;       // the first state no round has expanded
