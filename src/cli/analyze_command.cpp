@@ -21,7 +21,7 @@ struct AnalyzeOptions {
   double invariant_seconds = 5;
   std::uint64_t max_memory_mib = 0;  // 0: half the memory available now
   bool no_graph = false;
-  unsigned jobs = default_jobs();
+  unsigned jobs = available_cores();
 };
 
 // Half of MemAvailable (/proc/meminfo): what the machine can give without swapping now, with
@@ -90,7 +90,7 @@ void add_analyze_command(CLI::App& app, int& exit_code) {
                   "the ones found, and a basis of all solutions; 0 for no time limit")
       ->check(CLI::Range(0.0, 1e7))
       ->capture_default_str();
-  add_jobs_option(*cmd, o->jobs);
+  add_jobs_option(*cmd, o->jobs, "the cores, here " + std::to_string(available_cores()));
   cmd->add_flag("--no-graph", o->no_graph,
                 "do not keep the reachability graph (less memory; no liveness or reversibility)");
   cmd->footer(

@@ -20,7 +20,7 @@ struct CheckOptions {
   bool json = false, trace = false;
   std::uint64_t max_states = 20'000'000;
   double max_seconds = 600;
-  unsigned jobs = default_jobs();
+  unsigned jobs = 1;
 };
 
 const char* verdict_word(petri::QueryAnswer::Verdict v) {
@@ -144,7 +144,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
                 "after each verdict, the witness or counterexample as a firing sequence "
                 "(`pfnav fire NET T...` replays it)");
   add_search_limits(*cmd, o->max_states, o->max_seconds);
-  add_jobs_option(*cmd, o->jobs);
+  add_jobs_option(*cmd, o->jobs, "1");
   cmd->callback([o, &exit_code] { exit_code = run_check(*o); });
 }
 

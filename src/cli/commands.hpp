@@ -28,13 +28,13 @@ inline CLI::Validator non_negative_integer() {
 
 // --max-states and --max-seconds of the commands that search a state space (check, verify).
 // Threads for a state-space exploration: the cores this process may use.
-inline unsigned default_jobs() {
-  return std::max(1u, std::thread::hardware_concurrency());
-}
-inline void add_jobs_option(CLI::App& cmd, unsigned& jobs) {
+inline unsigned available_cores() { return std::max(1u, std::thread::hardware_concurrency()); }
+// `--jobs`. `analyze` explores on every core by default; `check` and `verify` on one, because
+// their search shows each new marking to the queries on one thread, which a second thread does
+// not make faster (bench/RESULTS.md).
+inline void add_jobs_option(CLI::App& cmd, unsigned& jobs, const std::string& default_text) {
   cmd.add_option("--jobs", jobs,
-                 "threads that explore the state space (default: the cores, here " +
-                     std::to_string(default_jobs()) +
+                 "threads that explore the state space (default: " + default_text +
                      "); the markings, their numbering and every answer are the same for any")
       ->check(CLI::Range(1u, 256u));
 }

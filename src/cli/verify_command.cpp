@@ -20,7 +20,7 @@ struct VerifyOptions {
   bool json = false;
   std::uint64_t max_states = supervisor::kPropertyLimits.max_states;
   double max_seconds = supervisor::kPropertyLimits.max_seconds;
-  unsigned jobs = default_jobs();
+  unsigned jobs = 1;
 };
 
 std::vector<std::string> ids(const petri::Net& net, const std::vector<std::uint32_t>& firings) {
@@ -101,7 +101,7 @@ void add_verify_command(CLI::App& app, int& exit_code) {
                 "one JSON array: name, query, verdict (holds, FAILS, undecided), trace, cycle, "
                 "states, seconds, technique, reason");
   add_search_limits(*cmd, o->max_states, o->max_seconds);
-  add_jobs_option(*cmd, o->jobs);
+  add_jobs_option(*cmd, o->jobs, "1");
   cmd->callback([o, &exit_code] { exit_code = run_verify(*o); });
 }
 
