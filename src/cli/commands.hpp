@@ -28,7 +28,9 @@ inline CLI::Validator non_negative_integer() {
 
 // --max-states and --max-seconds of the commands that search a state space (check, verify).
 // Threads for a state-space exploration: the cores this process may use.
-inline unsigned available_cores() { return std::max(1u, std::thread::hardware_concurrency()); }
+inline unsigned available_cores() {
+  return std::max(1u, std::thread::hardware_concurrency());
+}
 // `--jobs`. `analyze` explores on every core by default; `check` and `verify` on one, because
 // their search shows each new marking to the queries on one thread, which a second thread does
 // not make faster (bench/RESULTS.md).
