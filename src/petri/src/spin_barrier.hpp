@@ -29,13 +29,18 @@ class SpinBarrier {
     }
     for (unsigned spins = 0; spins < kSpinsBeforeSleep; ++spins) {
       if (phase_.load(std::memory_order_acquire) != phase) return;
-      __builtin_ia32_pause();
+      relax();
     }
     for (auto now = phase; now == phase; now = phase_.load(std::memory_order_acquire))
       phase_.wait(phase, std::memory_order_acquire);
   }
 
  private:
+  static void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();  // the spinning thread yields the core's pipeline to its sibling
+#endif
+  }
   static constexpr unsigned kSpinsBeforeSleep = 1u << 13;  // a few hundred microseconds
   const unsigned threads_;
   Completion completion_;
