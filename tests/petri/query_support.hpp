@@ -65,19 +65,29 @@ inline std::optional<Marking> replay(const Net& net, const std::vector<std::uint
   return m;
 }
 
-// A small random net, conservative-ish so that its state space stays finite.
-inline Net random_net(std::mt19937_64& rng) {
+// How large random_net draws a net: counts from `fewest` to `fewest + range - 1`.
+struct RandomNetShape {
+  std::uint64_t fewest_places = 2, place_range = 5;
+  std::uint64_t fewest_transitions = 1, transition_range = 6;
+  std::uint64_t token_range = 3;         // initial tokens per place: 0 to this - 1
+  std::uint64_t heaviest_input_arc = 1;  // input arc weights 1 to this
+};
+
+// A random net, conservative-ish so that its state space stays finite (small by default).
+inline Net random_net(std::mt19937_64& rng, const RandomNetShape& shape = {}) {
   NetBuilder b;
-  const auto places = 2 + rng() % 5, transitions = 1 + rng() % 6;
+  const auto places = shape.fewest_places + rng() % shape.place_range;
+  const auto transitions = shape.fewest_transitions + rng() % shape.transition_range;
   for (std::uint64_t p = 0; p < places; ++p)
     b.add_place({"p" + std::to_string(p), "p" + std::to_string(p), {}},
-                static_cast<Tokens>(rng() % 3));
+                static_cast<Tokens>(rng() % shape.token_range));
   for (std::uint64_t t = 0; t < transitions; ++t) {
     const auto id = b.add_transition({"t" + std::to_string(t), "t" + std::to_string(t), {}});
     // Conservative-ish: as many tokens in as out, so the space stays finite.
     const auto arcs = 1 + rng() % 2;
     for (std::uint64_t k = 0; k < arcs; ++k) {
-      b.add_input_arc(static_cast<std::uint32_t>(rng() % places), id, 1);
+      const auto weight = shape.heaviest_input_arc > 1 ? 1 + rng() % shape.heaviest_input_arc : 1;
+      b.add_input_arc(static_cast<std::uint32_t>(rng() % places), id, static_cast<Tokens>(weight));
       b.add_output_arc(id, static_cast<std::uint32_t>(rng() % places), 1);
     }
   }

@@ -51,28 +51,13 @@ void expect_same_space(const StateSpace& a, const StateSpace& b, const std::stri
 
 // Random nets with more tokens than the token-game tests use: thousands of markings, so that
 // the rounds are full and the threads race for the same new markings.
-Net random_larger_net(std::mt19937_64& rng) {
-  NetBuilder b;
-  const auto places = 4 + rng() % 6, transitions = 3 + rng() % 8;
-  for (std::uint64_t p = 0; p < places; ++p)
-    b.add_place({"p" + std::to_string(p), "p" + std::to_string(p), {}},
-                static_cast<Tokens>(rng() % 5));
-  for (std::uint64_t t = 0; t < transitions; ++t) {
-    const auto id = b.add_transition({"t" + std::to_string(t), "t" + std::to_string(t), {}});
-    const auto arcs = 1 + rng() % 2;
-    for (std::uint64_t k = 0; k < arcs; ++k) {
-      b.add_input_arc(static_cast<std::uint32_t>(rng() % places), id, 1 + rng() % 2);
-      b.add_output_arc(id, static_cast<std::uint32_t>(rng() % places), 1);
-    }
-  }
-  return std::move(b).build();
-}
+constexpr RandomNetShape kLarger{4, 6, 3, 8, 5, 2};
 
 TEST(ParallelExplore, RandomNetsGiveTheSequentialNumberingAndGraph) {
   std::mt19937_64 rng(7);
   std::uint64_t largest = 0;
   for (int n = 0; n < 60; ++n) {
-    const auto net = n % 2 ? random_larger_net(rng) : random_net(rng);
+    const auto net = n % 2 ? random_net(rng, kLarger) : random_net(rng);
     const auto hints = layout_from_invariants(net, p_invariants(net).vectors);
     const auto one = explore(net, hints, with_jobs(1));
     if (!one.complete) continue;

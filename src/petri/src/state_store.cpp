@@ -54,10 +54,6 @@ void StateStore::add_block() {
   blocks_.emplace_back((std::size_t{1} << block_shift_) * bytes_ + 8);
 }
 
-void StateStore::grow() {
-  grow_to(slot_count_ * 2);
-}
-
 bool StateStore::reserve_pending(std::size_t pending) {
   // Pending ids are indices to be: they must fit below the 2^32 - 2 states a slot can name.
   if (size_ + pending >= std::size_t{0xFFFFFFFEu})
@@ -77,8 +73,8 @@ void StateStore::reserve_states(std::size_t count) {
   while (((size_ + count + block_mask_) >> block_shift_) > blocks_.size()) add_block();
 }
 
-void StateStore::grow_to(std::size_t slot_count) {
-  allocate_slots(slot_count);
+void StateStore::grow() {
+  allocate_slots(slot_count_ * 2);
   ++generation_;
   // Re-insert every state; hashes are computed 32 states ahead and their slots prefetched,
   // so the random writes overlap.

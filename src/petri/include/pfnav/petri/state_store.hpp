@@ -6,7 +6,7 @@
 // index is an open-addressing table of 32-bit slots with linear probing; a slot holds the
 // state's index + 1 in its low bits and, in the bits the index does not need, a tag taken from
 // the hash, so that almost every probe that would miss is rejected without touching the state
-// bytes. The table grows at 80 % load. Insertion order is breadth-first order: the store is its
+// bytes. The table grows at half load. Insertion order is breadth-first order: the store is its
 // own BFS queue.
 
 #include <atomic>
@@ -172,7 +172,6 @@ class StateStore {
     return static_cast<std::uint64_t>(r) ^ static_cast<std::uint64_t>(r >> 64);
   }
   void grow();
-  void grow_to(std::size_t slot_count);
   void add_block();
   void allocate_slots(std::size_t count);
   std::uint32_t tag_of(std::uint64_t h) const {
