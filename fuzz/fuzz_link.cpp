@@ -1,10 +1,12 @@
-// libFuzzer: any byte stream through the link's decoders (frames and RC-100 packets), every
-// decoded frame through every unpacker and the robot's session. Nothing may crash, hang or
-// read out of bounds; a command the session accepts must unpack to valid fields.
+// libFuzzer: any byte stream through the link's decoders (frames, RC-100 packets, the body bus's
+// Dynamixel packets), every decoded frame through every unpacker and the robot's session, every
+// Dynamixel packet's parameters through the body device's sensor block. Nothing may crash, hang
+// or read out of bounds; a command the session accepts must unpack to valid fields.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 
+#include "pfnav_dxl.h"
 #include "pfnav_link.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -16,7 +18,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   pfl_robot_init(&keyed, 500, 0, key);
   pfl_rc100_decoder rc;
   pfl_rc100_init(&rc);
+  dxl_decoder bus;
+  dxl_decoder_init(&bus);
   for (std::size_t i = 0; i < size; ++i) {
+    dxl_packet p;
+    if (dxl_decoder_push(&bus, data[i], &p)) {
+      if (p.count > DXL_MAX_PARAMS) std::abort();
+      std::uint8_t block[BODY_SENSORS_SIZE] = {};
+      for (std::size_t k = 0; k < p.count && k < sizeof block; ++k) block[k] = p.params[k];
+      pfl_sensor s;
+      if (body_unpack_sensors(block, &s) && s.region_count > PFL_MAX_REGIONS) std::abort();
+      std::uint8_t out[DXL_MAX_PACKET];
+      if (dxl_encode(&p, out, sizeof out) != p.count + 6u) std::abort();
+    }
     std::uint16_t word = 0;
     if (pfl_rc100_push(&rc, data[i], &word)) {
       pfl_command c;

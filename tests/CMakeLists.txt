@@ -22,3 +22,18 @@ if(PFNAV_NODE)
     ENVIRONMENT "PFNAV_BINARY=$<TARGET_FILE:pfnav>;PFNAV_E2E_ARTIFACTS=${CMAKE_BINARY_DIR}/e2e"
     SKIP_RETURN_CODE 77 TIMEOUT 240)
 endif()
+
+# The robot's firmware in QEMU (tests/firmware/qemu_test.py, docs/body-bus.md): whole missions
+# over a pseudo-terminal, the watchdog, a corrupted line, a restarted PC. Skipped (77) without
+# qemu-system-arm or gcc-arm-none-eabi (scripts/setup installs both). Not under the sanitizers:
+# the firmware is the same image, and what they check of pfnav's side the link tests cover.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND AND NOT PFNAV_SANITIZE)
+  foreach(case missions watchdog corruption restart)
+    add_test(NAME firmware.Qemu.${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/firmware/qemu_test.py
+                     $<TARGET_FILE:pfnav> ${PROJECT_SOURCE_DIR} ${case})
+    set_tests_properties(firmware.Qemu.${case} PROPERTIES
+      SKIP_RETURN_CODE 77 TIMEOUT 900 RESOURCE_LOCK qemu LABELS firmware)
+  endforeach()
+endif()

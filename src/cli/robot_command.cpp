@@ -1,6 +1,7 @@
 // pfnav robot: the robot emulator — the simulated body behind the link protocol.
 
 #include <atomic>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -8,6 +9,8 @@
 #include "commands.hpp"
 #include "link_setup.hpp"
 #include "mission_options.hpp"
+#include "pfnav/common/diagnostic.hpp"
+#include "pfnav/link/body_bus.hpp"
 #include "pfnav/link/emulator.hpp"
 #include "pfnav/link/rc100_link.hpp"
 #include "pfnav/robot/body.hpp"
@@ -19,21 +22,42 @@ void add_robot_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<supervisor::RunOptions>();
   auto link = std::make_shared<LinkSetup>();
   auto listen = std::make_shared<std::string>();
+  auto body_bus = std::make_shared<std::string>();
   auto seconds = std::make_shared<double>(0);
   auto* cmd = app.add_subcommand(
       "robot",
       "The robot emulator: the simulated body behind the link protocol, for `pfnav run --link`.");
-  cmd->add_option("--listen", *listen, "where to listen: udp://HOST:PORT or serial:///dev/X?baud=N")
-      ->required();
+  auto* listen_option = cmd->add_option(
+      "--listen", *listen, "where to listen: udp://HOST:PORT or serial:///dev/X?baud=N");
+  cmd->add_option(
+         "--body-bus", *body_bus,
+         "serve the body to the robot's firmware instead (QEMU's UART, serial:///dev/pts/N; "
+         "docs/body-bus.md); --speed must then be a whole number")
+      ->excludes(listen_option);
   add_mission_options(*cmd, *o, "random seed of the body", MissionOptions::kBodyOnly);
   add_link_options(*cmd, *link);
   cmd->add_option("--for", *seconds, "stop after this many wall seconds (0: until interrupted)")
       ->check(CLI::NonNegativeNumber);
-  cmd->callback([o, link, listen, seconds, &exit_code] {
+  cmd->callback([o, link, listen, body_bus, seconds, &exit_code] {
+    if (listen->empty() && body_bus->empty())
+      throw InputError(Diagnostic{"pfnav robot",
+                                  {},
+                                  "options",
+                                  "say where the PC is (--listen URI) or where the firmware's body "
+                                  "bus is (--body-bus URI)",
+                                  {}});
+    if (!body_bus->empty() && link->speed != std::round(link->speed))
+      throw InputError(Diagnostic{"--speed",
+                                  {},
+                                  "options",
+                                  "the body bus needs a whole speed (the firmware's clock is "
+                                  "SysTick's milliseconds times it)",
+                                  {}});
     const auto setup = supervisor::load_setup(*o);
     robot::Body body(setup.body, setup.world, o->seed);
     const auto options = emulator_options(*link);  // a bad key file: an error before serving
-    auto transport = with_faults(link::open_transport(*listen, link::Role::kRobot), *link, o->seed);
+    const auto& where = body_bus->empty() ? *listen : *body_bus;
+    auto transport = with_faults(link::open_transport(where, link::Role::kRobot), *link, o->seed);
     std::atomic<bool> stop{false};
     std::cerr << "pfnav robot: " << transport->describe() << ", world " << setup.world.name()
               << ", speed " << link->speed << "x; Ctrl-C stops\n";
@@ -46,7 +70,34 @@ void add_robot_command(CLI::App& app, int& exit_code) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
       }
     });
-    if (link->protocol == "rc100") {
+    if (!body_bus->empty()) {
+      link::BodyBusServer server(*transport, body, static_cast<int>(link->speed), &std::cerr);
+      server.serve(stop);
+      timer.join();
+      const auto& s = server.stats();
+      std::cerr << "pfnav robot: the body bus carried " << s.packets << " packets ("
+                << s.checksum_errors << " with a bad checksum, " << s.errors << " refused); "
+                << s.motions << " motions, " << s.watchdog_stops << " watchdog stops, "
+                << s.sessions << " sessions\n";
+      if (s.firmware_reported) {
+        const auto& f = s.firmware;
+        std::cerr << "pfnav robot: the firmware says: " << f[BODY_FW_FRAMES]
+                  << " frames from the PC, " << f[BODY_FW_CRC_ERRORS] << " with a bad CRC and "
+                  << f[BODY_FW_HEADER_ERRORS] << " with a bad header rejected, "
+                  << f[BODY_FW_DROPPED_BYTES] << " bytes dropped, " << f[BODY_FW_COMMANDS]
+                  << " commands executed, " << f[BODY_FW_DUPLICATES] << " retransmissions, "
+                  << f[BODY_FW_STALE] << " late or malformed commands, "
+                  << f[BODY_FW_WATCHDOG_STOPS] << " watchdog stops, " << f[BODY_FW_SESSIONS]
+                  << " sessions, " << f[BODY_FW_FOREIGN] << " frames of other sessions, "
+                  << f[BODY_FW_REFUSED_HELLOS] << " session requests refused, "
+                  << f[BODY_FW_BUS_ERRORS] << " body-bus errors, " << f[BODY_FW_RX_OVERRUNS]
+                  << " received bytes lost\n";
+        std::cerr << "pfnav robot: firmware counters:";
+        for (std::size_t i = 0; i < f.size(); ++i)
+          std::cerr << ' ' << link::kFirmwareStatNames[i] << '=' << f[i];
+        std::cerr << '\n';
+      }
+    } else if (link->protocol == "rc100") {
       link::Rc100Emulator emulator(*transport, body, link->speed);
       emulator.serve(stop);
       timer.join();

@@ -1,5 +1,5 @@
 add_executable(link_tests test_protocol.cpp test_transport.cpp test_linked_mission.cpp
-                          test_link_sessions.cpp)
+                          test_link_sessions.cpp test_body_bus.cpp)
 # libsodium: the test oracle of the firmware's SipHash-2-4 (pfnav itself does not link it).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)

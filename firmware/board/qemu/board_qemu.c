@@ -1,0 +1,130 @@
+/* The qemu board: QEMU's stm32vldiscovery (STM32F100RB, 24 MHz, 128 KiB flash, 8 KiB RAM). The
+ * PC's link is USART1; the body is pfnav's simulator (`pfnav robot --body-bus`), a Dynamixel
+ * device on USART2 (docs/body-bus.md). The robot's clock is SysTick's times the body's speed
+ * register, so a simulator that runs 25 times faster than real time keeps the watchdog and the
+ * sensor period in the robot's time. */
+#include <string.h>
+
+#include "board.h"
+#include "body_bus.h"
+#include "clock.h"
+#include "pfnav_dxl.h"
+#include "stm32f1.h"
+
+#define CORE_HZ 24000000u
+#define BAUD 115200u
+#define BUS_TIMEOUT_MS 30u /* wall: a live body answers in under 1 ms, a busy host later */
+
+static uart link_uart, bus_uart;
+static body_bus bus;
+static uint32_t speed = 1, random_state = 0x9E3779B9u;
+static uint8_t table[BODY_SENSORS_SIZE];
+
+void usart1_handler(void) {
+  uart_isr(&link_uart);
+}
+
+void usart2_handler(void) {
+  uart_isr(&bus_uart);
+}
+
+static uint32_t wall_ms(void) {
+  return clock_ms();
+}
+
+void board_init(void) {
+  RCC_APB2ENR |= RCC_APB2_GPIOA | RCC_APB2_AFIO | RCC_APB2_USART1;
+  RCC_APB1ENR |= RCC_APB1_USART2;
+  clock_init(CORE_HZ);
+  uart_init(&link_uart, USART1_BASE, CORE_HZ / BAUD, IRQ_USART1);
+  uart_init(&bus_uart, USART2_BASE, CORE_HZ / BAUD, IRQ_USART2);
+  bus.port = &bus_uart;
+  bus.timeout_ms = BUS_TIMEOUT_MS;
+  bus.now_ms = wall_ms;
+  dxl_decoder_init(&bus.decoder);
+  /* The body first: its model and speed (it may start after the board). */
+  for (;;) {
+    if (body_bus_read(&bus, BODY_ID, BODY_MODEL_NUMBER, 6, table) &&
+        dxl_get16(table) == BODY_MODEL) {
+      speed = dxl_get16(table + BODY_SPEED);
+      if (speed == 0) speed = 1;
+      break;
+    }
+  }
+  bus.errors = 0;
+}
+
+uint32_t board_ms(void) {
+  return clock_ms() * speed;
+}
+
+size_t board_link_read(uint8_t* out, size_t max) {
+  return uart_read(&link_uart, out, max);
+}
+
+void board_link_write(const uint8_t* bytes, size_t size) {
+  uart_write(&link_uart, bytes, size);
+}
+
+int board_start_motion(uint8_t motion, int16_t angle_cdeg) {
+  uint8_t w[4];
+  w[0] = motion;
+  dxl_put16(w + 1, (uint16_t)angle_cdeg);
+  w[3] = BODY_GO;
+  return body_bus_write(&bus, BODY_ID, BODY_MOTION, w, sizeof w);
+}
+
+int board_motion_ended(pfl_status* result) {
+  if (!body_bus_read(&bus, BODY_ID, BODY_STATE, BODY_STATUS_SIZE, table)) return 0;
+  if (table[0] != PFL_DONE) return 0;
+  memset(result, 0, sizeof *result);
+  result->state = PFL_DONE;
+  result->duration_ms = dxl_get32(table + (BODY_DURATION - BODY_STATE));
+  result->moved_mm = dxl_get16(table + (BODY_MOVED - BODY_STATE));
+  result->steps = table[BODY_STEPS - BODY_STATE];
+  result->outcome = table[BODY_OUTCOME - BODY_STATE];
+  return 1;
+}
+
+void board_stop(int new_session) {
+  const uint8_t control = new_session ? BODY_STOP_SESSION : BODY_STOP_WATCHDOG;
+  /* Once more if the bus lost it: a robot that does not stop is the one thing not to risk. */
+  if (!body_bus_write(&bus, BODY_ID, BODY_CONTROL, &control, 1))
+    (void)body_bus_write(&bus, BODY_ID, BODY_CONTROL, &control, 1);
+}
+
+int board_read_sensors(pfl_sensor* m) {
+  return body_bus_read(&bus, BODY_ID, BODY_SENSORS, BODY_SENSORS_SIZE, table) &&
+         body_unpack_sensors(table, m);
+}
+
+uint32_t board_random(void) {
+  /* xorshift32, stirred by SysTick's counter: when a PC's HELLO comes depends on the host. */
+  random_state ^= SYST_CVR + clock_ms();
+  random_state ^= random_state << 13;
+  random_state ^= random_state >> 17;
+  random_state ^= random_state << 5;
+  return random_state;
+}
+
+void board_report(const uint32_t counters[], unsigned count) {
+  uint8_t w[4 * BODY_FW_COUNT];
+  unsigned i;
+  if (count > BODY_FW_COUNT) count = BODY_FW_COUNT;
+  for (i = 0; i < count; ++i) {
+    uint32_t v = counters[i];
+    if (i == BODY_FW_BUS_ERRORS) v += bus.errors;
+    if (i == BODY_FW_RX_OVERRUNS) v += link_uart.rx_overruns;
+    dxl_put32(w + 4 * i, v);
+  }
+  (void)body_bus_write(&bus, BODY_ID, BODY_FIRMWARE_STATS, w, (uint8_t)(4 * count));
+}
+
+void board_idle(void) {
+  wait_for_interrupt();
+}
+
+void board_fault(void) {
+  const uint8_t control = BODY_STOP_WATCHDOG;
+  (void)body_bus_write(&bus, BODY_ID, BODY_CONTROL, &control, 1);
+}

@@ -1,0 +1,143 @@
+/* Dynamixel Protocol 1.0 packets and the body device's sensor block (see pfnav_dxl.h). */
+#include "pfnav_dxl.h"
+
+#include <string.h>
+
+static uint8_t checksum(const uint8_t* bytes, size_t size) {
+  unsigned sum = 0;
+  size_t i;
+  for (i = 0; i < size; ++i) sum += bytes[i];
+  return (uint8_t)(~sum & 0xFFu);
+}
+
+size_t dxl_encode(const dxl_packet* p, uint8_t* out, size_t capacity) {
+  const size_t size = (size_t)p->count + 6u;
+  if (p->count > DXL_MAX_PARAMS || capacity < size) return 0;
+  out[0] = 0xFFu;
+  out[1] = 0xFFu;
+  out[2] = p->id;
+  out[3] = (uint8_t)(p->count + 2u);
+  out[4] = p->code;
+  memcpy(out + 5, p->params, p->count);
+  out[size - 1] = checksum(out + 2, size - 3);
+  return size;
+}
+
+void dxl_decoder_init(dxl_decoder* d) {
+  memset(d, 0, sizeof *d);
+}
+
+/* Drops the buffer's first byte and everything before the next possible FF FF. */
+static void resync(dxl_decoder* d) {
+  size_t start = 1;
+  while (start < d->size && d->buffer[start] != 0xFFu) ++start;
+  d->stats.dropped_bytes += (uint32_t)start;
+  memmove(d->buffer, d->buffer + start, d->size - start);
+  d->size -= start;
+}
+
+int dxl_decoder_push(dxl_decoder* d, uint8_t byte, dxl_packet* out) {
+  if (d->size < sizeof d->buffer) d->buffer[d->size++] = byte;
+  for (;;) {
+    if (d->size == 0) return 0;
+    if (d->buffer[0] != 0xFFu || (d->size >= 2 && d->buffer[1] != 0xFFu)) {
+      resync(d);
+      continue;
+    }
+    /* FF FF FF...: the id is never FF, so the first FF is noise. */
+    if (d->size >= 3 && d->buffer[2] == 0xFFu) {
+      resync(d);
+      continue;
+    }
+    if (d->size < 4) return 0;
+    {
+      const uint8_t length = d->buffer[3];
+      const size_t size = (size_t)length + 4u;
+      if (length < 2u || length > DXL_MAX_PARAMS + 2u) {
+        resync(d);
+        continue;
+      }
+      if (d->size < size) return 0;
+      if (checksum(d->buffer + 2, size - 3) != d->buffer[size - 1]) {
+        ++d->stats.checksum_errors;
+        resync(d);
+        continue;
+      }
+      out->id = d->buffer[2];
+      out->code = d->buffer[4];
+      out->count = (uint8_t)(length - 2u);
+      memcpy(out->params, d->buffer + 5, out->count);
+      ++d->stats.packets;
+      memmove(d->buffer, d->buffer + size, d->size - size);
+      d->size -= size;
+      return 1;
+    }
+  }
+}
+
+void dxl_put16(uint8_t* p, uint16_t v) {
+  p[0] = (uint8_t)(v & 0xFFu);
+  p[1] = (uint8_t)(v >> 8);
+}
+
+void dxl_put32(uint8_t* p, uint32_t v) {
+  dxl_put16(p, (uint16_t)(v & 0xFFFFu));
+  dxl_put16(p + 2, (uint16_t)(v >> 16));
+}
+
+uint16_t dxl_get16(const uint8_t* p) {
+  return (uint16_t)(p[0] | (p[1] << 8));
+}
+
+uint32_t dxl_get32(const uint8_t* p) {
+  return (uint32_t)dxl_get16(p) | ((uint32_t)dxl_get16(p + 2) << 16);
+}
+
+#define SENSOR_HEAD 14u
+#define REGION_SIZE 11u
+
+void body_pack_sensors(const pfl_sensor* m, uint8_t out[BODY_SENSORS_SIZE]) {
+  unsigned i, count = m->region_count > PFL_MAX_REGIONS ? PFL_MAX_REGIONS : m->region_count;
+  memset(out, 0, BODY_SENSORS_SIZE);
+  dxl_put32(out, m->time_ms);
+  for (i = 0; i < 3; ++i) dxl_put16(out + 4 + 2 * i, m->ir_adc[i]);
+  dxl_put16(out + 10, (uint16_t)m->pan_cdeg);
+  out[12] = m->flags;
+  out[13] = (uint8_t)count;
+  for (i = 0; i < count; ++i) {
+    uint8_t* r = out + SENSOR_HEAD + REGION_SIZE * i;
+    const pfl_region* g = &m->regions[i];
+    r[0] = g->color;
+    dxl_put16(r + 1, g->pixels);
+    dxl_put16(r + 3, g->cx16);
+    dxl_put16(r + 5, g->cy16);
+    r[7] = g->min_x;
+    r[8] = g->max_x;
+    r[9] = g->min_y;
+    r[10] = g->max_y;
+  }
+}
+
+int body_unpack_sensors(const uint8_t in[BODY_SENSORS_SIZE], pfl_sensor* m) {
+  unsigned i;
+  if (in[13] > PFL_MAX_REGIONS) return 0;
+  memset(m, 0, sizeof *m);
+  m->time_ms = dxl_get32(in);
+  for (i = 0; i < 3; ++i) m->ir_adc[i] = dxl_get16(in + 4 + 2 * i);
+  m->pan_cdeg = (int16_t)dxl_get16(in + 10);
+  m->flags = in[12];
+  m->region_count = in[13];
+  for (i = 0; i < m->region_count; ++i) {
+    const uint8_t* r = in + SENSOR_HEAD + REGION_SIZE * i;
+    pfl_region* g = &m->regions[i];
+    g->color = r[0];
+    g->pixels = dxl_get16(r + 1);
+    g->cx16 = dxl_get16(r + 3);
+    g->cy16 = dxl_get16(r + 5);
+    g->min_x = r[7];
+    g->max_x = r[8];
+    g->min_y = r[9];
+    g->max_y = r[10];
+  }
+  return 1;
+}
