@@ -14,11 +14,21 @@
 #define CORE_HZ 24000000u
 #define BAUD 115200u
 #define BUS_TIMEOUT_MS 30u /* wall: a live body answers in under 1 ms, a busy host later */
+/* QEMU's USART takes a byte only when the last one was read, so the host hands the guest one
+ * byte per round of its main loop: an 86-byte sensor answer takes milliseconds, not the 0.9 ms
+ * of the CM-530's 1 Mbps bus. At 25x the program would want one every 1.5 wall ms; reads closer
+ * than these wall times give the last answer again (its body time says when it was sensed), and
+ * a motion's end or start always reads afresh. */
+#define SENSOR_REUSE_MS 4u
+#define POLL_EVERY_MS 1u
 
 static uart link_uart, bus_uart;
 static body_bus bus;
 static uint32_t speed = 1, random_state = 0x9E3779B9u;
 static uint8_t table[BODY_SENSORS_SIZE];
+static pfl_sensor last_sensors;
+static uint32_t last_sensors_ms, last_poll_ms;
+static int sensors_fresh; /* last_sensors still describes the body */
 
 void usart1_handler(void) {
   uart_isr(&link_uart);
@@ -68,6 +78,7 @@ void board_link_write(const uint8_t* bytes, size_t size) {
 
 int board_start_motion(uint8_t motion, int16_t angle_cdeg) {
   uint8_t w[4];
+  sensors_fresh = 0;
   w[0] = motion;
   dxl_put16(w + 1, (uint16_t)angle_cdeg);
   w[3] = BODY_GO;
@@ -75,8 +86,11 @@ int board_start_motion(uint8_t motion, int16_t angle_cdeg) {
 }
 
 int board_motion_ended(pfl_status* result) {
+  if (clock_ms() - last_poll_ms < POLL_EVERY_MS) return 0;
+  last_poll_ms = clock_ms();
   if (!body_bus_read(&bus, BODY_ID, BODY_STATE, BODY_STATUS_SIZE, table)) return 0;
   if (table[0] != PFL_DONE) return 0;
+  sensors_fresh = 0;
   memset(result, 0, sizeof *result);
   result->state = PFL_DONE;
   result->duration_ms = dxl_get32(table + (BODY_DURATION - BODY_STATE));
@@ -87,6 +101,7 @@ int board_motion_ended(pfl_status* result) {
 }
 
 void board_stop(int new_session) {
+  sensors_fresh = 0;
   const uint8_t control = new_session ? BODY_STOP_SESSION : BODY_STOP_WATCHDOG;
   /* Once more if the bus lost it: a robot that does not stop is the one thing not to risk. */
   if (!body_bus_write(&bus, BODY_ID, BODY_CONTROL, &control, 1))
@@ -94,8 +109,15 @@ void board_stop(int new_session) {
 }
 
 int board_read_sensors(pfl_sensor* m) {
-  return body_bus_read(&bus, BODY_ID, BODY_SENSORS, BODY_SENSORS_SIZE, table) &&
-         body_unpack_sensors(table, m);
+  if (!sensors_fresh || clock_ms() - last_sensors_ms >= SENSOR_REUSE_MS) {
+    if (!body_bus_read(&bus, BODY_ID, BODY_SENSORS, BODY_SENSORS_SIZE, table) ||
+        !body_unpack_sensors(table, &last_sensors))
+      return 0;
+    last_sensors_ms = clock_ms();
+    sensors_fresh = 1;
+  }
+  *m = last_sensors;
+  return 1;
 }
 
 uint32_t board_random(void) {
