@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "pfnav/link/body_bus.hpp"
@@ -42,6 +43,34 @@ TEST(Dxl, APingIsTheManualsExample) {
   // And a READ of the internal temperature (address 43, one byte): FF FF 01 04 02 2B 01 CC.
   EXPECT_EQ(encoded(packet(1, DXL_READ, {0x2B, 0x01})),
             (std::vector<std::uint8_t>{0xFF, 0xFF, 0x01, 0x04, 0x02, 0x2B, 0x01, 0xCC}));
+}
+
+TEST(Dxl, TheManualsStatusPacketsDecode) {
+  // Answers from the manual: a PING's (no error) and a temperature of 32 °C.
+  for (const auto& [bytes, count, first] :
+       std::vector<std::tuple<std::vector<std::uint8_t>, std::uint8_t, std::uint8_t>>{
+           {{0xFF, 0xFF, 0x01, 0x02, 0x00, 0xFC}, 0, 0},
+           {{0xFF, 0xFF, 0x01, 0x03, 0x00, 0x20, 0xDB}, 1, 0x20}}) {
+    dxl_decoder d;
+    dxl_decoder_init(&d);
+    int found = 0;
+    for (auto b : bytes) {
+      dxl_packet p;
+      if (dxl_decoder_push(&d, b, &p)) {
+        ++found;
+        EXPECT_EQ(p.id, 1);
+        EXPECT_EQ(p.code, 0);
+        EXPECT_EQ(p.count, count);
+        if (count > 0) {
+          EXPECT_EQ(p.params[0], first);
+        }
+      }
+    }
+    EXPECT_EQ(found, 1);
+  }
+  // And the manual's WRITE example: three bytes from address 0x0C, checksum DC.
+  EXPECT_EQ(encoded(packet(1, DXL_WRITE, {0x0C, 0x64, 0xAA})),
+            (std::vector<std::uint8_t>{0xFF, 0xFF, 0x01, 0x05, 0x03, 0x0C, 0x64, 0xAA, 0xDC}));
 }
 
 TEST(Dxl, TheDecoderFindsPacketsInNoiseAndRejectsBadChecksums) {

@@ -305,6 +305,19 @@ TEST(Cli, BadLinksAreNamedErrors) {
   const auto listen = run("robot --listen serial:///dev/no-such-tty --for 1");
   EXPECT_EQ(listen.exit_code, 2);
   EXPECT_NE(listen.err.find("/dev/no-such-tty"), std::string::npos) << listen.err;
+  // The body bus: a robot needs one of the two ends, a whole speed, and a device that exists.
+  const auto neither = run("robot --for 1");
+  EXPECT_EQ(neither.exit_code, 2);
+  EXPECT_NE(neither.err.find("--listen URI"), std::string::npos) << neither.err;
+  const auto both = run("robot --listen udp://127.0.0.1:9 --body-bus serial:///dev/null --for 1");
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+  EXPECT_NE(both.err.find("excludes"), std::string::npos) << both.err;
+  const auto fraction = run("robot --body-bus serial:///dev/null --speed 2.5 --for 1");
+  EXPECT_EQ(fraction.exit_code, 2);
+  EXPECT_NE(fraction.err.find("whole speed"), std::string::npos) << fraction.err;
+  const auto missing = run("robot --body-bus serial:///dev/no-such-pty --for 1");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("/dev/no-such-pty"), std::string::npos) << missing.err;
 }
 
 TEST(Cli, ServeRefusesALoopCpuItCannotHave) {
