@@ -19,7 +19,6 @@ static pfl_frame frame;
 static uint8_t out[PFL_MAX_FRAME];
 static uint8_t in[64];
 static int running;
-static uint32_t bus_errors;
 
 static void send(void) {
   const size_t n = pfl_encode(&frame, session.key, out, sizeof out);
@@ -28,10 +27,7 @@ static void send(void) {
 
 static void send_sensors(void) {
   pfl_sensor sensors;
-  if (!board_read_sensors(&sensors)) {
-    ++bus_errors;
-    return;
-  }
+  if (!board_read_sensors(&sensors)) return; /* the board counts what went wrong */
   if (session.stopped) sensors.flags |= PFL_FLAG_STOPPED;
   pfl_robot_sensor_frame(&session, &sensors, &frame);
   send();
@@ -39,7 +35,6 @@ static void send_sensors(void) {
 
 static void execute(const pfl_command* c) {
   if (!board_start_motion(c->motion, c->angle_cdeg)) {
-    ++bus_errors;
     pfl_robot_finish(&session, 0, 0, 0, PFL_OUT_REFUSED);
     running = 0;
   } else {
@@ -88,8 +83,8 @@ static void report(void) {
   c[BODY_FW_SESSIONS] = session.sessions;
   c[BODY_FW_FOREIGN] = session.foreign + session.unauthenticated;
   c[BODY_FW_REFUSED_HELLOS] = session.refused_hellos;
-  c[BODY_FW_BUS_ERRORS] = bus_errors;
-  c[BODY_FW_RX_OVERRUNS] = 0; /* the board adds its UART's */
+  c[BODY_FW_BUS_ERRORS] = 0; /* the board's own: it adds them */
+  c[BODY_FW_RX_OVERRUNS] = 0;
   board_report(c, BODY_FW_COUNT);
 }
 

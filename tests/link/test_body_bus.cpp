@@ -216,6 +216,14 @@ TEST(BodyBus, BadRequestsGetAnErrorAndChangeNothing) {
   auto a = bus.transact(packet(BODY_ID, DXL_READ, {BODY_TABLE_SIZE - 2, 8}));
   ASSERT_TRUE(a);
   EXPECT_EQ(a->code, DXL_ERR_RANGE);
+  a = bus.transact(packet(BODY_ID, DXL_READ, {0, DXL_MAX_PARAMS + 1}));  // more than a packet holds
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->code, DXL_ERR_RANGE);
+  // A control code that does not exist, written with a motion: neither is taken.
+  a = bus.transact(packet(BODY_ID, DXL_WRITE, {BODY_MOTION, 3, 0, 0, 77}));
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->code, DXL_ERR_RANGE);
+  EXPECT_EQ(bus.read(BODY_MOTION, 1), std::vector<std::uint8_t>{0});
   a = bus.transact(packet(BODY_ID, 0x55, {}));
   ASSERT_TRUE(a);
   EXPECT_EQ(a->code, DXL_ERR_INSTRUCTION);

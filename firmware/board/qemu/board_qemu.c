@@ -101,8 +101,8 @@ int board_motion_ended(pfl_status* result) {
 }
 
 void board_stop(int new_session) {
-  sensors_fresh = 0;
   const uint8_t control = new_session ? BODY_STOP_SESSION : BODY_STOP_WATCHDOG;
+  sensors_fresh = 0;
   /* Once more if the bus lost it: a robot that does not stop is the one thing not to risk. */
   if (!body_bus_write(&bus, BODY_ID, BODY_CONTROL, &control, 1))
     (void)body_bus_write(&bus, BODY_ID, BODY_CONTROL, &control, 1);

@@ -35,7 +35,7 @@ void BodyBusServer::note(const char* what) {
   const auto now = std::chrono::system_clock::now().time_since_epoch();
   const double seconds = std::chrono::duration<double>(now).count();
   *log_ << "pfnav robot: [" << std::fixed << std::setprecision(3) << seconds << "] " << what
-        << " (body time " << std::setprecision(2) << body_.sense().time_s << " s)\n"
+        << " (body time " << std::setprecision(2) << body_.time_s() << " s)\n"
         << std::flush;
 }
 
@@ -81,7 +81,7 @@ void BodyBusServer::control(std::uint8_t code) {
 }
 
 bool BodyBusServer::read(std::size_t address, std::size_t count, std::uint8_t* out) {
-  if (count == 0 || address + count > BODY_TABLE_SIZE) return false;
+  if (count == 0 || count > DXL_MAX_PARAMS || address + count > BODY_TABLE_SIZE) return false;
   refresh_state();
   if (address < BODY_SENSORS + BODY_SENSORS_SIZE && address + count > BODY_SENSORS) {
     const auto sensors = to_wire(body_.sense());  // sensing now
@@ -93,16 +93,17 @@ bool BodyBusServer::read(std::size_t address, std::size_t count, std::uint8_t* o
 
 bool BodyBusServer::write(std::size_t address, const std::uint8_t* data, std::size_t count) {
   if (!writable(address, count)) return false;
+  const bool controls = address <= BODY_CONTROL && address + count > BODY_CONTROL;
+  const std::uint8_t code = controls ? data[BODY_CONTROL - address] : 0;
+  if (controls && (code < BODY_GO || code > BODY_STOP_SESSION)) return false;  // nothing written
   std::memcpy(&table_[address], data, count);
   if (address + count > BODY_FIRMWARE_STATS) {
     stats_.firmware_reported = true;
     for (std::size_t i = 0; i < stats_.firmware.size(); ++i)
       stats_.firmware[i] = dxl_get32(&table_[BODY_FIRMWARE_STATS + 4 * i]);
   }
-  if (address + count > BODY_CONTROL && address <= BODY_CONTROL) {
-    const std::uint8_t code = table_[BODY_CONTROL];
-    table_[BODY_CONTROL] = 0;
-    if (code < BODY_GO || code > BODY_STOP_SESSION) return false;
+  if (controls) {
+    table_[BODY_CONTROL] = 0;  // write-only: reads as 0
     control(code);
   }
   return true;
