@@ -243,6 +243,36 @@ TEST(BodyBus, BadRequestsGetAnErrorAndChangeNothing) {
   EXPECT_EQ(bus.server.stats().other_ids, 1u);
 }
 
+TEST(BodyBus, RandomPacketsAndNoiseGetWellFormedAnswersOrNone) {
+  Bus bus;
+  std::mt19937 rng(11);
+  int answers = 0;
+  for (int k = 0; k < 400; ++k) {
+    std::vector<std::uint8_t> params(rng() % 12);
+    for (auto& b : params) b = static_cast<std::uint8_t>(rng() % 4 == 0 ? rng() : rng() % 0x90);
+    const std::uint8_t codes[] = {DXL_PING, DXL_READ, DXL_WRITE, 0x04, 0x83};
+    auto bytes = encoded(packet(rng() % 8 == 0 ? static_cast<std::uint8_t>(rng() % 250) : BODY_ID,
+                                codes[rng() % 5], params));
+    if (rng() % 6 == 0) bytes[rng() % bytes.size()] ^= static_cast<std::uint8_t>(1 + rng() % 255);
+    if (rng() % 6 == 0) bytes.resize(rng() % bytes.size());  // cut
+    for (int noise = static_cast<int>(rng() % 3); noise > 0; --noise)
+      bytes.push_back(static_cast<std::uint8_t>(rng() % 0xFE));
+    bus.send(bytes);
+    while (const auto a = bus.answer(std::chrono::milliseconds(5))) {
+      ++answers;
+      EXPECT_EQ(a->id, BODY_ID);
+      EXPECT_TRUE(a->code == 0 || a->code == DXL_ERR_RANGE || a->code == DXL_ERR_INSTRUCTION);
+    }
+  }
+  while (const auto a = bus.answer(std::chrono::milliseconds(200))) ++answers;  // late ones
+  EXPECT_GT(answers, 100);
+  // Still itself: the table's constants are where they were, and it answers.
+  const auto head = bus.read(BODY_MODEL_NUMBER, 6);
+  ASSERT_EQ(head.size(), 6u);
+  EXPECT_EQ(dxl_get16(&head[0]), BODY_MODEL);
+  EXPECT_EQ(dxl_get16(&head[BODY_SPEED]), 1000);
+}
+
 TEST(BodyBus, TheFirmwaresReportIsKept) {
   Bus bus;
   std::vector<std::uint8_t> w{BODY_FIRMWARE_STATS};
