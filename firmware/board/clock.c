@@ -4,6 +4,7 @@
 #include "stm32f1.h"
 
 static volatile uint32_t ticks;
+static uint32_t random_state = 0x9E3779B9u;
 
 void systick_handler(void) {
   ++ticks;
@@ -17,4 +18,12 @@ void clock_init(uint32_t core_hz) {
 
 uint32_t clock_ms(void) {
   return ticks;
+}
+
+uint32_t clock_random(void) {
+  random_state ^= SYST_CVR + ticks;
+  random_state ^= random_state << 13;
+  random_state ^= random_state >> 17;
+  random_state ^= random_state << 5;
+  return random_state;
 }

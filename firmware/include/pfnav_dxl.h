@@ -114,8 +114,8 @@ typedef enum {
 #define BODY_TABLE_SIZE (BODY_FIRMWARE_STATS + 4u * BODY_FW_COUNT)
 
 #include "pfnav_link.h"
-/* The sensor block (BODY_SENSORS) to and from the link library's message; unpack checks the
- * region count (0 when it is impossible). */
+/* The sensor block (BODY_SENSORS) to and from the link library's message: the sensor frame's
+ * payload; unpack checks it as the frame's unpacker does (0 when a field is impossible). */
 void body_pack_sensors(const pfl_sensor* m, uint8_t out[BODY_SENSORS_SIZE]);
 int body_unpack_sensors(const uint8_t in[BODY_SENSORS_SIZE], pfl_sensor* m);
 

@@ -93,51 +93,24 @@ uint32_t dxl_get32(const uint8_t* p) {
   return (uint32_t)dxl_get16(p) | ((uint32_t)dxl_get16(p + 2) << 16);
 }
 
+/* The block is a sensor frame's payload (pfnav_link.c has the layout), padded to full size. */
 #define SENSOR_HEAD 14u
 #define REGION_SIZE 11u
 
 void body_pack_sensors(const pfl_sensor* m, uint8_t out[BODY_SENSORS_SIZE]) {
-  unsigned i, count = m->region_count > PFL_MAX_REGIONS ? PFL_MAX_REGIONS : m->region_count;
+  pfl_frame f;
+  pfl_pack_sensor(m, &f);
   memset(out, 0, BODY_SENSORS_SIZE);
-  dxl_put32(out, m->time_ms);
-  for (i = 0; i < 3; ++i) dxl_put16(out + 4 + 2 * i, m->ir_adc[i]);
-  dxl_put16(out + 10, (uint16_t)m->pan_cdeg);
-  out[12] = m->flags;
-  out[13] = (uint8_t)count;
-  for (i = 0; i < count; ++i) {
-    uint8_t* r = out + SENSOR_HEAD + REGION_SIZE * i;
-    const pfl_region* g = &m->regions[i];
-    r[0] = g->color;
-    dxl_put16(r + 1, g->pixels);
-    dxl_put16(r + 3, g->cx16);
-    dxl_put16(r + 5, g->cy16);
-    r[7] = g->min_x;
-    r[8] = g->max_x;
-    r[9] = g->min_y;
-    r[10] = g->max_y;
-  }
+  memcpy(out, f.payload, f.length);
 }
 
 int body_unpack_sensors(const uint8_t in[BODY_SENSORS_SIZE], pfl_sensor* m) {
-  unsigned i;
+  pfl_frame f;
   if (in[13] > PFL_MAX_REGIONS) return 0;
+  memset(&f, 0, sizeof f);
+  f.type = PFL_SENSOR;
+  f.length = (uint8_t)(SENSOR_HEAD + REGION_SIZE * in[13]);
+  memcpy(f.payload, in, f.length);
   memset(m, 0, sizeof *m);
-  m->time_ms = dxl_get32(in);
-  for (i = 0; i < 3; ++i) m->ir_adc[i] = dxl_get16(in + 4 + 2 * i);
-  m->pan_cdeg = (int16_t)dxl_get16(in + 10);
-  m->flags = in[12];
-  m->region_count = in[13];
-  for (i = 0; i < m->region_count; ++i) {
-    const uint8_t* r = in + SENSOR_HEAD + REGION_SIZE * i;
-    pfl_region* g = &m->regions[i];
-    g->color = r[0];
-    g->pixels = dxl_get16(r + 1);
-    g->cx16 = dxl_get16(r + 3);
-    g->cy16 = dxl_get16(r + 5);
-    g->min_x = r[7];
-    g->max_x = r[8];
-    g->min_y = r[9];
-    g->max_y = r[10];
-  }
-  return 1;
+  return pfl_unpack_sensor(&f, m);
 }

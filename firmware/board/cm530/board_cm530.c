@@ -15,7 +15,6 @@
 #define ZIGBEE_BAUD 57600u
 
 static uart zigbee;
-static uint32_t random_state = 0x2545F491u;
 
 void uart5_handler(void) {
   uart_isr(&zigbee);
@@ -82,11 +81,7 @@ int board_read_sensors(pfl_sensor* m) {
 }
 
 uint32_t board_random(void) {
-  random_state ^= SYST_CVR + clock_ms();
-  random_state ^= random_state << 13;
-  random_state ^= random_state >> 17;
-  random_state ^= random_state << 5;
-  return random_state;
+  return clock_random();
 }
 
 void board_report(const uint32_t counters[], unsigned count) {

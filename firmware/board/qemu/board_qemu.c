@@ -24,7 +24,7 @@
 
 static uart link_uart, bus_uart;
 static body_bus bus;
-static uint32_t speed = 1, random_state = 0x9E3779B9u;
+static uint32_t speed = 1;
 static uint8_t table[BODY_SENSORS_SIZE];
 static pfl_sensor last_sensors;
 static uint32_t last_sensors_ms, last_poll_ms;
@@ -121,12 +121,7 @@ int board_read_sensors(pfl_sensor* m) {
 }
 
 uint32_t board_random(void) {
-  /* xorshift32, stirred by SysTick's counter: when a PC's HELLO comes depends on the host. */
-  random_state ^= SYST_CVR + clock_ms();
-  random_state ^= random_state << 13;
-  random_state ^= random_state >> 17;
-  random_state ^= random_state << 5;
-  return random_state;
+  return clock_random();
 }
 
 void board_report(const uint32_t counters[], unsigned count) {
