@@ -38,6 +38,29 @@ function(pfnav_warnings target)
   endif()
 endfunction()
 
+include(GNUInstallDirs)
+
+# A library module (src/NAME/): its headers under include/, usable as pfnav::NAME in this build
+# and, once installed, through find_package(pfnav) (cmake/pfnavConfig.cmake.in).
+function(pfnav_module target name)
+  add_library(pfnav::${name} ALIAS ${target})
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  install(TARGETS ${target} EXPORT pfnavTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+                                                LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  set_property(GLOBAL APPEND PROPERTY PFNAV_MODULES ${target})
+endfunction()
+
+# Shipped data (models/, worlds/) is found beside the program (src/common data_path.hpp): in the
+# build tree under share/pfnav, linked to the sources so an edited model is used at once.
+file(MAKE_DIRECTORY "${PROJECT_BINARY_DIR}/share/pfnav")
+foreach(folder models worlds)
+  file(CREATE_LINK "${PROJECT_SOURCE_DIR}/${folder}" "${PROJECT_BINARY_DIR}/share/pfnav/${folder}"
+       SYMBOLIC)
+endforeach()
+
 find_package(pugixml REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -62,6 +85,8 @@ add_subdirectory(src/supervisor)
 add_subdirectory(src/link)
 add_subdirectory(src/monitor)
 add_subdirectory(src/cli)
+
+include(cmake/install.cmake)
 
 if(PFNAV_TESTS)
   add_subdirectory(tests)

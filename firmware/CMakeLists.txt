@@ -1,8 +1,7 @@
 # The robot's side of the link protocol, C99. pfnav links the same code for the PC's side.
 add_library(pfnav_link_c STATIC src/pfnav_link.c src/pfnav_dxl.c)
-add_library(pfnav::link_c ALIAS pfnav_link_c)
 set_target_properties(pfnav_link_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-target_include_directories(pfnav_link_c PUBLIC include)
+pfnav_module(pfnav_link_c link_c)
 target_compile_options(pfnav_link_c PRIVATE -Wall -Wextra -Wpedantic -Wconversion
                                             $<$<BOOL:${PFNAV_WERROR}>:-Werror>)
 

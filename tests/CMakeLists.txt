@@ -1,3 +1,4 @@
+add_subdirectory(common)
 add_subdirectory(petri)
 add_subdirectory(fuzzy)
 add_subdirectory(navigation)
@@ -35,5 +36,18 @@ if(Python3_FOUND AND NOT PFNAV_SANITIZE)
                      $<TARGET_FILE:pfnav> ${PROJECT_SOURCE_DIR} ${case})
     set_tests_properties(firmware.Qemu.${case} PROPERTIES
       SKIP_RETURN_CODE 77 TIMEOUT 900 RESOURCE_LOCK qemu LABELS firmware)
+  endforeach()
+endif()
+
+# `cmake --install` used as a user would (tests/install/install_test.sh, docs/extending.md): the
+# tree, the installed command on its own data (also moved elsewhere), the out-of-tree example with
+# find_package(pfnav), a program built with pkg-config. Not under the sanitizers: an installed
+# sanitized library needs its users to link the sanitizer runtime, which the example does not.
+if(NOT PFNAV_SANITIZE)
+  foreach(case tree command example pkgconfig)
+    add_test(NAME install.${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+                     ${PROJECT_SOURCE_DIR} ${case})
+    set_tests_properties(install.${case} PROPERTIES TIMEOUT 600 LABELS install)
   endforeach()
 endif()

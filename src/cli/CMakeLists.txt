@@ -1,11 +1,11 @@
 add_executable(pfnav main.cpp analyze_command.cpp fire_command.cpp check_command.cpp verify_command.cpp fis_command.cpp
                      world_command.cpp calibrate_command.cpp run_command.cpp
                      batch_command.cpp replay_command.cpp robot_command.cpp link_run.cpp
-                     serve_command.cpp interrupted.cpp)
+                     serve_command.cpp mission_command.cpp interrupted.cpp)
 target_link_libraries(pfnav PRIVATE pfnav::petri pfnav::fuzzy pfnav::world pfnav::robot
                                     pfnav::perception pfnav::supervisor pfnav::link pfnav::monitor
                                     CLI11::CLI11)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(pfnav PRIVATE nlohmann_json::nlohmann_json)
 pfnav_warnings(pfnav)
-target_compile_definitions(pfnav PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+install(TARGETS pfnav EXPORT pfnavTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   pfnav::cli::add_replay_command(app, exit_code);
   pfnav::cli::add_robot_command(app, exit_code);
   pfnav::cli::add_serve_command(app, exit_code);
+  pfnav::cli::add_mission_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -10,7 +10,6 @@ add_library(pfnav_fuzzy src/term_kinds.cpp src/operators.cpp src/fll_reader.cpp 
 # passing them does not apply.
 target_compile_options(pfnav_fuzzy PRIVATE -fopenmp-simd -fno-trapping-math -fno-math-errno
                                            -Wno-psabi)
-add_library(pfnav::fuzzy ALIAS pfnav_fuzzy)
-target_include_directories(pfnav_fuzzy PUBLIC include)
+pfnav_module(pfnav_fuzzy fuzzy)
 target_link_libraries(pfnav_fuzzy PUBLIC pfnav::common PRIVATE muparser::muparser)
 pfnav_warnings(pfnav_fuzzy)

@@ -12,8 +12,7 @@ add_custom_command(
   DEPENDS ${PFNAV_WEB_DIST_FILES} "${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake"
   COMMENT "Embedding the dashboard (web/dist)")
 add_library(pfnav_monitor src/live_mission.cpp src/server.cpp "${PFNAV_EMBEDDED}")
-add_library(pfnav::monitor ALIAS pfnav_monitor)
-target_include_directories(pfnav_monitor PUBLIC include)
+pfnav_module(pfnav_monitor monitor)
 target_link_libraries(pfnav_monitor PUBLIC pfnav::supervisor
                                     PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 pfnav_warnings(pfnav_monitor)

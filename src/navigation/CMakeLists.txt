@@ -1,5 +1,4 @@
 add_library(pfnav_navigation src/wall_follower.cpp src/obstacle_memory.cpp src/beam_edges.cpp)
-add_library(pfnav::navigation ALIAS pfnav_navigation)
-target_include_directories(pfnav_navigation PUBLIC include)
+pfnav_module(pfnav_navigation navigation)
 target_link_libraries(pfnav_navigation PUBLIC pfnav::fuzzy)
 pfnav_warnings(pfnav_navigation)

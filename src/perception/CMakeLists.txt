@@ -1,6 +1,5 @@
 find_package(Eigen3 REQUIRED NO_MODULE)
 add_library(pfnav_perception src/csv.cpp src/ir_calibration.cpp src/vision.cpp src/calibration.cpp)
-add_library(pfnav::perception ALIAS pfnav_perception)
-target_include_directories(pfnav_perception PUBLIC include)
+pfnav_module(pfnav_perception perception)
 target_link_libraries(pfnav_perception PUBLIC pfnav::common PRIVATE Eigen3::Eigen)
 pfnav_warnings(pfnav_perception)

@@ -5,8 +5,7 @@ add_library(pfnav_petri
   src/parallel_explorer.cpp src/transition_program.cpp src/liveness.cpp src/coverability.cpp src/analysis.cpp src/report.cpp
   src/query.cpp src/mcc_queries.cpp src/temporal_formula.cpp src/temporal_graph.cpp src/ctl_checker.cpp
   src/ltl_checker.cpp src/text_query.cpp)
-add_library(pfnav::petri ALIAS pfnav_petri)
-target_include_directories(pfnav_petri PUBLIC include)
+pfnav_module(pfnav_petri petri)
 find_package(Threads REQUIRED)
 target_link_libraries(pfnav_petri PUBLIC pfnav::common PRIVATE Threads::Threads pugixml::pugixml nlohmann_json::nlohmann_json)
 pfnav_warnings(pfnav_petri)

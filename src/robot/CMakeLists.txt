@@ -1,7 +1,5 @@
 find_package(yaml-cpp REQUIRED)
 add_library(pfnav_robot src/body_params.cpp src/sensors.cpp src/body.cpp)
-add_library(pfnav::robot ALIAS pfnav_robot)
-target_include_directories(pfnav_robot PUBLIC include)
+pfnav_module(pfnav_robot robot)
 target_link_libraries(pfnav_robot PUBLIC pfnav::world PRIVATE pfnav::yaml yaml-cpp)
-target_compile_definitions(pfnav_robot PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pfnav_warnings(pfnav_robot)

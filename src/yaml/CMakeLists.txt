@@ -1,6 +1,5 @@
 find_package(yaml-cpp REQUIRED)
 add_library(pfnav_yaml src/document.cpp)
-add_library(pfnav::yaml ALIAS pfnav_yaml)
-target_include_directories(pfnav_yaml PUBLIC include)
+pfnav_module(pfnav_yaml yaml)
 target_link_libraries(pfnav_yaml PUBLIC pfnav::common yaml-cpp)
 pfnav_warnings(pfnav_yaml)

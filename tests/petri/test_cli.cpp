@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "support/net_fixtures.hpp"
@@ -291,6 +292,35 @@ TEST(Cli, RunDrivesTheRobotEmulatorOverUdp) {
   // Its log replays like a simulated one (every frame and outcome came over the link).
   const auto replay = run("replay " + log);
   EXPECT_EQ(replay.exit_code, 0) << replay.out << replay.err;
+}
+
+TEST(Cli, MissionListsEveryActivityAndVariableWithItsDocs) {
+  const auto activities = run("mission activities --json");
+  ASSERT_EQ(activities.exit_code, 0) << activities.err;
+  const auto a = nlohmann::json::parse(activities.out);
+  std::set<std::string> names;
+  for (const auto& e : a) {
+    names.insert(e["name"].get<std::string>());
+    EXPECT_FALSE(e["doc"].get<std::string>().empty());
+    for (const auto& p : e["parameters"]) {
+      EXPECT_FALSE(p["doc"].get<std::string>().empty()) << p;
+      EXPECT_TRUE(p.contains("default") && p.contains("min") && p.contains("max") &&
+                  p.contains("unit") && p.contains("kind"))
+          << p;
+    }
+  }
+  for (const char* n : {"search", "walk_to_goal", "explore", "none"}) EXPECT_TRUE(names.count(n));
+  const auto text = run("mission activities");
+  EXPECT_NE(text.out.find("walk_to_goal\n  P6: "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("  reach_cm         number default 19"), std::string::npos) << text.out;
+  const auto variables = run("mission variables --json");
+  ASSERT_EQ(variables.exit_code, 0) << variables.err;
+  const auto v = nlohmann::json::parse(variables.out);
+  ASSERT_GE(v.size(), 20u);
+  EXPECT_EQ(v[1]["name"], "front");
+  EXPECT_EQ(v[1]["outcome"], false);
+  EXPECT_EQ(v.back()["outcome"], true);
+  EXPECT_EQ(run("mission").exit_code, 2);  // a subcommand is required
 }
 
 TEST(Cli, BadLinksAreNamedErrors) {

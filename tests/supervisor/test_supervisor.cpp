@@ -107,7 +107,7 @@ struct Harness {
 
 std::unique_ptr<Activity> activity(const std::string& name,
                                    std::map<std::string, std::vector<double>> params = {}) {
-  return make_activity({"P", name, std::move(params), {}}, "m.yaml");
+  return shipped_activities().make({"P", name, std::move(params), {}}, "m.yaml");
 }
 
 TEST(Guards, EvaluateOverTheVariables) {

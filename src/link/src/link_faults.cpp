@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "pfnav/common/data_path.hpp"
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/yaml/document.hpp"
 
@@ -105,20 +106,10 @@ LinkFaults parse_link_faults(const std::string& text, const std::string& file) {
 
 LinkFaults read_link_faults(const std::string& name_or_path) {
   if (name_or_path == "none") return {};
-  std::filesystem::path path = name_or_path;
-  if (!std::filesystem::exists(path))
-    path = std::filesystem::path(PFNAV_SOURCE_DIR) / "models" / ("link-" + name_or_path + ".yaml");
-  std::ifstream in(path);
-  if (!in)
-    throw InputError(Diagnostic{name_or_path,
-                                {},
-                                "link faults",
-                                "no such file, and no shipped link fault profile of that name "
-                                "(none, flaky, harsh)",
-                                {}});
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_link_faults(text.str(), path.string());
+  const auto path = resolve_named_file(
+      name_or_path, {"models", "link-", "link faults", "link fault profile", "none, flaky, harsh"});
+  // read_text_file refuses devices and pipes.
+  return parse_link_faults(read_text_file(path), path);
 }
 
 FaultyTransport::FaultyTransport(std::unique_ptr<Transport> inner, LinkFaults faults,

@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 
+#include "pfnav/common/data_path.hpp"
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/yaml/document.hpp"
 
@@ -144,16 +145,7 @@ BodyParams read_body_file(const std::string& path) {
 }
 
 std::string resolve_body(const std::string& name_or_path) {
-  if (std::filesystem::exists(name_or_path)) return name_or_path;
-  const auto candidate =
-      std::filesystem::path(PFNAV_SOURCE_DIR) / "models" / (name_or_path + ".yaml");
-  if (std::filesystem::exists(candidate)) return candidate.string();
-  throw InputError(Diagnostic{name_or_path,
-                              {},
-                              "body",
-                              "no such body file, and no shipped body of that name "
-                              "(bioloid, bioloid-ideal)",
-                              {}});
+  return resolve_named_file(name_or_path, {"models", "", "body", "body", "bioloid, bioloid-ideal"});
 }
 
 }  // namespace pfnav::robot

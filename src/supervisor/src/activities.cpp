@@ -1,5 +1,7 @@
 #include "pfnav/supervisor/activities.hpp"
 
+#include "pfnav/supervisor/activity_registry.hpp"
+
 #include "map_moves.hpp"
 
 #include <algorithm>
@@ -15,63 +17,6 @@ namespace {
 
 using robot::Command;
 using robot::Motion;
-
-// What values a parameter may take: a mission with reach_cm: 0 or a 400° pan sweep is refused
-// where it says so, not run.
-struct Range {
-  double lo, hi;
-  bool whole = false;  // a count
-  const char* unit = "";
-};
-
-// Parameters of a binding with defaults; an unknown one, or one out of its range, is an error.
-class Params {
- public:
-  Params(const ActivityBinding& b, const std::string& file, std::map<std::string, Range> known)
-      : b_(b), file_(file), known_(std::move(known)) {
-    for (const auto& [k, v] : b.parameters) {
-      if (!known_.count(k)) {
-        std::string list;
-        for (const auto& [n, r] : known_) list += (list.empty() ? "" : ", ") + n;
-        fail("activity '" + b.activity + "' has no parameter '" + k + "'" +
-             (list.empty() ? "" : " (it has " + list + ")"));
-      }
-      for (const double x : v) check(k, x);
-    }
-  }
-  double get(const std::string& k, double fallback) const {
-    const auto it = b_.parameters.find(k);
-    if (it == b_.parameters.end()) return fallback;
-    if (it->second.size() != 1) fail("'" + k + "' is one number");
-    return it->second[0];
-  }
-  std::vector<double> list(const std::string& k, std::vector<double> fallback) const {
-    const auto it = b_.parameters.find(k);
-    return it == b_.parameters.end() ? fallback : it->second;
-  }
-
- private:
-  void check(const std::string& k, double x) const {
-    const auto& r = known_.at(k);
-    const auto number = [](double v) {
-      std::string t = std::to_string(v);
-      t.erase(t.find_last_not_of('0') + 1);
-      if (!t.empty() && t.back() == '.') t.pop_back();
-      return t;
-    };
-    if (x < r.lo || x > r.hi || (r.whole && x != std::floor(x)))
-      fail("'" + k + "' is " + (r.whole ? "a whole number" : "a number") + " from " + number(r.lo) +
-           " to " + number(r.hi) + r.unit + ", not " + number(x));
-  }
-  [[noreturn]] void fail(const std::string& message) const {
-    throw InputError(
-        Diagnostic{file_, b_.position, "mission", "place " + b_.place + ": " + message, {}});
-  }
-
-  const ActivityBinding& b_;
-  const std::string& file_;
-  std::map<std::string, Range> known_;
-};
 
 // Remembered obstacle points are placed by dead reckoning: keep them this far from the body's
 // front (and sideways by the mission's obstacle_memory_margin_cm).
@@ -681,97 +626,113 @@ struct None final : Activity {
 
 }  // namespace
 
-const char* activity_names() {
-  return "wait, search, turn_to_goal, focus, compute_distance, walk_to_goal, knock_down, done, "
-         "explore, change_direction, get_up, hold, safe_stop, none";
+namespace {
+
+using Kind = ParameterSpec::Kind;
+
+ParameterSpec number(std::string name, double fallback, double lo, double hi, std::string unit,
+                     std::string doc) {
+  return {std::move(name), Kind::kNumber, {fallback}, lo, hi, std::move(unit), std::move(doc)};
+}
+ParameterSpec whole(std::string name, double fallback, double lo, double hi, std::string doc) {
+  return {std::move(name), Kind::kWhole, {fallback}, lo, hi, "", std::move(doc)};
+}
+ParameterSpec flag(std::string name, bool fallback, std::string doc) {
+  return {std::move(name), Kind::kFlag, {fallback ? 1.0 : 0.0}, 0, 1, "", std::move(doc)};
 }
 
-std::unique_ptr<Activity> make_activity(const ActivityBinding& b, const std::string& file) {
-  const auto& a = b.activity;
-  const auto with = [&](std::map<std::string, Range> known) {
-    return Params(b, file, std::move(known));
-  };
-  const Range count{0, 1000, true}, at_least_once{1, 1000, true}, flag{0, 1, true, " (0 or 1)"};
-  if (a == "wait") {
-    with({});
-    return std::make_unique<Wait>();
-  }
-  if (a == "search") {
-    const auto p = with({{"sweep_deg", {-90, 90, false, "° (the pan servo's range)"}},
-                         {"min_new_cm", {0, 1000, false, " cm"}}});
-    return std::make_unique<Search>(p.list("sweep_deg", {0, 40, -40, 80, -80}),
-                                    p.get("min_new_cm", 0));
-  }
-  if (a == "turn_to_goal")
-    return std::make_unique<TurnToGoal>(with({{"min_deg", {0, 90, false, "°"}}}).get("min_deg", 2));
-  if (a == "focus")
-    return std::make_unique<Focus>(
-        with({{"tolerance_deg", {0.1, 37, false, "° (half the camera's field)"}}})
-            .get("tolerance_deg", 6));
-  if (a == "compute_distance") {
-    with({});
-    return std::make_unique<ComputeDistance>();
-  }
-  if (a == "walk_to_goal") {
-    const auto p = with({{"reach_cm", {5, 100, false, " cm"}},
-                         {"margin_cm", {0, 100, false, " cm"}},
-                         {"explore_moves", count},
-                         {"scan_deg", {0, 90, false, "°"}},
-                         {"guarded", flag}});
-    return std::make_unique<WalkToGoal>(p.get("reach_cm", 19), p.get("margin_cm", 10),
-                                        static_cast<int>(p.get("explore_moves", 4)),
-                                        p.get("scan_deg", 0), p.get("guarded", 1) != 0);
-  }
-  if (a == "knock_down") {
-    // approach_steps: short walks towards a target the front beam sees out of the arm's reach
-    // before knocking.
-    const auto p = with({{"attempts", {1, 100, true}}, {"approach_steps", count}});
-    return std::make_unique<KnockDown>(static_cast<int>(p.get("attempts", 3)),
-                                       static_cast<int>(p.get("approach_steps", 4)));
-  }
-  if (a == "done") {
-    with({});
-    return std::make_unique<Done>();
-  }
-  if (a == "explore") {
-    const auto p =
-        with({{"search_every", at_least_once}, {"loop_visits", count}, {"escape_moves", count}});
-    return std::make_unique<Explore>(static_cast<int>(p.get("search_every", 4)),
-                                     static_cast<int>(p.get("loop_visits", 4)),
-                                     static_cast<int>(p.get("escape_moves", 0)));
-  }
-  if (a == "change_direction") {
-    const auto p = with({{"turn_deg", {1, 180, false, "°"}},
-                         {"stop_cm", {0, 130, false, " cm"}},
-                         {"scan_deg", {0, 90, false, "°"}},
-                         {"same_way_after", count},
-                         {"guarded", flag}});
-    return std::make_unique<ChangeDirection>(
-        p.get("turn_deg", 30), p.get("stop_cm", 15), p.get("scan_deg", 0),
-        static_cast<int>(p.get("same_way_after", 0)), p.get("guarded", 1) != 0);
-  }
-  if (a == "get_up") {
-    with({});
-    return std::make_unique<GetUp>();
-  }
-  if (a == "hold") {
-    with({});
-    return std::make_unique<Hold>();
-  }
-  if (a == "safe_stop") {
-    with({});
-    return std::make_unique<SafeStop>();
-  }
-  if (a == "none") {
-    with({});
-    return std::make_unique<None>();
-  }
-  throw InputError(Diagnostic{
-      file,
-      b.position,
-      "mission",
-      "place " + b.place + ": unknown activity '" + a + "' (known: " + activity_names() + ")",
-      {}});
+template <class A>
+ActivityRegistry::Factory plain() {
+  return [](const ActivityParameters&) { return std::make_unique<A>(); };
+}
+
+ActivityRegistry make_shipped() {
+  ActivityRegistry r;
+  r.add("wait", {"P1: the operator's instruction (the simulator's arrives at once)", {}},
+        plain<Wait>());
+  r.add(
+      "search",
+      {"P2: pans the camera through a sweep until the target is seen",
+       {{"sweep_deg",
+         Kind::kList,
+         {0, 40, -40, 80, -80},
+         -90,
+         90,
+         "°",
+         "the pan angles, in order (the pan servo's range)"},
+        number("min_new_cm", 0, 0, 1000, "cm",
+               "with a map: skip a pan whose view holds less unsearched floor a ray (0: never)")}},
+      [](const ActivityParameters& p) {
+        return std::make_unique<Search>(p.list("sweep_deg"), p.number("min_new_cm"));
+      });
+  r.add("turn_to_goal",
+        {"P3: turns the body by the target's bearing, the camera back to the front",
+         {number("min_deg", 2, 0, 90, "°", "smaller bearings are not turned")}},
+        [](const ActivityParameters& p) {
+          return std::make_unique<TurnToGoal>(p.number("min_deg"));
+        });
+  r.add("focus",
+        {"P4: looks again; centred when the target is within the tolerance",
+         {number("tolerance_deg", 6, 0.1, 37, "°", "how far off the axis counts as centred")}},
+        [](const ActivityParameters& p) {
+          return std::make_unique<Focus>(p.number("tolerance_deg"));
+        });
+  r.add("compute_distance", {"P5: the target's distance by eq. 1", {}}, plain<ComputeDistance>());
+  r.add("walk_to_goal",
+        {"P6: one walk towards the target, by the distance left",
+         {number("reach_cm", 19, 5, 100, "cm", "reached within this distance (eq. 1)"),
+          number("margin_cm", 10, 0, 100, "cm", "kept to what the front beam sees"),
+          whole("explore_moves", 4, 0, 1000, "moves explored without looking after a blocked walk"),
+          number("scan_deg", 0, 0, 90, "°", "the corridor scan before a long walk (0: none)"),
+          flag("guarded", true, "0: the paper's walk, whatever the beams see")}},
+        [](const ActivityParameters& p) {
+          return std::make_unique<WalkToGoal>(p.number("reach_cm"), p.number("margin_cm"),
+                                              p.whole("explore_moves"), p.number("scan_deg"),
+                                              p.flag("guarded"));
+        });
+  r.add("knock_down",
+        {"P7: knocks the target over, stepping closer between attempts",
+         {whole("attempts", 3, 1, 100, "knocks before the run ends knock_failed"),
+          whole("approach_steps", 4, 0, 1000,
+                "short walks towards a target seen out of the arm's reach first")}},
+        [](const ActivityParameters& p) {
+          return std::make_unique<KnockDown>(p.whole("attempts"), p.whole("approach_steps"));
+        });
+  r.add("done", {"P8: the mission succeeded", {}}, plain<Done>());
+  r.add("explore",
+        {"P9: the next exploring move (the FIS wall follower, or the map's goal)",
+         {whole("search_every", 4, 1, 1000, "moves between searches for the target"),
+          whole("loop_visits", 4, 0, 1000, "visits of a place that make a loop (0: never)"),
+          whole("escape_moves", 0, 0, 1000, "long walks on after leaving a loop")}},
+        [](const ActivityParameters& p) {
+          return std::make_unique<Explore>(p.whole("search_every"), p.whole("loop_visits"),
+                                           p.whole("escape_moves"));
+        });
+  r.add("change_direction",
+        {"P10: carries out the exploring move: a turn, then a walk",
+         {number("turn_deg", 30, 1, 180, "°", "the FIS's turn"),
+          number("stop_cm", 15, 0, 130, "cm", "no walk when the front beam sees this near"),
+          number("scan_deg", 0, 0, 90, "°", "the corridor scan before a long walk (0: none)"),
+          whole("same_way_after", 0, 0, 1000,
+                "changes without a walk after which turns keep their way (0: never)"),
+          flag("guarded", true, "0: the paper's move, whatever is ahead")}},
+        [](const ActivityParameters& p) {
+          return std::make_unique<ChangeDirection>(p.number("turn_deg"), p.number("stop_cm"),
+                                                   p.number("scan_deg"), p.whole("same_way_after"),
+                                                   p.flag("guarded"));
+        });
+  r.add("get_up", {"robust net: the get-up motion after a fall", {}}, plain<GetUp>());
+  r.add("hold", {"robust net: the link is down; hold still and look again", {}}, plain<Hold>());
+  r.add("safe_stop", {"robust net: battery low; stop for good", {}}, plain<SafeStop>());
+  r.add("none", {"a place that is a condition, not an activity", {}}, plain<None>());
+  return r;
+}
+
+}  // namespace
+
+const ActivityRegistry& shipped_activities() {
+  static const ActivityRegistry registry = make_shipped();
+  return registry;
 }
 
 }  // namespace pfnav::supervisor

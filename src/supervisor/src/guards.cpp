@@ -23,7 +23,7 @@ double not_fn(double v) {
 }  // namespace
 
 Guard::Guard(const std::string& expression, Variables& vars, const std::string& file,
-             SourcePosition at)
+             SourcePosition at, const std::vector<std::string>& user_names)
     : parser_(std::make_unique<Parser>()), text_(expression) {
   const auto fail = [&](const std::string& message) {
     throw InputError(Diagnostic{file, at, "mission", message, {}});
@@ -33,13 +33,17 @@ Guard::Guard(const std::string& expression, Variables& vars, const std::string& 
     p.DefineFun("not", not_fn);
     p.DefineInfixOprt("!", not_fn);
     for (std::size_t i = 0; i < kVarNames.size(); ++i) p.DefineVar(kVarNames[i], &vars.value[i]);
+    for (std::size_t i = 0; i < user_names.size() && i < Variables::kUserSlots; ++i)
+      p.DefineVar(user_names[i], &vars[UserVariable{i}]);
     p.SetExpr(expression);
     p.Eval();  // parses now, so that errors surface at load time
   } catch (const mu::Parser::exception_type& e) {
     const std::string token = e.GetToken();
-    if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN && !token.empty())
-      fail("guard '" + expression + "': unknown name '" + token + "' (known: " + known_variables() +
-           ")");
+    if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN && !token.empty()) {
+      std::string known = known_variables();
+      for (const auto& n : user_names) known += ", " + n;
+      fail("guard '" + expression + "': unknown name '" + token + "' (known: " + known + ")");
+    }
     fail("guard '" + expression + "': " + e.GetMsg());
   }
 }

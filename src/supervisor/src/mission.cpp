@@ -1,4 +1,5 @@
 #include "pfnav/supervisor/mission.hpp"
+#include "pfnav/common/data_path.hpp"
 #include "pfnav/yaml/document.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -271,16 +272,8 @@ MissionFile read_mission_file(const std::string& path) {
 }
 
 std::string resolve_mission(const std::string& name_or_path) {
-  if (std::filesystem::exists(name_or_path)) return name_or_path;
-  const auto candidate =
-      std::filesystem::path(PFNAV_SOURCE_DIR) / "models" / ("mission-" + name_or_path + ".yaml");
-  if (std::filesystem::exists(candidate)) return candidate.string();
-  throw InputError(Diagnostic{name_or_path,
-                              {},
-                              "mission",
-                              "no such mission file, and no shipped mission of that name "
-                              "(paper, paper-plus, robust, careful, map)",
-                              {}});
+  return resolve_named_file(name_or_path, {"models", "mission-", "mission", "mission",
+                                           "paper, paper-plus, robust, careful, map"});
 }
 
 }  // namespace pfnav::supervisor

@@ -1,5 +1,6 @@
 #include "pfnav/supervisor/mission_models.hpp"
 
+#include "pfnav/common/data_path.hpp"
 #include "pfnav/fuzzy/fll.hpp"
 
 namespace pfnav::supervisor {
@@ -13,7 +14,14 @@ std::string fis_of(const MissionFile& m) {
 }  // namespace
 
 std::string shipped_model(const std::string& file) {
-  return std::string(PFNAV_SOURCE_DIR) + "/models/" + file;
+  const auto found = find_data_file("models/" + file);
+  if (found.empty())
+    throw InputError(Diagnostic{file,
+                                {},
+                                "io",
+                                "shipped model missing from every data folder",
+                                "looked in " + data_roots_text() + " (set PFNAV_DATA_DIR)"});
+  return found.string();
 }
 
 MissionSources::MissionSources(const std::string& mission_name_or_path)

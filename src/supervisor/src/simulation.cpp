@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "log_format.hpp"
+#include "pfnav/common/data_path.hpp"
 #include "pfnav/robot/body.hpp"
 #include "pfnav/supervisor/mission_models.hpp"
 #include "pfnav/supervisor/supervisor.hpp"
@@ -88,15 +89,9 @@ void give_true_map(mapping::Mapper& map, const world::World& w) {
 }
 
 FaultProfile read_fault_profile(const std::string& name_or_path) {
-  std::string path = name_or_path;
-  if (!std::filesystem::exists(path)) path = shipped_model("faults-" + name_or_path + ".yaml");
-  if (!std::filesystem::exists(path))
-    throw InputError(Diagnostic{name_or_path,
-                                {},
-                                "faults",
-                                "no such fault profile, and no shipped one of that name (none, "
-                                "paper, harsh)",
-                                {}});
+  const auto path = resolve_named_file(
+      name_or_path,
+      {"models", "faults-", "faults", "fault profile", "none, paper, paper-falls, harsh"});
   // read_text_file refuses devices and pipes; yaml::load the rest of what is not a profile.
   return parse_fault_profile(read_text_file(path), path);
 }

@@ -10,7 +10,8 @@
 
 namespace pfnav::supervisor {
 
-Supervisor::Supervisor(const MissionFile& mission, Context& ctx) : mission_(mission), ctx_(ctx) {
+Supervisor::Supervisor(const MissionFile& mission, Context& ctx, const ActivityRegistry& activities)
+    : mission_(mission), ctx_(ctx) {
   net_ = std::make_unique<petri::Net>(
       read_named_file(mission, "net", mission.net_path, mission.net_at,
                       [](const std::string& p) { return petri::read_pnml_file(p); }));
@@ -30,12 +31,13 @@ Supervisor::Supervisor(const MissionFile& mission, Context& ctx) : mission_(miss
       continue;
     }
     try {
-      activity_[*p] = make_activity(b, mission.file);
+      activity_[*p] = activities.make(b, mission.file);
       is_condition_[*p] = b.activity == "none";
     } catch (const InputError& e) {
       problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
     }
   }
+  const auto user_variables = activities.variable_names();
   for (const auto& b : mission.transitions) {
     const auto t = net.find_transition(b.transition);
     if (!t) {
@@ -43,7 +45,7 @@ Supervisor::Supervisor(const MissionFile& mission, Context& ctx) : mission_(miss
       continue;
     }
     try {
-      guard_[*t].emplace(b.guard, ctx.vars, mission.file, b.position);
+      guard_[*t].emplace(b.guard, ctx.vars, mission.file, b.position, user_variables);
       priority_[*t] = b.priority;
     } catch (const InputError& e) {
       problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());

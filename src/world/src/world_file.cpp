@@ -12,6 +12,7 @@
 #include <set>
 
 #include "occupancy_map.hpp"
+#include "pfnav/common/data_path.hpp"
 #include "pfnav/world/world.hpp"
 #include "pfnav/yaml/document.hpp"
 
@@ -260,25 +261,19 @@ std::string shipped_world(const std::string& name) {
         return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
       });
   if (!plain) return {};
-  for (const std::string& root : {std::string("."), std::string(PFNAV_SOURCE_DIR)}) {
-    const auto candidate = std::filesystem::path(root) / "worlds" / (name + ".yaml");
-    if (std::filesystem::is_regular_file(candidate)) return candidate.string();
-  }
-  return {};
+  const auto local = std::filesystem::path("worlds") / (name + ".yaml");
+  if (std::filesystem::is_regular_file(local)) return local.string();
+  return find_data_file(local.string()).string();
 }
 
 std::string resolve_world(const std::string& name_or_path) {
-  if (std::filesystem::exists(name_or_path)) return name_or_path;
-  for (const std::string& root : {std::string("."), std::string(PFNAV_SOURCE_DIR)}) {
-    const auto candidate = std::filesystem::path(root) / "worlds" / (name_or_path + ".yaml");
-    if (std::filesystem::exists(candidate)) return candidate.string();
-  }
-  throw InputError(Diagnostic{name_or_path,
-                              {},
-                              "world",
-                              "no such world file, and no shipped world of that name (see "
-                              "worlds/: config1, config2, empty, corridor, u-trap, cluttered)",
-                              {}});
+  const auto local = std::filesystem::path("worlds") / (name_or_path + ".yaml");
+  if (!std::filesystem::exists(name_or_path) && std::filesystem::is_regular_file(local))
+    return local.string();
+  return resolve_named_file(name_or_path,
+                            {"worlds", "", "world", "world",
+                             "config1, config2, empty, corridor, u-trap, cluttered, or generate "
+                             "one: pfnav world generate"});
 }
 
 }  // namespace pfnav::world

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/supervisor/variables.hpp"
@@ -14,8 +15,10 @@ namespace pfnav::supervisor {
 class Guard {
  public:
   // Throws InputError at `at` in `file` for a syntax error or an unknown name (naming it and
-  // listing the known ones).
-  Guard(const std::string& expression, Variables& vars, const std::string& file, SourcePosition at);
+  // listing the known ones). `user_names`: the program's own variables, in slot order
+  // (ActivityRegistry::variable_names()).
+  Guard(const std::string& expression, Variables& vars, const std::string& file, SourcePosition at,
+        const std::vector<std::string>& user_names = {});
   ~Guard();
   Guard(Guard&&) noexcept;
   Guard& operator=(Guard&&) noexcept;

@@ -26,8 +26,10 @@ struct CycleRecord {
 class Supervisor {
  public:
   // Loads the mission's net and binds its places and transitions; every problem (a place or
-  // transition without a binding, an unknown id, activity or guard name) is an InputError.
-  Supervisor(const MissionFile& mission, Context& ctx);
+  // transition without a binding, an unknown id, activity or guard name) is an InputError. The
+  // activities and guard variables are the registry's (a program's own, or pfnav's).
+  Supervisor(const MissionFile& mission, Context& ctx,
+             const ActivityRegistry& activities = shipped_activities());
   ~Supervisor();
 
   // One control cycle; false once the mission has ended (ctx.finished says how).
