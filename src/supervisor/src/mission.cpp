@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -16,27 +17,39 @@ SourcePosition mark(const YAML::Node& n) {
   return {m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0};
 }
 
+// How deep `base:` may nest: a chain longer than this is a mistake, not a design.
+constexpr std::size_t kMaxBaseDepth = 8;
+
 class MissionReader {
  public:
-  explicit MissionReader(std::string file) : file_(std::move(file)) {}
+  explicit MissionReader(std::string file, std::vector<std::string> chain = {})
+      : file_(std::move(file)), chain_(std::move(chain)) {}
 
   MissionFile read(const std::string& text) {
     const YAML::Node root = yaml::load(text, file_, "mission");
     if (!root.IsMap())
       fail(root, "a mission file is a mapping (name, net, fis, places, transitions)");
-    MissionFile m;
+    const YAML::Node base = root["base"];
+    MissionFile m = base ? read_base(base) : MissionFile{};
     m.file = file_;
+    m.name.clear();
+    if (base) {
+      // A binding the net lacks is reported at the base: line unless this file has the block.
+      m.places_at = m.transitions_at = mark(base);
+    }
     for (const auto& kv : root) {
       const auto key = kv.first.as<std::string>();
       const auto& v = kv.second;
-      if (key == "name")
+      if (key == "base")
+        continue;
+      else if (key == "name")
         m.name = v.as<std::string>();
       else if (key == "description")
         m.description = v.as<std::string>();
       else if (key == "net")
-        m.net_path = resolve(v.as<std::string>()), m.net_at = mark(v);
+        m.net_path = resolve(v.as<std::string>()), m.net_at = mark(v), m.net_from = file_;
       else if (key == "fis")
-        m.fis_path = resolve(v.as<std::string>()), m.fis_at = mark(v);
+        m.fis_path = resolve(v.as<std::string>()), m.fis_at = mark(v), m.fis_from = file_;
       else if (key == "time_limit_s") {
         m.time_limit_s = number(v, key);
         if (!(m.time_limit_s > 0 && m.time_limit_s <= 1e6))
@@ -91,14 +104,14 @@ class MissionReader {
         properties(v, m);
       } else
         fail(kv.first, "unknown key '" + key +
-                           "' (expected name, description, net, fis, places, transitions, "
+                           "' (expected base, name, description, net, fis, places, transitions, "
                            "time_limit_s, cycle_limit, obstacle_memory_motions, "
                            "obstacle_memory_margin_cm, obstacle_memory_edges, walk_in_steps, "
                            "loop_break, navigator, map, fis_semantics, last_turn_rule, "
                            "turn_piece_deg, verify)");
     }
     for (const char* key : {"net", "places", "transitions"}) {
-      if (!root[key]) fail(root, std::string("missing '") + key + "'");
+      if (!root[key] && !base) fail(root, std::string("missing '") + key + "' (or a 'base:')");
     }
     if (m.navigate_by_map && !m.map.enabled)
       fail(root["navigator"], "'navigator: map' needs a 'map:' block (the map it navigates by)");
@@ -107,6 +120,51 @@ class MissionReader {
   }
 
  private:
+  // The mission `base:` names (a path from this file's folder, or a shipped mission's name),
+  // read as a whole first; this file's keys then replace what it says.
+  MissionFile read_base(const YAML::Node& v) const {
+    if (!v.IsScalar() || v.as<std::string>().empty())
+      fail(v, "'base' names a mission file (a path from this file's folder) or a shipped mission");
+    const auto name = v.as<std::string>();
+    const auto local = resolve(name);
+    std::error_code ec;
+    std::string path;
+    try {
+      path = std::filesystem::is_regular_file(local, ec) ? local : resolve_mission(name);
+    } catch (const InputError&) {
+      fail(v, "'base: " + name +
+                  "': no such mission file (from this file's folder), and no "
+                  "shipped mission of that name");
+    }
+    auto chain = chain_;
+    chain.push_back(canonical(file_));
+    const auto key = canonical(path);
+    if (std::find(chain.begin(), chain.end(), key) != chain.end())
+      fail(v, "'base: " + name +
+                  "' leads back to a mission that names it (a base cannot "
+                  "include itself)");
+    if (chain.size() >= kMaxBaseDepth)
+      fail(v, "'base:' chains more than " + std::to_string(kMaxBaseDepth) + " mission files");
+    MissionFile m = MissionReader(path, std::move(chain)).read(read_text_file(path));
+    m.bases.insert(m.bases.begin(), path);
+    return m;
+  }
+  static std::string canonical(const std::string& path) {
+    std::error_code ec;
+    const auto c = std::filesystem::weakly_canonical(path, ec);
+    return ec ? path : c.string();
+  }
+  // An entry of this file replaces the base's of the same id, in the base's order.
+  template <class T, class Id>
+  static void put(std::vector<T>& list, T entry, Id id) {
+    const auto it =
+        std::find_if(list.begin(), list.end(), [&](const T& e) { return id(e) == id(entry); });
+    if (it != list.end())
+      *it = std::move(entry);
+    else
+      list.push_back(std::move(entry));
+  }
+
   // map: { cell_cm, extent_m, particles, maps } (each optional; {} or true: the defaults).
   void map_block(const YAML::Node& v, MissionFile::Map& map) const {
     map.enabled = true;
@@ -187,6 +245,7 @@ class MissionReader {
       ActivityBinding b;
       b.place = kv.first.as<std::string>();
       b.position = mark(kv.first);
+      b.file = file_;
       if (kv.second.IsScalar()) {
         b.activity = kv.second.as<std::string>();
       } else if (kv.second.IsMap()) {
@@ -204,7 +263,7 @@ class MissionReader {
       } else {
         fail(kv.second, "place " + b.place + ": an activity name or { activity: ..., ... }");
       }
-      m.activities.push_back(std::move(b));
+      put(m.activities, std::move(b), [](const ActivityBinding& e) { return e.place; });
     }
   }
 
@@ -217,7 +276,9 @@ class MissionReader {
                             "': a query in the text syntax, e.g. AG !(P6 && P11)");
       auto at = mark(kv.second);
       if (kv.second.Tag() == "!") ++at.column;  // quoted: the query starts after the quote
-      m.properties.push_back({kv.first.as<std::string>(), kv.second.as<std::string>(), at});
+      put(m.properties,
+          MissionProperty{kv.first.as<std::string>(), kv.second.as<std::string>(), at, file_},
+          [](const MissionProperty& e) { return e.name; });
     }
   }
 
@@ -228,6 +289,7 @@ class MissionReader {
       TransitionBinding b;
       b.transition = kv.first.as<std::string>();
       b.position = mark(kv.second);
+      b.file = file_;
       if (kv.second.IsScalar()) {
         b.guard = kv.second.as<std::string>();
       } else if (kv.second.IsMap()) {
@@ -250,11 +312,12 @@ class MissionReader {
              "transition " + b.transition + ": a guard or { guard: ..., priority: ... }");
       }
       if (b.guard.empty()) fail(kv.second, "transition " + b.transition + ": missing 'guard'");
-      m.transitions.push_back(std::move(b));
+      put(m.transitions, std::move(b), [](const TransitionBinding& e) { return e.transition; });
     }
   }
 
   std::string file_;
+  std::vector<std::string> chain_;  // the files that named this one as their base, outermost first
 };
 
 }  // namespace

@@ -17,8 +17,13 @@ Supervisor::Supervisor(const MissionFile& mission, Context& ctx, const ActivityR
                       [](const std::string& p) { return petri::read_pnml_file(p); }));
   const auto& net = *net_;
   std::vector<Diagnostic> problems;
+  // A binding's problem is reported in the file it is written in (the mission's or a base's).
+  const auto problem_in = [&](const std::string& file, SourcePosition at, std::string m) {
+    problems.push_back(
+        Diagnostic{file.empty() ? mission.file : file, at, "mission", std::move(m), {}});
+  };
   const auto problem = [&](SourcePosition at, std::string m) {
-    problems.push_back(Diagnostic{mission.file, at, "mission", std::move(m), {}});
+    problem_in(mission.file, at, std::move(m));
   };
   activity_.resize(net.place_count());
   is_condition_.assign(net.place_count(), false);
@@ -27,11 +32,11 @@ Supervisor::Supervisor(const MissionFile& mission, Context& ctx, const ActivityR
   for (const auto& b : mission.activities) {
     const auto p = net.find_place(b.place);
     if (!p) {
-      problem(b.position, "the net has no place '" + b.place + "'");
+      problem_in(b.file, b.position, "the net has no place '" + b.place + "'");
       continue;
     }
     try {
-      activity_[*p] = activities.make(b, mission.file);
+      activity_[*p] = activities.make(b, b.file.empty() ? mission.file : b.file);
       is_condition_[*p] = b.activity == "none";
     } catch (const InputError& e) {
       problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
@@ -41,11 +46,12 @@ Supervisor::Supervisor(const MissionFile& mission, Context& ctx, const ActivityR
   for (const auto& b : mission.transitions) {
     const auto t = net.find_transition(b.transition);
     if (!t) {
-      problem(b.position, "the net has no transition '" + b.transition + "'");
+      problem_in(b.file, b.position, "the net has no transition '" + b.transition + "'");
       continue;
     }
     try {
-      guard_[*t].emplace(b.guard, ctx.vars, mission.file, b.position, user_variables);
+      guard_[*t].emplace(b.guard, ctx.vars, b.file.empty() ? mission.file : b.file, b.position,
+                         user_variables);
       priority_[*t] = b.priority;
     } catch (const InputError& e) {
       problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());

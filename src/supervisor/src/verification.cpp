@@ -9,7 +9,8 @@ std::vector<PropertyVerdict> verify_properties(const MissionFile& mission, const
   std::vector<Diagnostic> problems;
   for (const auto& p : mission.properties) {
     try {
-      queries.push_back(petri::parse_text_query(p.query, mission.file, net, p.name));
+      queries.push_back(
+          petri::parse_text_query(p.query, p.file.empty() ? mission.file : p.file, net, p.name));
       verdicts.push_back({&p, queries.back(), {}});
     } catch (const InputError& e) {
       // Placed within the query: move it to where the query stands in the mission file.
@@ -45,7 +46,8 @@ void require_properties(const MissionFile& mission, const petri::Net& net) {
             a.cycle.empty() ? ", then dead" : ", then forever " + describe_firings(net, a.cycle);
     }
     if (hint.empty()) hint = "pfnav verify " + mission.file + " prints every property";
-    problems.push_back(Diagnostic{mission.file, v.property->position, "verify", message, hint});
+    problems.push_back(Diagnostic{v.property->file.empty() ? mission.file : v.property->file,
+                                  v.property->position, "verify", message, hint});
   }
   if (!problems.empty()) throw InputError(std::move(problems));
 }

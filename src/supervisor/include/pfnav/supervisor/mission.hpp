@@ -16,6 +16,7 @@ struct ActivityBinding {
   std::string activity;  // wait, search, turn_to_goal, ... (docs/supervisor.md)
   std::map<std::string, std::vector<double>> parameters;  // name → one or more numbers
   SourcePosition position;
+  std::string file;  // the mission file it is written in (its own, or a base's)
 };
 
 struct TransitionBinding {
@@ -23,6 +24,7 @@ struct TransitionBinding {
   std::string guard;       // an expression over the mission variables
   int priority = 0;        // lower fires first when several guards hold
   SourcePosition position;
+  std::string file;  // the mission file it is written in
 };
 
 // A property the mission's net must have (`verify:`): a query in pfnav's text syntax
@@ -30,14 +32,19 @@ struct TransitionBinding {
 struct MissionProperty {
   std::string name, query;
   SourcePosition position;  // of the query text
+  std::string file;         // the mission file it is written in
 };
 
 struct MissionFile {
   std::string name, description, file;
   std::string net_path, fis_path;  // resolved against the mission file's folder
   // Where the file set them: errors about the files they name, or about bindings that are
-  // missing, point there.
+  // missing, point there (net_from, fis_from: the file that says net:, fis: — a base's, maybe).
   SourcePosition net_at, fis_at, places_at, transitions_at;
+  std::string net_from, fis_from;
+  // `base: NAME_OR_PATH`: the missions this one extends, nearest first. Its keys replace the
+  // base's; places, transitions and verify: entries replace the base's of the same id.
+  std::vector<std::string> bases;
   std::vector<ActivityBinding> activities;
   std::vector<TransitionBinding> transitions;
   std::vector<MissionProperty> properties;  // `verify:`, in the file's order
@@ -90,14 +97,16 @@ auto read_named_file(const MissionFile& m, const char* key, const std::string& p
   try {
     return read(path);
   } catch (const InputError& e) {
+    const std::string& named_in = key == std::string("fis") ? m.fis_from : m.net_from;
+    const std::string& mission_file = named_in.empty() ? m.file : named_in;
     auto diagnostics = e.diagnostics();
     if (!diagnostics.empty() && diagnostics.front().category == "io") {
       diagnostics = {
-          Diagnostic{m.file, at, "mission",
+          Diagnostic{mission_file, at, "mission",
                      "'" + std::string(key) + ":' names " + path + ", which cannot be read",
                      "a relative path is from the mission file's folder"}};
     } else if (!diagnostics.empty()) {
-      diagnostics.front().hint = "named by '" + std::string(key) + ":' at " + m.file + ":" +
+      diagnostics.front().hint = "named by '" + std::string(key) + ":' at " + mission_file + ":" +
                                  std::to_string(at.line) + ":" + std::to_string(at.column) +
                                  " (a relative path is from the mission file's folder)";
     }
