@@ -15,7 +15,7 @@ target_compile_definitions(world_bench PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURC
 pfnav_warnings(world_bench)
 
 add_executable(link_bench link_bench.cpp)
-target_link_libraries(link_bench PRIVATE pfnav::link benchmark::benchmark)
+target_link_libraries(link_bench PRIVATE pfnav::link pfnav::simulation benchmark::benchmark)
 pfnav_warnings(link_bench)
 
 find_package(PkgConfig REQUIRED)

@@ -14,7 +14,7 @@
 #include "pfnav/link/linked_robot.hpp"
 #include "pfnav/link/transport.hpp"
 #include "pfnav/robot/body.hpp"
-#include "pfnav/supervisor/simulation.hpp"
+#include "pfnav/simulation/simulation.hpp"
 
 namespace {
 

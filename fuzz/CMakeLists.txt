@@ -31,7 +31,7 @@ target_link_options(fuzz_link PRIVATE -fsanitize=fuzzer,address,undefined)
 target_compile_options(pfnav_link_c PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
 
 add_executable(fuzz_models fuzz_models.cpp)
-target_link_libraries(fuzz_models PRIVATE pfnav::supervisor pfnav::link pfnav::robot)
+target_link_libraries(fuzz_models PRIVATE pfnav::simulation pfnav::link pfnav::robot)
 target_compile_options(fuzz_models PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(fuzz_models PRIVATE -fsanitize=fuzzer,address,undefined)
 target_compile_options(pfnav_supervisor PRIVATE -fsanitize=fuzzer-no-link,address,undefined)

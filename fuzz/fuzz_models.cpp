@@ -9,8 +9,8 @@
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/link/link_faults.hpp"
 #include "pfnav/robot/body_params.hpp"
+#include "pfnav/simulation/simulation.hpp"
 #include "pfnav/supervisor/mission.hpp"
-#include "pfnav/supervisor/simulation.hpp"
 
 namespace {
 

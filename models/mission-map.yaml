@@ -10,7 +10,7 @@
 # It is the robust mission (its net, FIS, places, transitions and verify: claims) with what
 # differs said here: the keys below replace the base's, a place or transition given here
 # replaces the base's binding of the same id whole (docs/supervisor.md, "base:").
-base: mission-robust.yaml
+base: robust                 # the shipped robust mission, found from any folder
 name: map
 navigator: map
 # The wall follower's memory and loop breaking are the robust mission's, not the map's.

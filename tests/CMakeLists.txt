@@ -51,3 +51,10 @@ if(NOT PFNAV_SANITIZE)
     set_tests_properties(install.${case} PROPERTIES TIMEOUT 600 LABELS install)
   endforeach()
 endif()
+
+# Dependencies point one way (docs/architecture.md): no module includes a module above it.
+if(Python3_FOUND)
+  add_test(NAME architecture.ModuleDependenciesPointOneWay
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/architecture/module_dependencies.py
+                   ${PROJECT_SOURCE_DIR})
+endif()

@@ -10,7 +10,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(pfnav 0.1 REQUIRED)
 
 add_executable(custom-activity main.cpp)
-target_link_libraries(custom-activity PRIVATE pfnav::supervisor)
+# pfnav::robot for the Sharp sensor model the example robot reads its IR counts through.
+target_link_libraries(custom-activity PRIVATE pfnav::supervisor pfnav::robot)
 target_compile_options(custom-activity PRIVATE -Wall -Wextra -Werror)
 # The mission files beside the program, so that it runs from any folder; pfnav's shipped models
 # where find_package found them.

@@ -3,7 +3,7 @@ add_executable(pfnav main.cpp analyze_command.cpp fire_command.cpp check_command
                      batch_command.cpp replay_command.cpp robot_command.cpp link_run.cpp
                      serve_command.cpp mission_command.cpp interrupted.cpp)
 target_link_libraries(pfnav PRIVATE pfnav::petri pfnav::fuzzy pfnav::world pfnav::robot
-                                    pfnav::perception pfnav::supervisor pfnav::link pfnav::monitor
+                                    pfnav::perception pfnav::supervisor pfnav::simulation pfnav::link pfnav::monitor
                                     CLI11::CLI11)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(pfnav PRIVATE nlohmann_json::nlohmann_json)

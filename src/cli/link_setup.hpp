@@ -10,7 +10,7 @@
 #include "pfnav/link/link_faults.hpp"
 #include "pfnav/link/link_key.hpp"
 #include "pfnav/link/transport.hpp"
-#include "pfnav/supervisor/simulation.hpp"
+#include "pfnav/simulation/simulation.hpp"
 
 namespace pfnav::cli {
 

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "pfnav/supervisor/replay.hpp"
+#include "pfnav/simulation/replay.hpp"
 
 namespace pfnav::cli {
 

@@ -14,7 +14,7 @@
 #include "pfnav/link/emulator.hpp"
 #include "pfnav/link/rc100_link.hpp"
 #include "pfnav/robot/body.hpp"
-#include "pfnav/supervisor/simulation.hpp"
+#include "pfnav/simulation/simulation.hpp"
 
 namespace pfnav::cli {
 

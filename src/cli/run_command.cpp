@@ -8,7 +8,7 @@
 #include "link_setup.hpp"
 #include "mission_options.hpp"
 #include "pfnav/common/diagnostic.hpp"
-#include "pfnav/supervisor/simulation.hpp"
+#include "pfnav/simulation/simulation.hpp"
 #include "serve_live.hpp"
 
 namespace pfnav::cli {

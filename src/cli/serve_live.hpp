@@ -5,7 +5,7 @@
 
 #include "link_setup.hpp"
 #include "pfnav/monitor/server.hpp"
-#include "pfnav/supervisor/simulation.hpp"
+#include "pfnav/simulation/simulation.hpp"
 
 namespace pfnav::cli {
 

@@ -13,6 +13,6 @@ add_custom_command(
   COMMENT "Embedding the dashboard (web/dist)")
 add_library(pfnav_monitor src/live_mission.cpp src/server.cpp "${PFNAV_EMBEDDED}")
 pfnav_module(pfnav_monitor monitor)
-target_link_libraries(pfnav_monitor PUBLIC pfnav::supervisor
+target_link_libraries(pfnav_monitor PUBLIC pfnav::simulation
                                     PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 pfnav_warnings(pfnav_monitor)

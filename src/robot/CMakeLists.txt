@@ -1,5 +1,5 @@
 find_package(yaml-cpp REQUIRED)
 add_library(pfnav_robot src/body_params.cpp src/sensors.cpp src/body.cpp)
 pfnav_module(pfnav_robot robot)
-target_link_libraries(pfnav_robot PUBLIC pfnav::world PRIVATE pfnav::yaml yaml-cpp)
+target_link_libraries(pfnav_robot PUBLIC pfnav::robot_api pfnav::world PRIVATE pfnav::yaml yaml-cpp)
 pfnav_warnings(pfnav_robot)

@@ -22,6 +22,14 @@ PFNAV, SOURCE, TEST = sys.argv[1], sys.argv[2], sys.argv[3]
 FAST = 25  # simulated seconds per wall second in the mission tests
 
 
+def die_with_parent():
+    """In the child: killed when this script dies (ctest's timeout or a killed run), so that no
+    QEMU or body server is left running on the machine."""
+    import ctypes
+    PR_SET_PDEATHSIG = 1
+    ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+
+
 class Rig:
     """QEMU running the firmware, and the body server on its bus."""
 
@@ -33,7 +41,7 @@ class Rig:
         self.qemu = subprocess.Popen(
             ["qemu-system-arm", "-M", "stm32vldiscovery", "-nographic", "-monitor", "none",
              "-kernel", os.path.join(work, "robot-qemu.elf"), "-serial", "pty", "-serial", "pty"],
-            stdout=self.qemu_out, stderr=subprocess.STDOUT)
+            stdout=self.qemu_out, stderr=subprocess.STDOUT, preexec_fn=die_with_parent)
         ptys = {}
         for _ in range(200):
             self.qemu_out.seek(0)
@@ -54,7 +62,7 @@ class Rig:
         self.body_log = os.path.join(self.work, f"{name}-{seed}.log")
         self.body = subprocess.Popen(
             [PFNAV, "robot", "--body-bus", self.bus, "--world", "config1", "--seed", str(seed),
-             "--speed", str(speed)], stderr=open(self.body_log, "w"))
+             "--speed", str(speed)], stderr=open(self.body_log, "w"), preexec_fn=die_with_parent)
 
     def stop_body(self):
         if self.body is None:
@@ -68,7 +76,7 @@ class Rig:
         return subprocess.Popen(
             [PFNAV, "run", "--link", self.link, "--world", "config1", "--seed", str(seed),
              "--speed", str(speed), "--json", *extra],
-            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=die_with_parent)
 
     def mission(self, seed, speed=FAST, *extra):
         pc = self.pc(seed, speed, *extra)

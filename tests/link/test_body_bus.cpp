@@ -15,7 +15,7 @@
 #include "pfnav/link/body_bus.hpp"
 #include "pfnav/link/transport.hpp"
 #include "pfnav/robot/body.hpp"
-#include "pfnav/supervisor/simulation.hpp"
+#include "pfnav/simulation/simulation.hpp"
 #include "pfnav_dxl.h"
 
 namespace pfnav::link {

@@ -19,7 +19,7 @@
 #include "pfnav/link/linked_robot.hpp"
 #include "pfnav/link/wire.hpp"
 #include "pfnav/robot/body.hpp"
-#include "pfnav/supervisor/simulation.hpp"
+#include "pfnav/simulation/simulation.hpp"
 
 namespace pfnav::link {
 namespace {

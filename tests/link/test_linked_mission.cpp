@@ -14,8 +14,8 @@
 #include "pfnav/link/rc100_link.hpp"
 #include "pfnav/link/wire.hpp"
 #include "pfnav/robot/body.hpp"
-#include "pfnav/supervisor/replay.hpp"
-#include "pfnav/supervisor/simulation.hpp"
+#include "pfnav/simulation/replay.hpp"
+#include "pfnav/simulation/simulation.hpp"
 
 namespace pfnav::link {
 namespace {

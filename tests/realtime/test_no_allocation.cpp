@@ -11,6 +11,7 @@
 #include "pfnav/fuzzy/fll.hpp"
 #include "pfnav/navigation/wall_follower.hpp"
 #include "pfnav/perception/ir_calibration.hpp"
+#include "pfnav/robot/simulated_robot.hpp"
 #include "pfnav/supervisor/supervisor.hpp"
 #include "pfnav/world/world.hpp"
 
@@ -79,7 +80,7 @@ void expect_cycles_allocate_nothing(const std::string& mission_file, bool config
   const auto ir = perception::read_ir_calibration(models + "ir-calibration.csv");
   navigation::WallFollower nav(fuzzy::read_fll_file(kFis), kFis);
   robot::Body body(params, w, 3);
-  supervisor::SimulatedRobot port(body);
+  robot::SimulatedRobot port(body);
   supervisor::Variables vars;
   supervisor::Context ctx(port, vars, nav, ir, params.camera, body.camera().focal_px());
   if (configured) {  // the body, and the mission's navigation (its map, when it keeps one)

@@ -18,9 +18,9 @@
 #include <vector>
 
 #include "pfnav/common/diagnostic.hpp"
+#include "pfnav/simulation/replay.hpp"
+#include "pfnav/simulation/simulation.hpp"
 #include "pfnav/supervisor/mission.hpp"
-#include "pfnav/supervisor/replay.hpp"
-#include "pfnav/supervisor/simulation.hpp"
 #include "pfnav/world/generator.hpp"
 
 namespace pfnav::supervisor {

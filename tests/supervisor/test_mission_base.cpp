@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "pfnav/simulation/simulation.hpp"
 #include "pfnav/supervisor/mission.hpp"
-#include "pfnav/supervisor/simulation.hpp"
 
 namespace pfnav::supervisor {
 namespace {
@@ -78,6 +78,20 @@ TEST(MissionBase, AVariantSaysOnlyWhatDiffers) {
       EXPECT_EQ(t.priority, 2);
     }
   }
+}
+
+TEST(MissionBase, AShippedBaseIsFoundByNameOrFileNameFromAnyFolder) {
+  const Folder dir;
+  for (const std::string base : {"robust", "mission-robust.yaml"}) {
+    const auto m = read_mission_file(dir.write("v.yaml", "base: " + base + "\n"));
+    ASSERT_EQ(m.bases.size(), 1u) << base;
+    EXPECT_EQ(fs::path(m.bases[0]).filename(), "mission-robust.yaml") << base;
+  }
+  // The shipped map mission is one such variant.
+  const auto map = read_mission_file(resolve_mission("map"));
+  ASSERT_EQ(map.bases.size(), 1u);
+  EXPECT_TRUE(map.navigate_by_map);
+  EXPECT_EQ(map.obstacle_memory_motions, 0);
 }
 
 TEST(MissionBase, AVariantWithNothingOfItsOwnRunsAsItsBase) {

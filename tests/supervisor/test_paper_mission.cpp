@@ -15,9 +15,9 @@
 
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/robot/body.hpp"
+#include "pfnav/simulation/simulation.hpp"
 #include "pfnav/supervisor/mission.hpp"
-#include "pfnav/supervisor/simulation.hpp"
-#include "rc100_channel.hpp"  // the simulated stock link (src/supervisor/src)
+#include "rc100_channel.hpp"  // the simulated stock link (src/simulation/src)
 
 namespace pfnav::supervisor {
 namespace {

@@ -17,8 +17,8 @@
 #include "pfnav/petri/firing.hpp"
 #include "pfnav/petri/pnml.hpp"
 #include "pfnav/robot/sensors.hpp"
-#include "pfnav/supervisor/replay.hpp"
-#include "pfnav/supervisor/simulation.hpp"
+#include "pfnav/simulation/replay.hpp"
+#include "pfnav/simulation/simulation.hpp"
 #include "pfnav/supervisor/supervisor.hpp"
 
 namespace pfnav::supervisor {

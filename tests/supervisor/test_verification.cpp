@@ -8,8 +8,8 @@
 #include <regex>
 
 #include "pfnav/petri/pnml.hpp"
+#include "pfnav/simulation/simulation.hpp"
 #include "pfnav/supervisor/mission.hpp"
-#include "pfnav/supervisor/simulation.hpp"
 #include "pfnav/supervisor/verification.hpp"
 
 namespace pfnav::supervisor {

@@ -130,7 +130,12 @@ class MissionReader {
     std::error_code ec;
     std::string path;
     try {
-      path = std::filesystem::is_regular_file(local, ec) ? local : resolve_mission(name);
+      // A shipped mission's file name (mission-robust.yaml) is found as its name (robust) is.
+      const std::string shipped = name.rfind("mission-", 0) == 0 && name.size() > 13 &&
+                                          name.compare(name.size() - 5, 5, ".yaml") == 0
+                                      ? name.substr(8, name.size() - 13)
+                                      : name;
+      path = std::filesystem::is_regular_file(local, ec) ? local : resolve_mission(shipped);
     } catch (const InputError&) {
       fail(v, "'base: " + name +
                   "': no such mission file (from this file's folder), and no "

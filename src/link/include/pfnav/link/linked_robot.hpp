@@ -21,7 +21,7 @@
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/link/transport.hpp"
 #include "pfnav/link/wire.hpp"
-#include "pfnav/supervisor/robot_port.hpp"
+#include "pfnav/robot_api/robot_port.hpp"
 #include "pfnav_link.h"
 
 namespace pfnav::link {
@@ -60,7 +60,7 @@ class LinkError : public InputError {
       : InputError(Diagnostic{link, {}, "link", message, {}}) {}
 };
 
-class LinkedRobot final : public supervisor::RobotPort {
+class LinkedRobot final : public robot::RobotPort {
  public:
   explicit LinkedRobot(Transport& transport, LinkOptions options = {});
 

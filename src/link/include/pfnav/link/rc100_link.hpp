@@ -20,7 +20,7 @@
 #include "pfnav/link/transport.hpp"
 #include "pfnav/robot/body.hpp"
 #include "pfnav/robot/body_params.hpp"
-#include "pfnav/supervisor/robot_port.hpp"
+#include "pfnav/robot_api/robot_port.hpp"
 #include "pfnav_link.h"
 
 namespace pfnav::link {
@@ -30,7 +30,7 @@ namespace pfnav::link {
 std::uint16_t rc100_status_word(const robot::Outcome& o);
 robot::Outcome rc100_outcome(std::uint16_t word);
 
-class Rc100Robot final : public supervisor::RobotPort {
+class Rc100Robot final : public robot::RobotPort {
  public:
   // `motions`: the nominal walk lengths (the Task program cannot measure them); `speed`: as
   // for the emulator (time runs that much faster).

@@ -13,7 +13,7 @@
 #include <string>
 #include <thread>
 
-#include "pfnav/supervisor/simulation.hpp"
+#include "pfnav/simulation/simulation.hpp"
 
 namespace pfnav::monitor {
 

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "pfnav/robot/body_params.hpp"
+#include "pfnav/robot_api/frames.hpp"
 #include "pfnav/world/world.hpp"
 
 namespace pfnav::robot {
@@ -34,18 +35,6 @@ class IrArray {
   IrParams p_;
   std::array<std::uint16_t, 3> held_{};
   double last_ = -1e9;
-};
-
-struct Region {
-  std::uint8_t color = 0;  // 1 = the target's colour
-  std::uint16_t pixels = 0;
-  double cx = 0, cy = 0;  // centroid, pixels from the top-left corner
-  std::uint8_t min_x = 0, max_x = 0, min_y = 0, max_y = 0;
-};
-
-struct CameraFrame {
-  int count = 0;
-  std::array<Region, 15> regions{};  // the HaViMo2 reports at most 15
 };
 
 class Camera {

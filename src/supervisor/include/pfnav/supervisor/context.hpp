@@ -14,7 +14,7 @@
 #include "pfnav/navigation/obstacle_memory.hpp"
 #include "pfnav/navigation/wall_follower.hpp"
 #include "pfnav/perception/ir_calibration.hpp"
-#include "pfnav/robot/body_params.hpp"
+#include "pfnav/robot_api/body_spec.hpp"
 #include "pfnav/supervisor/mission.hpp"
 #include "pfnav/supervisor/robot_port.hpp"
 #include "pfnav/supervisor/variables.hpp"

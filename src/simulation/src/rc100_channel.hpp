@@ -17,8 +17,8 @@
 #include <random>
 
 #include "pfnav/robot/body.hpp"
+#include "pfnav/simulation/simulation.hpp"
 #include "pfnav/supervisor/robot_port.hpp"
-#include "pfnav/supervisor/simulation.hpp"
 
 namespace pfnav::supervisor {
 

@@ -10,12 +10,15 @@
 
 #include "pfnav/mapping/mapper.hpp"
 #include "pfnav/robot/body_params.hpp"
+#include "pfnav/robot/simulated_robot.hpp"
 #include "pfnav/supervisor/mission_models.hpp"
 #include "pfnav/supervisor/robot_port.hpp"
 #include "pfnav/world/svg.hpp"
 #include "pfnav/world/world.hpp"
 
 namespace pfnav::supervisor {
+
+using SimulatedRobot = robot::SimulatedRobot;
 
 struct RunInputs;
 

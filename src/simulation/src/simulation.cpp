@@ -1,4 +1,4 @@
-#include "pfnav/supervisor/simulation.hpp"
+#include "pfnav/simulation/simulation.hpp"
 
 #include <yaml-cpp/yaml.h>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "pfnav/supervisor/replay.hpp"
+#include "pfnav/simulation/replay.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "log_format.hpp"
+#include "pfnav/simulation/simulation.hpp"
 #include "pfnav/supervisor/mission_models.hpp"
-#include "pfnav/supervisor/simulation.hpp"
 #include "pfnav/supervisor/supervisor.hpp"
 
 namespace pfnav::supervisor {
