@@ -24,10 +24,10 @@ ALLOWED = {
     "perception": {"common"},
     "supervisor": {"petri", "fuzzy", "navigation", "mapping", "perception", "robot_api", "common",
                    "yaml"},
-    "simulation": {"supervisor", "robot", "robot_api", "world", "petri", "fuzzy", "navigation",
-                   "mapping", "perception", "common", "yaml"},
+    "simulation": {"supervisor", "link", "link_c", "robot", "robot_api", "world", "petri",
+                   "fuzzy", "navigation", "mapping", "perception", "common", "yaml"},
     "link": {"link_c", "robot", "robot_api", "world", "common", "yaml"},
-    "monitor": {"simulation", "supervisor", "robot", "robot_api", "world", "petri", "fuzzy",
+    "monitor": {"simulation", "supervisor", "link", "link_c", "robot", "robot_api", "world", "petri", "fuzzy",
                 "navigation", "mapping", "perception", "common", "yaml"},
 }
 C_HEADERS = {"pfnav_link.h": "link_c", "pfnav_dxl.h": "link_c"}

@@ -25,7 +25,7 @@ using Kind = ParameterSpec::Kind;
 
 ActivityBinding binding(const std::string& activity,
                         std::map<std::string, std::vector<double>> parameters = {}) {
-  return {"P7", activity, std::move(parameters), {12, 3}, "m.yaml"};
+  return {"P7", activity, std::move(parameters), {12, 3}, "m.yaml", ""};
 }
 
 std::string error_of(const ActivityRegistry& r, const ActivityBinding& b) {

@@ -8,6 +8,7 @@
 
 #include "pfnav/simulation/simulation.hpp"
 #include "pfnav/supervisor/mission.hpp"
+#include "pfnav/world/world.hpp"
 
 namespace pfnav::supervisor {
 namespace {
@@ -146,6 +147,33 @@ TEST(MissionBase, ProblemsAreReportedInTheFileThatHasThem) {
   EXPECT_NE(error_of(bad_base).find("bad.yaml:2:1: error: [mission] unknown key 'bogus'"),
             std::string::npos)
       << error_of(bad_base);
+}
+
+TEST(MissionBase, PlaceColoursComeFromTheMissionFileOrTheActivity) {
+  const Folder dir;
+  const auto path = dir.write("pink.yaml",
+                              "base: paper\n"
+                              "places:\n"
+                              "  P6: { activity: walk_to_goal, reach_cm: 19, guarded: 0, "
+                              "explore_moves: 0, color: \"#ff00aa\" }\n");
+  RunOptions o;
+  o.mission = path;
+  o.world = "config1";
+  o.seed = 2;
+  const auto r = run_mission(o);
+  EXPECT_EQ(r.place_styles.at("P6").color, "#ff00aa");
+  EXPECT_EQ(r.place_styles.at("P2").color, "#1f77b4");  // search's, from the base's binding
+  EXPECT_EQ(r.place_styles.at("P1").color, "");         // wait: none (grey)
+  EXPECT_EQ(r.place_styles.at("P2").label, "P2 Robot searching goal");
+  const auto svg = run_svg(r, world::read_world_file(world::resolve_world("config1")));
+  EXPECT_NE(svg.find("#ff00aa"), std::string::npos);
+  EXPECT_NE(svg.find("P6 Robot walking towards goal"), std::string::npos);
+  const auto bad = dir.write("bad-color.yaml",
+                             "base: paper\nplaces:\n  P2: { activity: search, color: blue }\n");
+  EXPECT_NE(error_of(bad).find("bad-color.yaml:3:34: error: [mission] place P2: 'color' is "
+                               "\"#rrggbb\""),
+            std::string::npos)
+      << error_of(bad);
 }
 
 TEST(MissionBase, ACycleOrADeepChainIsRefused) {

@@ -107,7 +107,7 @@ struct Harness {
 
 std::unique_ptr<Activity> activity(const std::string& name,
                                    std::map<std::string, std::vector<double>> params = {}) {
-  return shipped_activities().make({"P", name, std::move(params), {}, "m.yaml"}, "m.yaml");
+  return shipped_activities().make({"P", name, std::move(params), {}, "m.yaml", ""}, "m.yaml");
 }
 
 TEST(Guards, EvaluateOverTheVariables) {
@@ -800,7 +800,7 @@ TEST(Activities, UnknownActivitiesAndParametersAreErrors) {
 TEST(MissionFile, EveryPlaceAndTransitionMustBeBound) {
   auto m = read_mission_file(kModels + "mission-paper.yaml");
   m.transitions.pop_back();  // T14
-  m.activities.push_back({"P99", "wait", {}, {40, 3}, m.file});
+  m.activities.push_back({"P99", "wait", {}, {40, 3}, m.file, ""});
   Harness h;
   try {
     Supervisor s(m, h.ctx);

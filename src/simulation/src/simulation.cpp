@@ -19,6 +19,28 @@ namespace pfnav::supervisor {
 
 namespace {
 
+// The trajectory's colour for a place bound to a shipped activity, when the mission file gives
+// none: one per kind of activity, whatever the net calls its places.
+const char* activity_color(const std::string& activity) {
+  static const std::map<std::string, const char*> kColors = {
+      {"search", "#1f77b4"},          {"turn_to_goal", "#17becf"}, {"focus", "#bcbd22"},
+      {"walk_to_goal", "#2ca02c"},    {"knock_down", "#d62728"},   {"explore", "#ff7f0e"},
+      {"change_direction", "#e377c2"}};
+  const auto it = kColors.find(activity);
+  return it == kColors.end() ? "" : it->second;
+}
+
+std::map<std::string, PlaceStyle> place_styles(const MissionFile& m, const petri::Net& net) {
+  std::map<std::string, PlaceStyle> styles;
+  for (const auto& b : m.activities) {
+    const auto p = net.find_place(b.place);
+    const std::string name = p ? net.place(*p).name : "";
+    styles[b.place] = {b.color.empty() ? activity_color(b.activity) : b.color,
+                       b.place + " " + (name.empty() ? b.activity : name)};
+  }
+  return styles;
+}
+
 // The robot, recording what it was told, what it answered and sensed (for the log), and, for
 // the simulated body, what really happened (the supervisor never sees that).
 class RecordingRobot final : public RobotPort {
@@ -207,6 +229,7 @@ struct MissionRun::Impl {
     ctx.set_mission(models.mission, o.seed);
     if (o.oracle_map) give_true_map();
     supervisor = std::make_unique<Supervisor>(models.mission, ctx);
+    result.place_styles = place_styles(models.mission, supervisor->net());
     if (!o.log_path.empty()) open_log();
     result.trajectory.push_back({where(), place_id()});
     state_place = supervisor->current_place();  // cycle 0: the initial marking, the first frame
@@ -482,23 +505,16 @@ std::string run_json(const RunResult& r) {
 }
 
 std::string run_svg(const RunResult& r, const world::World& w) {
-  // One colour per activity kind; consecutive points of one place form one polyline.
-  static const std::map<std::string, std::pair<std::string, std::string>> kColours = {
-      {"P2", {"#1f77b4", "P2 searching"}},
-      {"P3", {"#17becf", "P3 turning"}},
-      {"P4", {"#bcbd22", "P4 focusing"}},
-      {"P6", {"#2ca02c", "P6 walking to goal"}},
-      {"P7", {"#d62728", "P7 knocking down"}},
-      {"P9", {"#ff7f0e", "P9 exploring"}},
-      {"P10", {"#e377c2", "P10 changing direction"}}};
+  // Consecutive points of one place form one polyline, in the place's colour.
   std::vector<world::SvgPath> paths;
   for (std::size_t i = 1; i < r.trajectory.size(); ++i) {
     const auto& a = r.trajectory[i - 1];
     const auto& b = r.trajectory[i];
     if (a.at.x == b.at.x && a.at.y == b.at.y) continue;
-    const auto it = kColours.find(b.place);
-    const auto color = it != kColours.end() ? it->second.first : "#7f7f7f";
-    const auto label = it != kColours.end() ? it->second.second : b.place;
+    const auto it = r.place_styles.find(b.place);
+    const bool styled = it != r.place_styles.end() && !it->second.color.empty();
+    const std::string color = styled ? it->second.color : "#7f7f7f";
+    const std::string label = it != r.place_styles.end() ? it->second.label : b.place;
     if (!paths.empty() && paths.back().color == color && paths.back().points.back().x == a.at.x &&
         paths.back().points.back().y == a.at.y) {
       paths.back().points.push_back(b.at);

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 
@@ -258,6 +259,14 @@ class MissionReader {
           const auto key = p.first.as<std::string>();
           if (key == "activity") {
             b.activity = p.second.as<std::string>();
+          } else if (key == "color") {
+            b.color = p.second.IsScalar() ? p.second.as<std::string>() : "";
+            const bool hex = b.color.size() == 7 && b.color[0] == '#' &&
+                             std::all_of(b.color.begin() + 1, b.color.end(), [](char c) {
+                               return std::isxdigit(static_cast<unsigned char>(c)) != 0;
+                             });
+            if (!hex)
+              fail(p.second, "place " + b.place + ": 'color' is \"#rrggbb\", e.g. \"#1f77b4\"");
           } else if (p.second.IsSequence()) {
             for (const auto& x : p.second) b.parameters[key].push_back(number(x, key));
           } else {

@@ -3,6 +3,7 @@
 // driving the body through the robot port; what the run did, for JSON, SVG and batches.
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -50,7 +51,14 @@ struct TrajectoryPoint {
   std::string place;  // the current place's id
 };
 
+// How the trajectory SVG draws the path while a place is marked.
+struct PlaceStyle {
+  std::string color;  // "#rrggbb": the mission file's, else its activity's ("": grey)
+  std::string label;  // "P2 Robot searching goal": the id and the net's name for it
+};
+
 struct RunResult {
+  std::map<std::string, PlaceStyle> place_styles;  // by place id
   std::string mission, world;
   std::uint64_t seed = 0;
   bool success = false;

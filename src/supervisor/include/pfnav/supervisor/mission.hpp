@@ -17,6 +17,8 @@ struct ActivityBinding {
   std::map<std::string, std::vector<double>> parameters;  // name → one or more numbers
   SourcePosition position;
   std::string file;  // the mission file it is written in (its own, or a base's)
+  // `color: "#rrggbb"`: the trajectory's colour while the place is marked ("": the activity's).
+  std::string color;
 };
 
 struct TransitionBinding {

@@ -1,32 +1,45 @@
-// A robot over a link for pfnav run --link, pfnav batch --link inproc and pfnav serve --link.
+#include "pfnav/simulation/linked_run.hpp"
 
 #include <atomic>
 #include <optional>
 #include <thread>
 
-#include "link_setup.hpp"
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/link/linked_robot.hpp"
 #include "pfnav/link/rc100_link.hpp"
 #include "pfnav/robot/body.hpp"
 
-namespace pfnav::cli {
+namespace pfnav::supervisor {
+
+std::unique_ptr<link::Transport> with_faults(std::unique_ptr<link::Transport> t, const LinkSetup& s,
+                                             std::uint64_t seed) {
+  const auto faults = link::read_link_faults(s.faults);
+  if (!faults.any()) return t;
+  return std::make_unique<link::FaultyTransport>(std::move(t), faults, seed, s.speed);
+}
+
+link::EmulatorOptions emulator_options(const LinkSetup& s) {
+  link::EmulatorOptions o;
+  o.speed = s.speed;
+  o.watchdog = std::chrono::milliseconds(s.watchdog_ms);
+  o.key = s.key();
+  return o;
+}
 
 struct LinkSession::Parts {
   std::unique_ptr<link::Transport> pc, robot_end;
-  std::optional<supervisor::SimulationSetup> arena;  // the emulator's body refers to its world
+  std::optional<SimulationSetup> arena;  // the emulator's body refers to its world
   std::unique_ptr<robot::Body> body;
   std::atomic<bool> stop{false};
   std::thread emulator;
-  std::unique_ptr<supervisor::RobotPort> port;
+  std::unique_ptr<RobotPort> port;
   ~Parts() {  // the emulator stops however the session ends
     stop.store(true);
     if (emulator.joinable()) emulator.join();
   }
 };
 
-LinkSession::LinkSession(const supervisor::RunOptions& o, const std::string& uri,
-                         const LinkSetup& setup)
+LinkSession::LinkSession(const RunOptions& o, const std::string& uri, const LinkSetup& setup)
     : parts_(std::make_unique<Parts>()) {
   auto& p = *parts_;
   if (link::parse_uri(uri).scheme == "inproc") {
@@ -37,7 +50,7 @@ LinkSession::LinkSession(const supervisor::RunOptions& o, const std::string& uri
     p.pc = link::open_transport(uri, link::Role::kPc);
   }
   p.pc = with_faults(std::move(p.pc), setup, o.seed);
-  p.arena = supervisor::load_setup(o);
+  p.arena = load_setup(o);
   const auto& arena = *p.arena;
   if (p.robot_end) {
     p.body = std::make_unique<robot::Body>(arena.body, arena.world, o.seed);
@@ -77,15 +90,14 @@ LinkSession::LinkSession(const supervisor::RunOptions& o, const std::string& uri
 
 LinkSession::~LinkSession() = default;
 
-supervisor::RobotPort& LinkSession::port() {
+RobotPort& LinkSession::port() {
   return *parts_->port;
 }
 
-supervisor::RunResult run_linked(supervisor::RunOptions o, const std::string& uri,
-                                 const LinkSetup& setup) {
+RunResult run_linked(RunOptions o, const std::string& uri, const LinkSetup& setup) {
   LinkSession session(o, uri, setup);
   o.robot = &session.port();
-  return supervisor::run_mission(o);
+  return run_mission(o);
 }
 
-}  // namespace pfnav::cli
+}  // namespace pfnav::supervisor
