@@ -1,4 +1,5 @@
 add_subdirectory(common)
+add_subdirectory(cli)
 add_subdirectory(petri)
 add_subdirectory(fuzzy)
 add_subdirectory(navigation)

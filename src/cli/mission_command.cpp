@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "commands.hpp"
 #include "pfnav/supervisor/activity_registry.hpp"
@@ -38,6 +39,13 @@ std::string numbers(const std::vector<double>& v) {
   return v.size() == 1 ? out : "[" + out + "]";
 }
 
+// `text` padded with spaces to `width` characters (UTF-8: "°" is one character, two bytes).
+std::string padded(const std::string& text, std::size_t width) {
+  std::size_t chars = 0;
+  for (const unsigned char c : text) chars += (c & 0xC0) != 0x80;
+  return text + std::string(width > chars ? width - chars : 0, ' ');
+}
+
 int list_activities(bool json) {
   const auto& registry = supervisor::shipped_activities();
   if (json) {
@@ -64,8 +72,9 @@ int list_activities(bool json) {
           p.kind == supervisor::ParameterSpec::Kind::kFlag
               ? "0 or 1"
               : numbers({p.min}) + " to " + numbers({p.max}) + (p.unit.empty() ? "" : " " + p.unit);
-      std::printf("  %-16s %-6s default %-22s %-18s %s\n", p.name.c_str(), kind_name(p.kind),
-                  numbers(p.fallback).c_str(), range.c_str(), p.doc.c_str());
+      std::printf("  %s %s default %s %s %s\n", padded(p.name, 16).c_str(),
+                  padded(kind_name(p.kind), 6).c_str(), padded(numbers(p.fallback), 22).c_str(),
+                  padded(range, 18).c_str(), p.doc.c_str());
     }
   }
   std::printf(

@@ -1,4 +1,4 @@
-// Every Model Checking Contest net in ../shared/benchmarks/mcc against the contest's answers.
+// Every Model Checking Contest net in tests/data/mcc-state-space against the contest's answers.
 // Nets larger than the build can explore in CI time are left to bench/petri_bench, which checks
 // the same answers.
 

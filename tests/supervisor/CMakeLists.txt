@@ -1,6 +1,6 @@
 add_executable(supervisor_tests test_supervisor.cpp test_map_navigation.cpp test_paper_mission.cpp
                                 test_verification.cpp test_activity_registry.cpp
-                                test_mission_base.cpp test_batch.cpp)
+                                test_mission_base.cpp test_batch.cpp test_pinned_outcomes.cpp)
 find_package(nlohmann_json REQUIRED)
 find_package(yaml-cpp REQUIRED)
 target_link_libraries(supervisor_tests PRIVATE pfnav::simulation pfnav::world GTest::gtest_main

@@ -147,6 +147,9 @@ TEST(MissionBase, ProblemsAreReportedInTheFileThatHasThem) {
   EXPECT_NE(error_of(bad_base).find("bad.yaml:2:1: error: [mission] unknown key 'bogus'"),
             std::string::npos)
       << error_of(bad_base);
+  EXPECT_NE(error_of(bad_base).find("hint: read as the base of " + bad_base + ":1:7"),
+            std::string::npos)
+      << error_of(bad_base);
 }
 
 TEST(MissionBase, PlaceColoursComeFromTheMissionFileOrTheActivity) {

@@ -38,8 +38,10 @@ inline MccOracle read_mcc_oracle(const std::string& path) {
   return o;
 }
 
+// The 24 contest nets with their state-space answers, copied into the repository
+// (tests/data/mcc-state-space/README.md).
 inline std::string mcc_dir() {
-  return std::string(PFNAV_SOURCE_DIR) + "/../shared/benchmarks/mcc";
+  return std::string(PFNAV_SOURCE_DIR) + "/tests/data/mcc-state-space";
 }
 
 }  // namespace pfnav::testing

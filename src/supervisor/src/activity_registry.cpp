@@ -39,7 +39,10 @@ ActivityParameters::ActivityParameters(const ActivityBinding& binding, const std
     throw InputError(Diagnostic{
         file, binding.position, "mission", "place " + binding.place + ": " + message, {}});
   };
-  for (const auto& [name, given] : binding.parameters) {
+  for (const auto& entry : binding.parameters) {
+    // (Not a structured binding: clang 14 cannot capture one in the lambda below.)
+    const std::string& name = entry.first;
+    const std::vector<double>& given = entry.second;
     const auto spec = std::find_if(schema.parameters.begin(), schema.parameters.end(),
                                    [&](const ParameterSpec& s) { return s.name == name; });
     if (spec == schema.parameters.end()) {

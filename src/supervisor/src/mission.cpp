@@ -151,9 +151,19 @@ class MissionReader {
                   "include itself)");
     if (chain.size() >= kMaxBaseDepth)
       fail(v, "'base:' chains more than " + std::to_string(kMaxBaseDepth) + " mission files");
-    MissionFile m = MissionReader(path, std::move(chain)).read(read_text_file(path));
-    m.bases.insert(m.bases.begin(), path);
-    return m;
+    try {
+      MissionFile m = MissionReader(path, std::move(chain)).read(read_text_file(path));
+      m.bases.insert(m.bases.begin(), path);
+      return m;
+    } catch (const InputError& e) {
+      // The base's own diagnostic, and where it was named from (the user may not know the file).
+      auto diagnostics = e.diagnostics();
+      const auto at = mark(v);
+      if (!diagnostics.empty() && diagnostics.front().hint.empty())
+        diagnostics.front().hint = "read as the base of " + file_ + ":" + std::to_string(at.line) +
+                                   ":" + std::to_string(at.column);
+      throw InputError(std::move(diagnostics));
+    }
   }
   static std::string canonical(const std::string& path) {
     std::error_code ec;
