@@ -12,22 +12,10 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "support/temp_dir.hpp"
+
 namespace pfnav::supervisor {
 namespace {
-
-namespace fs = std::filesystem;
-
-class Folder {
- public:
-  Folder() : path_(fs::temp_directory_path() / ("pfnav_batch_" + std::to_string(::getpid()))) {
-    fs::create_directories(path_);
-  }
-  ~Folder() { fs::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
 
 BatchSpec spec(int runs, int jobs) {
   BatchSpec s;
@@ -61,19 +49,19 @@ TEST(Batch, TheSummaryDoesNotDependOnTheThreads) {
 }
 
 TEST(Batch, ShardsMergeIntoTheWholeAndAResumeEqualsAnUninterruptedBatch) {
-  const Folder dir;
+  const pfnav::testing::TempDir dir;
   const auto whole = summary_json(run_batch(spec(10, 2)));
   auto a = spec(10, 2), b = spec(10, 2);
   a.shard = 1, a.shards = b.shards = 2, b.shard = 2;
-  a.out = dir.file("a.jsonl");
-  b.out = dir.file("b.jsonl");
+  a.out = dir.path("a.jsonl");
+  b.out = dir.path("b.jsonl");
   run_batch(a);
   run_batch(b);
   EXPECT_EQ(lines_of(a.out), 1u + 5u);  // the header and five runs
   EXPECT_EQ(summary_json(merge_batches({a.out, b.out})), whole);
   // Interrupted after four runs, then resumed to ten: the same summary, each run once.
   auto first = spec(4, 2);
-  first.out = dir.file("resumed.jsonl");
+  first.out = dir.path("resumed.jsonl");
   run_batch(first);
   auto rest = spec(10, 2);
   rest.out = first.out;
@@ -93,9 +81,9 @@ TEST(Batch, ShardsMergeIntoTheWholeAndAResumeEqualsAnUninterruptedBatch) {
 }
 
 TEST(Batch, AnotherBatchsRunsAreRefusedSayingWhatDiffers) {
-  const Folder dir;
+  const pfnav::testing::TempDir dir;
   auto first = spec(3, 1);
-  first.out = dir.file("runs.jsonl");
+  first.out = dir.path("runs.jsonl");
   run_batch(first);
   auto other = spec(6, 1);
   other.run.world = "config1";
@@ -110,7 +98,7 @@ TEST(Batch, AnotherBatchsRunsAreRefusedSayingWhatDiffers) {
   }
   auto linked = spec(3, 1);
   linked.extra_parameters = {{"link", "inproc"}, {"speed", 25}};
-  linked.out = dir.file("linked.jsonl");
+  linked.out = dir.path("linked.jsonl");
   linked.run_one = [](const RunOptions& o) { return run_mission(o); };
   run_batch(linked);
   try {

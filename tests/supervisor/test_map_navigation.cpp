@@ -22,30 +22,14 @@
 #include "pfnav/simulation/simulation.hpp"
 #include "pfnav/supervisor/mission.hpp"
 #include "pfnav/world/generator.hpp"
+#include "support/temp_dir.hpp"
 
 namespace pfnav::supervisor {
 namespace {
 
 const std::string kModels = std::string(PFNAV_SOURCE_DIR) + "/models/";
 
-class TempDir {
- public:
-  TempDir() {
-    path_ = std::filesystem::temp_directory_path() /
-            ("pfnav-map-" + std::to_string(::getpid()) + "-" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string file(const std::string& name, const std::string& text) const {
-    const auto p = (path_ / name).string();
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-
- private:
-  std::filesystem::path path_;
-};
+using pfnav::testing::TempDir;
 
 TEST(MapNavigation, WithTheTrueMapItFindsTheTargetInGeneratedArenas) {
   TempDir dir;

@@ -9,26 +9,12 @@
 #include "pfnav/simulation/simulation.hpp"
 #include "pfnav/supervisor/mission.hpp"
 #include "pfnav/world/world.hpp"
+#include "support/temp_dir.hpp"
 
 namespace pfnav::supervisor {
 namespace {
 
 namespace fs = std::filesystem;
-
-class Folder {
- public:
-  Folder() : path_(fs::temp_directory_path() / ("pfnav_base_" + std::to_string(::getpid()))) {
-    fs::create_directories(path_);
-  }
-  ~Folder() { fs::remove_all(path_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(path_ / name) << text;
-    return (path_ / name).string();
-  }
-
- private:
-  fs::path path_;
-};
 
 std::string error_of(const std::string& path) {
   try {
@@ -46,17 +32,17 @@ const ActivityBinding& place(const MissionFile& m, const std::string& id) {
 }
 
 TEST(MissionBase, AVariantSaysOnlyWhatDiffers) {
-  const Folder dir;
+  const pfnav::testing::TempDir dir;
   const auto robust = read_mission_file(resolve_mission("robust"));
-  const auto path = dir.write("slow.yaml",
-                              "base: robust\n"
-                              "time_limit_s: 300\n"
-                              "places:\n"
-                              "  P6: { activity: walk_to_goal, reach_cm: 25 }\n"
-                              "transitions:\n"
-                              "  T2: { guard: target_visible && target_pixels > 9, priority: 2 }\n"
-                              "verify:\n"
-                              "  own: AG !(P6 && P11)\n");
+  const auto path = dir.file("slow.yaml",
+                             "base: robust\n"
+                             "time_limit_s: 300\n"
+                             "places:\n"
+                             "  P6: { activity: walk_to_goal, reach_cm: 25 }\n"
+                             "transitions:\n"
+                             "  T2: { guard: target_visible && target_pixels > 9, priority: 2 }\n"
+                             "verify:\n"
+                             "  own: AG !(P6 && P11)\n");
   const auto slow = read_mission_file(path);
   EXPECT_EQ(slow.name, "slow");
   EXPECT_EQ(slow.time_limit_s, 300);
@@ -82,9 +68,9 @@ TEST(MissionBase, AVariantSaysOnlyWhatDiffers) {
 }
 
 TEST(MissionBase, AShippedBaseIsFoundByNameOrFileNameFromAnyFolder) {
-  const Folder dir;
+  const pfnav::testing::TempDir dir;
   for (const std::string base : {"robust", "mission-robust.yaml"}) {
-    const auto m = read_mission_file(dir.write("v.yaml", "base: " + base + "\n"));
+    const auto m = read_mission_file(dir.file("v.yaml", "base: " + base + "\n"));
     ASSERT_EQ(m.bases.size(), 1u) << base;
     EXPECT_EQ(fs::path(m.bases[0]).filename(), "mission-robust.yaml") << base;
   }
@@ -96,8 +82,8 @@ TEST(MissionBase, AShippedBaseIsFoundByNameOrFileNameFromAnyFolder) {
 }
 
 TEST(MissionBase, AVariantWithNothingOfItsOwnRunsAsItsBase) {
-  const Folder dir;
-  const auto path = dir.write("same.yaml", "base: map\n");
+  const pfnav::testing::TempDir dir;
+  const auto path = dir.file("same.yaml", "base: map\n");
   RunOptions a, b;
   a.mission = "map";
   b.mission = path;
@@ -110,23 +96,22 @@ TEST(MissionBase, AVariantWithNothingOfItsOwnRunsAsItsBase) {
 }
 
 TEST(MissionBase, ProblemsAreReportedInTheFileThatHasThem) {
-  const Folder dir;
-  dir.write(
-      "base.yaml",
-      "net: " + resolve_mission("paper").substr(0, resolve_mission("paper").rfind('/')) +
-          "/supervisor-paper.pnml\n"
-          "places: { P1: wait, P2: fly, P3: turn_to_goal, P4: focus, P5: compute_distance,"
-          " P6: walk_to_goal, P7: knock_down, P8: done, P9: explore, P10: change_direction }\n"
-          "transitions: { T1: instructed, T2: target_visible, T3: turn_done, T4: centered,"
-          " T5: '0', T6: '0', T7: '0', T8: '0', T9: '0', T10: '0', T11: '0', T12: '0',"
-          " T13: '0', T14: '0' }\n");
-  const auto fixed = dir.write("fixed.yaml", "base: base.yaml\nplaces:\n  P2: search\n");
+  const pfnav::testing::TempDir dir;
+  dir.file("base.yaml",
+           "net: " + resolve_mission("paper").substr(0, resolve_mission("paper").rfind('/')) +
+               "/supervisor-paper.pnml\n"
+               "places: { P1: wait, P2: fly, P3: turn_to_goal, P4: focus, P5: compute_distance,"
+               " P6: walk_to_goal, P7: knock_down, P8: done, P9: explore, P10: change_direction }\n"
+               "transitions: { T1: instructed, T2: target_visible, T3: turn_done, T4: centered,"
+               " T5: '0', T6: '0', T7: '0', T8: '0', T9: '0', T10: '0', T11: '0', T12: '0',"
+               " T13: '0', T14: '0' }\n");
+  const auto fixed = dir.file("fixed.yaml", "base: base.yaml\nplaces:\n  P2: search\n");
   EXPECT_EQ(place(read_mission_file(fixed), "P2").activity, "search");
   RunOptions o;
   o.mission = fixed;
   EXPECT_NO_THROW(run_mission(o));
   // The base's unknown activity, inherited: the error points at the base's line.
-  const auto inherits = dir.write("inherits.yaml", "base: base.yaml\ntime_limit_s: 10\n");
+  const auto inherits = dir.file("inherits.yaml", "base: base.yaml\ntime_limit_s: 10\n");
   o.mission = inherits;
   try {
     run_mission(o);
@@ -137,13 +122,13 @@ TEST(MissionBase, ProblemsAreReportedInTheFileThatHasThem) {
     EXPECT_NE(text.find("unknown activity 'fly'"), std::string::npos) << text;
   }
   // A base that does not exist, a key the base reader refuses.
-  const auto missing = dir.write("missing.yaml", "name: m\nbase: nowhere.yaml\n");
+  const auto missing = dir.file("missing.yaml", "name: m\nbase: nowhere.yaml\n");
   EXPECT_NE(error_of(missing).find("missing.yaml:2:7: error: [mission] 'base: nowhere.yaml': no "
                                    "such mission file"),
             std::string::npos)
       << error_of(missing);
-  dir.write("bad.yaml", "base: robust\nbogus: 1\n");
-  const auto bad_base = dir.write("uses-bad.yaml", "base: bad.yaml\n");
+  dir.file("bad.yaml", "base: robust\nbogus: 1\n");
+  const auto bad_base = dir.file("uses-bad.yaml", "base: bad.yaml\n");
   EXPECT_NE(error_of(bad_base).find("bad.yaml:2:1: error: [mission] unknown key 'bogus'"),
             std::string::npos)
       << error_of(bad_base);
@@ -153,12 +138,12 @@ TEST(MissionBase, ProblemsAreReportedInTheFileThatHasThem) {
 }
 
 TEST(MissionBase, PlaceColoursComeFromTheMissionFileOrTheActivity) {
-  const Folder dir;
-  const auto path = dir.write("pink.yaml",
-                              "base: paper\n"
-                              "places:\n"
-                              "  P6: { activity: walk_to_goal, reach_cm: 19, guarded: 0, "
-                              "explore_moves: 0, color: \"#ff00aa\" }\n");
+  const pfnav::testing::TempDir dir;
+  const auto path = dir.file("pink.yaml",
+                             "base: paper\n"
+                             "places:\n"
+                             "  P6: { activity: walk_to_goal, reach_cm: 19, guarded: 0, "
+                             "explore_moves: 0, color: \"#ff00aa\" }\n");
   RunOptions o;
   o.mission = path;
   o.world = "config1";
@@ -171,8 +156,8 @@ TEST(MissionBase, PlaceColoursComeFromTheMissionFileOrTheActivity) {
   const auto svg = run_svg(r, world::read_world_file(world::resolve_world("config1")));
   EXPECT_NE(svg.find("#ff00aa"), std::string::npos);
   EXPECT_NE(svg.find("P6 Robot walking towards goal"), std::string::npos);
-  const auto bad = dir.write("bad-color.yaml",
-                             "base: paper\nplaces:\n  P2: { activity: search, color: blue }\n");
+  const auto bad =
+      dir.file("bad-color.yaml", "base: paper\nplaces:\n  P2: { activity: search, color: blue }\n");
   EXPECT_NE(error_of(bad).find("bad-color.yaml:3:34: error: [mission] place P2: 'color' is "
                                "\"#rrggbb\""),
             std::string::npos)
@@ -180,24 +165,18 @@ TEST(MissionBase, PlaceColoursComeFromTheMissionFileOrTheActivity) {
 }
 
 TEST(MissionBase, ACycleOrADeepChainIsRefused) {
-  const Folder dir;
-  const auto self = dir.write("self.yaml", "base: self.yaml\n");
+  const pfnav::testing::TempDir dir;
+  const auto self = dir.file("self.yaml", "base: self.yaml\n");
   EXPECT_NE(error_of(self).find("leads back to a mission that names it"), std::string::npos)
       << error_of(self);
-  dir.write("a.yaml", "base: b.yaml\n");
-  const auto b = dir.write("b.yaml", "base: a.yaml\n");
+  dir.file("a.yaml", "base: b.yaml\n");
+  const auto b = dir.file("b.yaml", "base: a.yaml\n");
   EXPECT_NE(error_of(b).find("leads back"), std::string::npos) << error_of(b);
-  dir.write("c0.yaml", "base: robust\n");
+  dir.file("c0.yaml", "base: robust\n");
   for (int i = 1; i <= 10; ++i)
-    dir.write("c" + std::to_string(i) + ".yaml", "base: c" + std::to_string(i - 1) + ".yaml\n");
-  EXPECT_NO_THROW(read_mission_file(
-      (fs::temp_directory_path() / ("pfnav_base_" + std::to_string(::getpid())) / "c6.yaml")
-          .string()));
-  EXPECT_NE(error_of((fs::temp_directory_path() / ("pfnav_base_" + std::to_string(::getpid())) /
-                      "c10.yaml")
-                         .string())
-                .find("chains more than 8"),
-            std::string::npos);
+    dir.file("c" + std::to_string(i) + ".yaml", "base: c" + std::to_string(i - 1) + ".yaml\n");
+  EXPECT_NO_THROW(read_mission_file(dir.path("c6.yaml")));
+  EXPECT_NE(error_of(dir.path("c10.yaml")).find("chains more than 8"), std::string::npos);
 }
 
 }  // namespace

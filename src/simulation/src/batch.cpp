@@ -236,10 +236,6 @@ std::pair<double, double> wilson95(int successes, int n) {
   return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
 }
 
-BatchRow batch_row(const RunResult& r) {
-  return row_of(nlohmann::json::parse(run_json(r)));
-}
-
 BatchSummary summarize(const std::map<std::uint64_t, BatchRow>& rows) {
   if (rows.empty())
     throw InputError(Diagnostic{"<batch>", {}, "batch", "no runs to summarise", {}});

@@ -65,7 +65,6 @@ BatchSummary merge_batches(const std::vector<std::string>& files);
 
 // InputError "no runs to summarise" when empty.
 BatchSummary summarize(const std::map<std::uint64_t, BatchRow>& rows);
-BatchRow batch_row(const RunResult& r);
 
 // Wilson score interval for a proportion, 95 %.
 std::pair<double, double> wilson95(int successes, int n);
