@@ -23,7 +23,7 @@ install(FILES "${PROJECT_BINARY_DIR}/pfnavConfig.cmake"
 get_property(pfnav_modules GLOBAL PROPERTY PFNAV_MODULES)
 set(PFNAV_PC_LIBS "")
 foreach(module IN ITEMS monitor link simulation supervisor mapping navigation perception robot
-                        world robot_api petri fuzzy yaml common link_c)
+                        world robot_api fault_handling petri fuzzy yaml common link_c)
   set(target "pfnav_${module}")
   if(NOT target IN_LIST pfnav_modules)
     message(FATAL_ERROR "cmake/install.cmake lists ${target}, which is no pfnav module")
@@ -31,7 +31,7 @@ foreach(module IN ITEMS monitor link simulation supervisor mapping navigation pe
   string(APPEND PFNAV_PC_LIBS " -l${target}")
 endforeach()
 list(LENGTH pfnav_modules pfnav_module_count)
-if(NOT pfnav_module_count EQUAL 15)
+if(NOT pfnav_module_count EQUAL 16)
   message(FATAL_ERROR "cmake/install.cmake: a module was added; list it for pfnav.pc")
 endif()
 # The prefix relative to the .pc file, so that a moved install tree still works.

@@ -1,6 +1,7 @@
 add_subdirectory(common)
 add_subdirectory(cli)
 add_subdirectory(petri)
+add_subdirectory(fault_handling)
 add_subdirectory(fuzzy)
 add_subdirectory(navigation)
 add_subdirectory(mapping)

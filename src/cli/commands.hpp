@@ -63,5 +63,6 @@ void add_replay_command(CLI::App& app, int& exit_code);
 void add_robot_command(CLI::App& app, int& exit_code);
 void add_serve_command(CLI::App& app, int& exit_code);
 void add_mission_command(CLI::App& app, int& exit_code);
+void add_net_command(CLI::App& app, int& exit_code);
 
 }  // namespace pfnav::cli

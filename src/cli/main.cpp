@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   int exit_code = pfnav::cli::kExitOk;
   pfnav::cli::add_analyze_command(app, exit_code);
   pfnav::cli::add_fire_command(app, exit_code);
+  pfnav::cli::add_net_command(app, exit_code);
   pfnav::cli::add_check_command(app, exit_code);
   pfnav::cli::add_verify_command(app, exit_code);
   pfnav::cli::add_fis_command(app, exit_code);

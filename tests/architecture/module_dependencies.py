@@ -16,6 +16,7 @@ ALLOWED = {
     "yaml": {"common"},
     "robot_api": set(),
     "petri": {"common"},
+    "fault_handling": {"petri", "common", "yaml"},
     "fuzzy": {"common"},
     "navigation": {"fuzzy", "common"},
     "mapping": set(),

@@ -8,12 +8,14 @@
 #include <unistd.h>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "support/net_fixtures.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -531,6 +533,47 @@ TEST(Cli, ReplayChecksALoggedRun) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("every decision the same"), std::string::npos) << r.out;
   EXPECT_EQ(run("replay " + write_temp("junk.jsonl", "hello\n")).exit_code, 2);
+}
+
+TEST(Cli, AddFaultsWritesOnlyAProvedNet) {
+  const std::string models = std::string(PFNAV_SOURCE_DIR) + "/models/";
+  const pfnav::testing::TempDir dir;
+  const auto out = dir.path("robust.pnml");
+  auto r = run("net add-faults " + models + "supervisor-paper.pnml --spec " + models +
+               "fault-handling-robust.yaml -o " + out);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(out), read_file(models + "supervisor-robust.pnml"));
+  EXPECT_NE(r.out.find("wrote " + out), std::string::npos) << r.out;
+  // A recovery into the stop place never returns: exit 4, the evidence, and no file.
+  const auto bad = dir.file("bad.yaml",
+                            "activities: {P2: searching}\n"
+                            "faults:\n"
+                            "  - {name: stop, kind: stop, from: [P2], place: {id: S, name: s}, "
+                            "enter: low}\n"
+                            "  - {name: fall, kind: recover, from: [P2], place: {id: F, name: f},"
+                            " enter: fell, leave: up, resume: S}\n");
+  const auto not_written = dir.path("not-written.pnml");
+  r = run("net add-faults " + models + "supervisor-paper.pnml --spec " + bad + " -o " +
+          not_written);
+  EXPECT_EQ(r.exit_code, 4);
+  EXPECT_NE(r.out.find("FAILS     F returns"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("counterexample: T1 T16"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("a claim fails on the net with faults; nothing written"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(not_written));
+  // --force writes it; a located error for a place the net lacks.
+  EXPECT_EQ(run("net add-faults " + models + "supervisor-paper.pnml --spec " + bad +
+                " --force -o " + not_written)
+                .exit_code,
+            4);
+  EXPECT_TRUE(std::filesystem::exists(not_written));
+  const auto typo = dir.file("typo.yaml",
+                             "activities: {P2: searching}\nfaults:\n  - {name: s, "
+                             "kind: stop, from: [P22], place: {name: s}, enter: x}\n");
+  r = run("net add-faults " + models + "supervisor-paper.pnml --spec " + typo);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, typo +
+                       ":3:34: error: [faults spec] 'P22' is no place of the net or of an "
+                       "earlier fault\n");
 }
 
 }  // namespace

@@ -15,8 +15,15 @@ namespace pfnav::petri {
 Net read_pnml(std::string_view text, const std::string& file = "<input>");
 Net read_pnml_file(const std::string& path);
 
-// Canonical PNML text (one page, names, positions, markings and weights).
-std::string write_pnml(const Net& net);
+struct PnmlWriteOptions {
+  std::string comment;  // an XML comment after the declaration (may not contain "--")
+  std::string page_id = "page0";
+};
+
+// Canonical PNML text: one page; places, then transitions, then arcs (each transition's inputs,
+// then its outputs), in the net's order; one line per name, position and marking; arc ids
+// `source-target`. Reading it back gives the same net, and writing that the same text.
+std::string write_pnml(const Net& net, const PnmlWriteOptions& options = {});
 
 // Graphviz DOT: places as circles with their tokens, transitions as boxes; PNML positions are
 // kept as pinned `pos` attributes (use `neato -n`) when every node has one.
