@@ -45,8 +45,7 @@ std::pair<int, int> parse_shard(const std::string& s) {
   char slash = 0, extra = 0;
   if (std::sscanf(s.c_str(), "%d%c%d%c", &k, &slash, &n, &extra) != 3 || slash != '/' || n < 1 ||
       k < 1 || k > n)
-    throw InputError(
-        Diagnostic{"--shard", {}, "batch", "expected K/N with 1 <= K <= N, not '" + s + "'", {}});
+    throw UsageError("--shard", "expected K/N with 1 <= K <= N, not '" + s + "'");
   return {k, n};
 }
 

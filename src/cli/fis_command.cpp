@@ -84,18 +84,13 @@ int run_fis_eval(const FisEvalOptions& o) {
     const auto name = assignment.substr(0, eq);
     const auto i = ev.find_input(name);
     if (eq == std::string::npos || !i) {
-      throw InputError(
-          Diagnostic{"--input",
-                     {},
-                     "cli",
-                     "expected INPUT=VALUE with a known input, got '" + assignment + "'",
-                     {}});
+      throw UsageError("--input",
+                       "expected INPUT=VALUE with a known input, got '" + assignment + "'");
     }
     try {
       values[*i] = std::stod(assignment.substr(eq + 1));
     } catch (const std::exception&) {
-      throw InputError(
-          Diagnostic{"--input", {}, "cli", "not a number in '" + assignment + "'", {}});
+      throw UsageError("--input", "not a number in '" + assignment + "'");
     }
   }
   emit(values);
@@ -121,11 +116,8 @@ fuzzy::KernelPath kernel_path_of(const std::string& name) {
          {fuzzy::KernelPath::kBaseline, fuzzy::KernelPath::kAvx2, fuzzy::KernelPath::kAvx512}) {
       if (fuzzy::kernel_path_available(p)) available += std::string(" ") + kernel_path_name(p);
     }
-    throw InputError(Diagnostic{"--kernels",
-                                {},
-                                "cli",
-                                "'" + name + "' is not a kernel path this CPU runs",
-                                "available: auto" + available});
+    throw UsageError("--kernels", "'" + name + "' is not a kernel path this CPU runs",
+                     "available: auto" + available);
   }
   return path;
 }
@@ -334,7 +326,7 @@ void add_fis_command(CLI::App& app, int& exit_code) {
     if (!lost.empty() && !*convert_lossy)
       throw InputError(Diagnostic{*convert_out,
                                   {},
-                                  "convert",
+                                  "fis",
                                   "this format cannot hold the whole model; read back, its FLL "
                                   "would differ (- lost, + instead):" +
                                       lost,

@@ -40,19 +40,13 @@ void add_robot_command(CLI::App& app, int& exit_code) {
       ->check(CLI::NonNegativeNumber);
   cmd->callback([o, link, listen, body_bus, seconds, &exit_code] {
     if (listen->empty() && body_bus->empty())
-      throw InputError(Diagnostic{"pfnav robot",
-                                  {},
-                                  "options",
-                                  "say where the PC is (--listen URI) or where the firmware's body "
-                                  "bus is (--body-bus URI)",
-                                  {}});
+      throw UsageError("robot",
+                       "say where the PC is (--listen URI) or where the firmware's body "
+                       "bus is (--body-bus URI)");
     if (!body_bus->empty() && link->speed != std::round(link->speed))
-      throw InputError(Diagnostic{"--speed",
-                                  {},
-                                  "options",
-                                  "the body bus needs a whole speed (the firmware's clock is "
-                                  "SysTick's milliseconds times it)",
-                                  {}});
+      throw UsageError("--speed",
+                       "the body bus needs a whole speed (the firmware's clock is "
+                       "SysTick's milliseconds times it)");
     const auto setup = supervisor::load_setup(*o);
     robot::Body body(setup.body, setup.world, o->seed);
     const auto options = emulator_options(*link);  // a bad key file: an error before serving

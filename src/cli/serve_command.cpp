@@ -73,12 +73,8 @@ void leave_cpu_to_the_loop(int cpu) {
   cpu_set_t set;
   CPU_ZERO(&set);
   if (sched_getaffinity(0, sizeof set, &set) != 0 || !CPU_ISSET(cpu, &set) || CPU_COUNT(&set) < 2)
-    throw InputError(Diagnostic{
-        "--loop-cpu",
-        {},
-        "option",
-        "CPU " + std::to_string(cpu) + " is not one of at least two this process may use",
-        {}});
+    throw UsageError("--loop-cpu", "CPU " + std::to_string(cpu) +
+                                       " is not one of at least two this process may use");
   CPU_CLR(cpu, &set);
   sched_setaffinity(0, sizeof set, &set);
 }
@@ -94,11 +90,8 @@ void serve_live(supervisor::RunOptions run, const monitor::ServerOptions& server
   }
   monitor::LiveMission mission(run, speed);
   if (loop_cpu >= 0 && !mission.pin_loop_to_cpu(loop_cpu))
-    throw InputError(Diagnostic{"--loop-cpu",
-                                {},
-                                "option",
-                                "cannot run the control loop on CPU " + std::to_string(loop_cpu),
-                                {}});
+    throw UsageError("--loop-cpu",
+                     "cannot run the control loop on CPU " + std::to_string(loop_cpu));
   monitor::MonitorServer http(mission, server);
   const int port = http.bind();
   std::cerr << "pfnav: the live monitor at http://" << server.host << ":" << port

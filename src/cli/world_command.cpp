@@ -22,11 +22,7 @@ std::pair<double, double> parse_size(const std::string& text) {
   double w = 0, h = 0;
   char x = 0, rest = 0;
   if (std::sscanf(text.c_str(), "%lf%c%lf%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X'))
-    throw InputError(Diagnostic{"--size",
-                                {},
-                                "world",
-                                "a size is WIDTHxHEIGHT in metres (e.g. 4x3), not '" + text + "'",
-                                {}});
+    throw UsageError("--size", "a size is WIDTHxHEIGHT in metres (e.g. 4x3), not '" + text + "'");
   return {w, h};
 }
 
@@ -50,12 +46,8 @@ void add_generate_command(CLI::App& world, int& exit_code) {
   generate->callback([o, &exit_code] {
     const auto kind = world::world_kind(o->kind);
     if (!kind)
-      throw InputError(
-          Diagnostic{"--kind",
-                     {},
-                     "world",
-                     "unknown kind '" + o->kind + "' (known: " + world::world_kind_names() + ")",
-                     {}});
+      throw UsageError("--kind",
+                       "unknown kind '" + o->kind + "' (known: " + world::world_kind_names() + ")");
     world::GeneratorOptions g;
     g.kind = *kind;
     g.seed = o->seed;

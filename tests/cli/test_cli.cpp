@@ -355,7 +355,8 @@ TEST(Cli, BadLinksAreNamedErrors) {
 TEST(Cli, ServeRefusesALoopCpuItCannotHave) {
   const auto r = run("serve --port 0 --loop-cpu 1000");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--loop-cpu: error: [option] CPU 1000 is not one of"), std::string::npos)
+  EXPECT_NE(r.err.find("pfnav: error: [usage] --loop-cpu: CPU 1000 is not one of"),
+            std::string::npos)
       << r.err;
 }
 

@@ -1,4 +1,5 @@
-add_executable(common_tests test_data_path.cpp)
+add_executable(common_tests test_data_path.cpp test_diagnostic.cpp)
 target_link_libraries(common_tests PRIVATE pfnav::common GTest::gtest_main)
+target_compile_definitions(common_tests PRIVATE PFNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pfnav_warnings(common_tests)
 gtest_discover_tests(common_tests DISCOVERY_TIMEOUT 60)

@@ -16,6 +16,7 @@
 #include "pfnav/robot/sensors.hpp"
 #include "pfnav/supervisor/guards.hpp"
 #include "pfnav/supervisor/supervisor.hpp"
+#include "support/temp_dir.hpp"
 
 namespace pfnav::supervisor {
 namespace {
@@ -256,6 +257,49 @@ TEST(ActivityRegistry, AMissionOfItsOwnRunsWithItsOwnActivitiesAndVariables) {
     EXPECT_NE(text.find("unknown activity 'approach'"), std::string::npos) << text;
   }
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace pfnav::supervisor
+
+namespace pfnav::supervisor {
+namespace {
+
+// An exception inside a control cycle says the cycle, the place and its activity.
+TEST(ControlCycle, AnActivitysExceptionNamesTheCycleThePlaceAndTheActivity) {
+  const pfnav::testing::TempDir dir;
+  dir.file("net.pnml", R"(<pnml><net id="n" type="ptnet"><page id="p">
+    <place id="A"><initialMarking><text>1</text></initialMarking></place>
+    <place id="B"/><transition id="U1"/>
+    <arc id="a" source="A" target="U1"/><arc id="b" source="U1" target="B"/>
+    </page></net></pnml>)");
+  const auto path = dir.file("mission.yaml",
+                             "name: breaks\nnet: net.pnml\nplaces:\n  A: wait\n  B: breaks\n"
+                             "transitions:\n  U1: '1'\n");
+  struct Breaks final : Activity {
+    int steps = 0;
+    void step(Context&) override {
+      if (++steps == 3) throw std::runtime_error("the gripper is gone");
+    }
+  };
+  auto r = shipped_activities();
+  r.add<Breaks>("breaks");
+  const auto mission = read_mission_file(path);
+  WallAhead robot;
+  Variables vars;
+  const auto ir = perception::read_ir_calibration(kModels + "ir-calibration.csv");
+  navigation::WallFollower nav{fuzzy::read_fll_file(kModels + "wall-follower.fll")};
+  Context ctx(robot, vars, nav, ir, robot::CameraParams{}, 100);
+  Supervisor sup(mission, ctx, r);
+  try {
+    for (int i = 0; i < 10; ++i) sup.cycle();
+    ADD_FAILURE() << "no exception";
+  } catch (const ControlCycleError& e) {
+    // Cycle 1 fires U1 (B entered); B steps in cycles 2, 3, 4: its third step throws.
+    EXPECT_EQ(e.cycle(), 4);
+    EXPECT_EQ(e.where(), "place B (activity breaks)");
+    EXPECT_STREQ(e.what(), "cycle 4, place B (activity breaks): the gripper is gone");
+  }
 }
 
 }  // namespace

@@ -69,7 +69,7 @@ std::string resolve_named_file(const std::string& name_or_path, const NamedFileK
   throw InputError(Diagnostic{
       name_or_path,
       {},
-      std::string(kind.category),
+      kind.category,
       "no such file, and no shipped " + std::string(kind.what) + " of that name (" +
           std::string(kind.known) + ")",
       "shipped data is looked for in " + data_roots_text() + " (set PFNAV_DATA_DIR to choose)"});

@@ -9,15 +9,52 @@
 
 namespace pfnav {
 
+std::string_view Category::word() const {
+  switch (kind_) {
+#define PFNAV_CATEGORY_WORD(kind, word, doc) \
+  case Kind::kind:                           \
+    return word;
+    PFNAV_DIAGNOSTIC_CATEGORIES(PFNAV_CATEGORY_WORD)
+#undef PFNAV_CATEGORY_WORD
+  }
+  return {};
+}
+
+std::string_view Category::doc() const {
+  switch (kind_) {
+#define PFNAV_CATEGORY_DOC(kind, word, doc) \
+  case Kind::kind:                          \
+    return doc;
+    PFNAV_DIAGNOSTIC_CATEGORIES(PFNAV_CATEGORY_DOC)
+#undef PFNAV_CATEGORY_DOC
+  }
+  return {};
+}
+
+std::vector<Category> all_categories() {
+  return {
+#define PFNAV_CATEGORY_VALUE(kind, word, doc) Category::Kind::kind,
+      PFNAV_DIAGNOSTIC_CATEGORIES(PFNAV_CATEGORY_VALUE)
+#undef PFNAV_CATEGORY_VALUE
+  };
+}
+
 std::string Diagnostic::to_string() const {
   // Whatever a message quotes of a user's bytes, the terminal gets no control sequence.
   constexpr std::size_t kLimit = 4000;
+  if (category == Category::Kind::kUsage) {
+    std::string out = "pfnav: error: [usage] ";
+    if (!file.empty()) out += printable(file, kLimit) + ": ";
+    out += printable(message, kLimit, true);
+    if (!hint.empty()) out += "\n  hint: " + printable(hint, kLimit, true);
+    return out;
+  }
   std::string out = file.empty() ? std::string("<input>") : printable(file, kLimit);
   if (position.line > 0) {
     out += ':' + std::to_string(position.line) + ':' + std::to_string(position.column);
   }
   out += ": error: ";
-  if (!category.empty()) out += '[' + category + "] ";
+  if (!category.empty()) out += '[' + std::string(category.word()) + "] ";
   out += printable(message, kLimit, true);
   if (!hint.empty()) out += "\n  hint: " + printable(hint, kLimit, true);
   return out;
@@ -39,6 +76,10 @@ InputError::InputError(std::vector<Diagnostic> diagnostics)
 
 InputError::InputError(Diagnostic diagnostic)
     : InputError(std::vector<Diagnostic>{std::move(diagnostic)}) {}
+
+UsageError::UsageError(std::string subject, std::string message, std::string hint)
+    : InputError(Diagnostic{
+          std::move(subject), {}, Category::Kind::kUsage, std::move(message), std::move(hint)}) {}
 
 std::string read_text_file(const std::string& path) {
   // A device or a pipe (/dev/zero, /dev/stdin) never ends, or blocks: only regular files.

@@ -22,9 +22,9 @@ std::optional<double> parse_number(const std::string& w);
 // diagnostic category given (e.g. "fis").
 // "name Kind parameters... [height]" as in FLL; `col` is where `value` starts.
 Term parse_term(const std::string& value, const std::string& file, SourcePosition at, int col,
-                const char* category);
+                Category category);
 
 Rule parse_rule(const Engine& engine, const std::string& text, const std::string& file,
-                SourcePosition at, const char* category);
+                SourcePosition at, Category category);
 
 }  // namespace pfnav::fuzzy::detail

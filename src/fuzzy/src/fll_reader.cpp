@@ -65,7 +65,7 @@ bool is_tnorm_name(const std::string& v) {
 struct RuleParser {
   const Engine& engine;
   const std::string& file;
-  const char* category;
+  Category category;
   std::vector<Token> tokens;
   std::size_t next = 0;
   int line;
@@ -510,7 +510,7 @@ std::optional<double> parse_number(const std::string& w) {
 }
 
 Term parse_term(const std::string& value, const std::string& file, SourcePosition at, int col,
-                const char* category) {
+                Category category) {
   const auto fail = [&](int line, int column, const std::string& message) {
     throw InputError(Diagnostic{file, {line, column}, category, message, {}});
   };
@@ -564,7 +564,7 @@ Term parse_term(const std::string& value, const std::string& file, SourcePositio
 }
 
 Rule parse_rule(const Engine& engine, const std::string& text, const std::string& file,
-                SourcePosition at, const char* category) {
+                SourcePosition at, Category category) {
   RuleParser p{engine, file, category, tokenize(text, at.column), 0, at.line, {}};
   return p.parse(text, at);
 }

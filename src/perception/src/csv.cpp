@@ -7,7 +7,7 @@
 
 namespace pfnav::perception::detail {
 
-std::vector<std::pair<double, double>> read_pairs(const std::string& path, const char* category,
+std::vector<std::pair<double, double>> read_pairs(const std::string& path, Category category,
                                                   const char* first, const char* second) {
   std::istringstream in(read_text_file(path));
   std::vector<std::pair<double, double>> rows;

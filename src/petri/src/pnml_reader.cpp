@@ -66,12 +66,11 @@ class PnmlReader {
     pugi::xml_node node;
   };
 
-  Diagnostic diag(std::ptrdiff_t offset, std::string category, std::string message) const {
-    return Diagnostic{
-        file_, position_of_offset(text_, offset), std::move(category), std::move(message), {}};
+  Diagnostic diag(std::ptrdiff_t offset, Category category, std::string message) const {
+    return Diagnostic{file_, position_of_offset(text_, offset), category, std::move(message), {}};
   }
   // pugixml's offset is the element name's; point at its '<' instead.
-  Diagnostic diag(pugi::xml_node node, std::string category, std::string message) const {
+  Diagnostic diag(pugi::xml_node node, Category category, std::string message) const {
     std::ptrdiff_t offset = node ? node.offset_debug() : -1;
     if (offset > 0 && text_[static_cast<std::size_t>(offset - 1)] == '<') --offset;
     return diag(offset, std::move(category), std::move(message));

@@ -321,8 +321,7 @@ BatchSummary merge_batches(const std::vector<std::string>& files) {
 }
 
 BatchSummary run_batch(BatchSpec spec) {
-  if (spec.resume && spec.out.empty())
-    throw InputError(Diagnostic{"--resume", {}, "batch", "--resume needs --out FILE", {}});
+  if (spec.resume && spec.out.empty()) throw UsageError("--resume", "--resume needs --out FILE");
   if (spec.shards < 1 || spec.shard < 1 || spec.shard > spec.shards || spec.runs < 1 ||
       spec.jobs < 1)
     throw InputError(Diagnostic{

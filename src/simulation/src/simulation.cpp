@@ -466,14 +466,13 @@ bool MissionRun::fire(const std::string& transition_id) {
     impl_->state_fired_before = fired_before;
     return true;
   }
-  throw InputError(Diagnostic{transition_id, {}, "mission", "the net has no such transition", {}});
+  throw UsageError(transition_id, "the net has no such transition");
 }
 
 void MissionRun::inject_fault(const std::string& fault) {
   if (!impl_->truth)
-    throw InputError(Diagnostic{fault, {}, "fault", "over a link the body is the robot's", {}});
-  if (fault != "fall")
-    throw InputError(Diagnostic{fault, {}, "fault", "unknown fault (the simulator has: fall)", {}});
+    throw UsageError(fault, "a fault cannot be injected over a link: the body is the robot's");
+  if (fault != "fall") throw UsageError(fault, "unknown fault (the simulator has: fall)");
   impl_->body.fall_over();
 }
 

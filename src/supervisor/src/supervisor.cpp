@@ -26,6 +26,8 @@ Supervisor::Supervisor(const MissionFile& mission, Context& ctx, const ActivityR
     problem_in(mission.file, at, std::move(m));
   };
   activity_.resize(net.place_count());
+  activity_name_.resize(net.place_count());
+  guard_text_.resize(net.transition_count());
   is_condition_.assign(net.place_count(), false);
   guard_.resize(net.transition_count());
   priority_.assign(net.transition_count(), 0);
@@ -37,6 +39,7 @@ Supervisor::Supervisor(const MissionFile& mission, Context& ctx, const ActivityR
     }
     try {
       activity_[*p] = activities.make(b, b.file.empty() ? mission.file : b.file);
+      activity_name_[*p] = b.activity;
       is_condition_[*p] = b.activity == "none";
     } catch (const InputError& e) {
       problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
@@ -53,6 +56,7 @@ Supervisor::Supervisor(const MissionFile& mission, Context& ctx, const ActivityR
       guard_[*t].emplace(b.guard, ctx.vars, b.file.empty() ? mission.file : b.file, b.position,
                          user_variables);
       priority_[*t] = b.priority;
+      guard_text_[*t] = b.guard;
     } catch (const InputError& e) {
       problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
     }
@@ -99,6 +103,7 @@ std::size_t Supervisor::current_place() const {
 }
 
 void Supervisor::enter(std::size_t place) {
+  at_place_ = place;
   activity_[place]->enter(ctx_);
 }
 
@@ -132,19 +137,53 @@ bool Supervisor::fire_by_hand(std::uint32_t t) {
   return true;
 }
 
-bool Supervisor::cycle() {
-  if (ctx_.finished) return false;
+bool Supervisor::run_cycle() {
   const auto& net = *net_;
-  ++cycles_;
   for (std::size_t p = 0; p < net.place_count(); ++p) {
+    at_place_ = p;
     if (marking_[p] > 0) activity_[p]->step(ctx_);
     if (ctx_.finished) return false;
   }
+  at_place_ = kNowhere;
   for (const auto t : order_) {
+    at_transition_ = t;
     if (!petri::is_enabled(net, marking_, t) || !guard_[t]->holds()) continue;
     fire(t);
     break;
   }
+  return true;
+}
+
+std::string Supervisor::where_in_cycle() const {
+  const auto& net = *net_;
+  const auto place = [&] {
+    return "place " + net.place(at_place_).id + " (activity " + activity_name_[at_place_] + ")";
+  };
+  if (at_transition_ == kNowhere) return at_place_ == kNowhere ? "no place" : place();
+  const std::string transition = "transition " + net.transition(at_transition_).id + " (guard '" +
+                                 guard_text_[at_transition_] + "')";
+  return at_place_ == kNowhere ? transition : transition + ", entering " + place();
+}
+
+bool Supervisor::cycle() {
+  if (ctx_.finished) return false;
+  ++cycles_;
+  at_place_ = at_transition_ = kNowhere;
+  // No cost when nothing throws; when something does, the user learns where.
+  bool stepped = false;
+  try {
+    stepped = run_cycle();
+  } catch (const InputError& e) {
+    auto diagnostics = e.diagnostics();
+    for (auto& d : diagnostics)
+      d.hint += (d.hint.empty() ? "" : "; ") + std::string("raised in cycle ") +
+                std::to_string(cycles_) + ", " + where_in_cycle();
+    throw InputError(std::move(diagnostics));
+  } catch (const std::exception& e) {
+    throw ControlCycleError(cycles_, where_in_cycle(), e.what());
+  }
+  at_place_ = at_transition_ = kNowhere;
+  if (!stepped) return false;  // an activity ended the mission: no transition was evaluated
   if (ctx_.robot.time_s() > mission_.time_limit_s || cycles_ >= mission_.cycle_limit)
     ctx_.finished = "timeout";
   return ctx_.finished == nullptr;

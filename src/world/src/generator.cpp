@@ -344,7 +344,7 @@ std::string yaml_of(const Layout& l, const GeneratorOptions& o, Vec2 target, Pos
 }
 
 [[noreturn]] void size_error(const std::string& message) {
-  throw InputError(Diagnostic{"--size", {}, "world", message, {}});
+  throw UsageError("--size", message);
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ SourcePosition at(const YAML::Mark& m) {
 // yaml-cpp's events, checked as they come: no aliases, a node budget, no key twice.
 class Checker final : public YAML::EventHandler {
  public:
-  Checker(const std::string& file, const std::string& category, std::size_t max_nodes)
+  Checker(const std::string& file, Category category, std::size_t max_nodes)
       : file_(file), category_(category), max_nodes_(max_nodes) {}
 
   void OnDocumentStart(const YAML::Mark&) override {}
@@ -73,15 +73,14 @@ class Checker final : public YAML::EventHandler {
   }
 
   const std::string& file_;
-  const std::string& category_;
+  Category category_;
   std::size_t max_nodes_, nodes_ = 0;
   std::vector<Collection> open_;
 };
 
 }  // namespace
 
-YAML::Node load(std::string_view text, const std::string& file, const std::string& category,
-                Limits limits) {
+YAML::Node load(std::string_view text, const std::string& file, Category category, Limits limits) {
   const auto fail = [&](SourcePosition where, const std::string& message) {
     return InputError(Diagnostic{file, where, category, message, {}});
   };
@@ -102,14 +101,15 @@ YAML::Node load(std::string_view text, const std::string& file, const std::strin
     }
     auto root = YAML::Load(copy);
     if (!root || root.IsNull())
-      throw fail({1, 1}, "the file has no YAML content (a " + category + " file is a mapping)");
+      throw fail({1, 1}, "the file has no YAML content (a " + std::string(category.word()) +
+                             " file is a mapping)");
     return root;
   } catch (const YAML::Exception& e) {  // syntax, and yaml-cpp's nesting limit
     throw fail(at(e.mark), e.msg);
   }
 }
 
-YAML::Node load_file(const std::string& path, const std::string& category, Limits limits) {
+YAML::Node load_file(const std::string& path, Category category, Limits limits) {
   std::error_code error;
   const auto status = std::filesystem::status(path, error);
   if (error || !std::filesystem::exists(status))

@@ -5,9 +5,11 @@
 // to the source tree is compiled into a library.
 
 #include <filesystem>
+
 #include <string>
 #include <string_view>
 #include <vector>
+#include "pfnav/common/diagnostic.hpp"
 
 namespace pfnav {
 
@@ -28,7 +30,8 @@ std::filesystem::path find_data_file(std::string_view relative);
 // searched as the hint.
 struct NamedFileKind {
   std::string_view folder, prefix;  // where shipped ones are: "models", "mission-"
-  std::string_view category, what;  // "faults", "fault profile"
+  Category category;                // "faults"
+  std::string_view what;            // "fault profile"
   std::string_view known;           // the shipped names, for the message
 };
 std::string resolve_named_file(const std::string& name_or_path, const NamedFileKind& kind);

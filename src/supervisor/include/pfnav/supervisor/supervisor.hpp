@@ -12,6 +12,7 @@
 
 #include "pfnav/petri/net.hpp"
 #include "pfnav/supervisor/activities.hpp"
+#include "pfnav/supervisor/control_cycle_error.hpp"
 #include "pfnav/supervisor/guards.hpp"
 #include "pfnav/supervisor/mission.hpp"
 
@@ -32,7 +33,10 @@ class Supervisor {
              const ActivityRegistry& activities = shipped_activities());
   ~Supervisor();
 
-  // One control cycle; false once the mission has ended (ctx.finished says how).
+  // One control cycle; false once the mission has ended (ctx.finished says how). An exception an
+  // activity or a guard raises comes out as a ControlCycleError naming the cycle, the place and
+  // its activity or the transition and its guard (an InputError keeps its type, with that as
+  // its hint).
   bool cycle();
   // Fires transition t by hand (an operator's decision, whatever its guard says), with the same
   // conformance checks; false when it is not enabled or the mission has ended.
@@ -48,14 +52,23 @@ class Supervisor {
  private:
   void enter(std::size_t place);
   void fire(std::uint32_t t);
+  // The activities' steps, then the first enabled transition whose guard holds fires; false when
+  // an activity ended the mission during the steps.
+  bool run_cycle();
+  // Where the cycle was when it threw: the place stepping or entered, the transition evaluated.
+  std::string where_in_cycle() const;
 
   const MissionFile& mission_;
   Context& ctx_;
   std::unique_ptr<petri::Net> net_;
   petri::Marking marking_;
   std::vector<std::unique_ptr<Activity>> activity_;  // per place
-  std::vector<bool> is_condition_;                   // places bound to "none"
-  std::vector<std::optional<Guard>> guard_;          // per transition
+  std::vector<std::string> activity_name_;           // per place
+  std::vector<std::string> guard_text_;              // per transition
+  static constexpr std::size_t kNowhere = static_cast<std::size_t>(-1);
+  std::size_t at_place_ = kNowhere, at_transition_ = kNowhere;
+  std::vector<bool> is_condition_;           // places bound to "none"
+  std::vector<std::optional<Guard>> guard_;  // per transition
   std::vector<int> priority_;
   std::vector<std::uint32_t> order_;  // transitions by priority, then index
   std::vector<std::vector<std::int64_t>> p_invariants_;

@@ -3,6 +3,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "pfnav/common/diagnostic.hpp"
+
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -17,10 +19,10 @@ struct Limits {
 // The first document of `text` (the contents of `file`). InputError
 // `file:line:col: error: [category] ...` for a syntax error, invalid UTF-8, an alias, a key
 // twice in a mapping, or a file past the limits.
-YAML::Node load(std::string_view text, const std::string& file, const std::string& category,
+YAML::Node load(std::string_view text, const std::string& file, Category category,
                 Limits limits = {});
 
 // The same for a file on disk, refused by its size before it is read (and never a device).
-YAML::Node load_file(const std::string& path, const std::string& category, Limits limits = {});
+YAML::Node load_file(const std::string& path, Category category, Limits limits = {});
 
 }  // namespace pfnav::yaml
