@@ -253,9 +253,9 @@ std::string conversion_losses(const fuzzy::Engine& before, const fuzzy::Engine& 
   return out;
 }
 
-void add_fis_command(CLI::App& app, int& exit_code) {
-  auto* fis = app.add_subcommand("fis", "Fuzzy inference systems (FLL, fuzzylite 6 semantics).");
-  fis->require_subcommand(1);
+namespace {
+
+void add_fis_eval(CLI::App* fis, int& exit_code) {
   auto o = std::make_shared<FisEvalOptions>();
   auto* eval = fis->add_subcommand(
       "eval", "Evaluate a FIS and print an FLD table (inputs then outputs, 9 decimals).");
@@ -268,7 +268,9 @@ void add_fis_command(CLI::App& app, int& exit_code) {
   eval->add_option("--input", o->inputs, "NAME=VALUE, for one evaluation (repeatable)");
   add_semantics_option(eval, o->semantics);
   eval->callback([o, &exit_code] { exit_code = run_fis_eval(*o); });
+}
 
+void add_fis_bench(CLI::App* fis, int& exit_code) {
   auto b = std::make_shared<FisBenchOptions>();
   auto* bench = fis->add_subcommand(
       "bench", "Time evaluations like `fuzzylite benchmark`: each run evaluates every FLD row.");
@@ -295,7 +297,9 @@ void add_fis_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   add_semantics_option(bench, b->semantics);
   bench->callback([b, &exit_code] { exit_code = run_fis_bench(*b); });
+}
 
+void add_fis_convert(CLI::App* fis, int& exit_code) {
   auto convert_in = std::make_shared<std::string>();
   auto convert_out = std::make_shared<std::string>();
   auto convert_to = std::make_shared<std::string>();
@@ -340,7 +344,9 @@ void add_fis_command(CLI::App& app, int& exit_code) {
     }
     exit_code = kExitOk;
   });
+}
 
+void add_fis_plot(CLI::App* fis, int& exit_code) {
   auto plot_model = std::make_shared<std::string>();
   auto plot_file = std::make_shared<std::string>();
   auto* plot = fis->add_subcommand(
@@ -356,6 +362,17 @@ void add_fis_command(CLI::App& app, int& exit_code) {
     if (!out) throw InputError(Diagnostic{*plot_file, {}, "io", "cannot write file", {}});
     exit_code = kExitOk;
   });
+}
+
+}  // namespace
+
+void add_fis_command(CLI::App& app, int& exit_code) {
+  auto* fis = app.add_subcommand("fis", "Fuzzy inference systems (FLL, fuzzylite 6 semantics).");
+  fis->require_subcommand(1);
+  add_fis_eval(fis, exit_code);
+  add_fis_bench(fis, exit_code);
+  add_fis_convert(fis, exit_code);
+  add_fis_plot(fis, exit_code);
 }
 
 }  // namespace pfnav::cli

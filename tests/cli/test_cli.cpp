@@ -56,7 +56,7 @@ std::string read_file(const std::string& path) {
 }
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const auto path = ::testing::TempDir() + "/" + std::to_string(getpid()) + "_" + name;
+  auto path = ::testing::TempDir() + "/" + std::to_string(getpid()) + "_" + name;
   std::ofstream(path) << text;
   return path;
 }

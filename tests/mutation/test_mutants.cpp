@@ -54,7 +54,7 @@ void write(const std::string& path, const std::string& text) {
 }
 
 fs::path work_dir(const std::string& name) {
-  const auto dir =
+  auto dir =
       fs::path(::testing::TempDir()) / ("pfnav-mutants-" + name + "-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
@@ -119,6 +119,7 @@ class Mutator {
     return out;
   }
 
+  // NOLINTNEXTLINE(readability-function-size): over 80 lines, to be split (issue 18, item 6)
   std::string once(std::string text) {
     static const std::vector<std::string> numbers = {
         "-1",     "0",    "1e309", "nan",        "-inf",       "inf", "99999999999999999999",

@@ -45,7 +45,7 @@ TEST(Net, DuplicateIdsAreRejectedByTheBuilder) {
 
 TEST(Firing, EnabledAndFire) {
   const auto net = producer_consumer();
-  const Marking m0 = net.initial_marking();
+  const Marking& m0 = net.initial_marking();
   EXPECT_TRUE(is_enabled(net, m0, 0));
   EXPECT_FALSE(is_enabled(net, m0, 1));
   const auto m1 = fire(net, m0, 0);

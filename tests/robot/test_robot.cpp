@@ -121,6 +121,8 @@ TEST(Body, TheSameSeedGivesTheSameTrajectoryBitForBit) {
   const auto a = run(11), b = run(11), c = run(12);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
+    // Bit for bit on purpose: -0.0 against 0.0 would be a difference too.
+    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
     EXPECT_EQ(std::memcmp(&a[i], &b[i], sizeof a[i]), 0) << i;
   }
   EXPECT_NE(a.back().x, c.back().x);

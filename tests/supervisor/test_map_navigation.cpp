@@ -106,7 +106,7 @@ TEST(MapNavigation, TheMapIsServedOneCharacterACell) {
   EXPECT_DOUBLE_EQ(j.at("cell_m").get<double>(), 0.04);
   EXPECT_DOUBLE_EQ(j.at("frame")[0].get<double>(), run.world().start().x);
   // The start is free floor: the cell under the corner-relative origin.
-  const auto corner = j.at("corner");
+  const auto& corner = j.at("corner");
   const int c = static_cast<int>(std::floor(-corner[0].get<double>() / 0.04));
   const int r = static_cast<int>(std::floor(-corner[1].get<double>() / 0.04));
   const char at_start = cells[static_cast<std::size_t>(r * j["columns"].get<int>() + c)];

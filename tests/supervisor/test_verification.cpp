@@ -29,7 +29,7 @@ std::string robust_with(const std::string& extra) {
 }
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const auto path = ::testing::TempDir() + "/" + std::to_string(getpid()) + "_" + name;
+  auto path = ::testing::TempDir() + "/" + std::to_string(getpid()) + "_" + name;
   std::ofstream(path) << text;
   return path;
 }

@@ -218,6 +218,7 @@ std::string activation(Dice& d, bool fast_path) {
 
 }  // namespace
 
+// NOLINTNEXTLINE(readability-function-size): over 80 lines, to be split (issue 18, item 6)
 RandomFis random_fis(std::uint64_t seed, bool fast_path, std::size_t row_count) {
   Dice dice(seed * 0x9E3779B97F4A7C15ull + (fast_path ? 2 : 1));
   Writer w{dice, fast_path, {}, {}};

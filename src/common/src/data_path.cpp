@@ -43,7 +43,7 @@ std::vector<fs::path> data_roots() {
 fs::path find_data_file(std::string_view relative) {
   for (const auto& root : data_roots()) {
     std::error_code ec;
-    const auto candidate = root / relative;
+    auto candidate = root / relative;
     if (fs::is_regular_file(candidate, ec)) return candidate;
   }
   return {};

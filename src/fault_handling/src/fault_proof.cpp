@@ -14,7 +14,6 @@ using petri::Query;
 using petri::QueryAnswer;
 using petri::StateFormula;
 using petri::TemporalFormula;
-using petri::TokenSum;
 
 StateFormula at_most(std::vector<std::uint32_t> places, std::int64_t bound) {
   StateFormula f;

@@ -47,7 +47,7 @@ class SpecReader {
     throw InputError(Diagnostic{file_, mark(at), kCategory, message, {}});
   }
 
-  void only_keys(const YAML::Node& map, std::set<std::string> allowed) const {
+  void only_keys(const YAML::Node& map, const std::set<std::string>& allowed) const {
     for (const auto& kv : map) {
       if (!kv.first.IsScalar()) fail(kv.first, "keys are words");
       const auto key = kv.first.Scalar();
@@ -69,7 +69,7 @@ class SpecReader {
 
   // A name template: text with {activity}, {id} or {name}, which add_faults fills in.
   std::string name_template(const YAML::Node& n, const std::string& what) const {
-    const auto text = name_text(n, what);
+    auto text = name_text(n, what);
     for (std::size_t at = text.find_first_of("{}"); at != std::string::npos;
          at = text.find_first_of("{}", at + 1)) {
       const auto close = text.find('}', at);

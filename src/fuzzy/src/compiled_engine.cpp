@@ -925,6 +925,7 @@ void CompiledEngine::aggregate_into_scratch(Output& out, std::uint32_t from, std
   });
 }
 
+// NOLINTNEXTLINE(readability-function-size): over 80 lines, to be split (issue 18, item 6)
 double CompiledEngine::defuzzify_integral(Output& out) {
   if (out.plateaus && out.integral != Output::Integral::kBisector) {
     const std::size_t runs = out.run_begin.size() - 1;
@@ -1314,6 +1315,7 @@ void CompiledEngine::batch_centroid(const Output& out, std::size_t rows, double*
 
 // A piecewise-constant output for every row at once: each run's aggregated value across rows,
 // then MaximumScan's (or the centroid's) step with the rows in vector lanes.
+// NOLINTNEXTLINE(readability-function-size): over 80 lines, to be split (issue 18, item 6)
 void CompiledEngine::batch_plateaus(const Output& out, std::size_t rows, double* value) {
   const std::size_t runs = out.run_begin.size() - 1;
   double* v = batch_scan_.data();

@@ -28,7 +28,7 @@ struct Evaluator::FunctionSlot {
   mu::Parser parser;
 };
 
-Evaluator::Evaluator(Engine engine, std::string file, WeightedSemantics semantics,
+Evaluator::Evaluator(Engine engine, const std::string& file, WeightedSemantics semantics,
                      Execution execution, KernelPath kernels)
     : engine_(std::move(engine)), semantics_(semantics) {
   if (kernels == KernelPath::kAuto) kernels = best_kernel_path();
@@ -73,7 +73,7 @@ bool Evaluator::parse_activation(const std::string& text, CompiledBlock& cb) {
     case Activation::kFirst:
     case Activation::kLast:
       if (args.size() > 2) return false;
-      if (args.size() >= 1) {
+      if (!args.empty()) {
         if (!number(0, v) || !(v >= 0 && v <= 1e9)) return false;  // a count of rules
         cb.count = static_cast<int>(v);
       }
@@ -105,6 +105,7 @@ bool Evaluator::parse_activation(const std::string& text, CompiledBlock& cb) {
   }
 }
 
+// NOLINTNEXTLINE(readability-function-size): over 80 lines, to be split (issue 18, item 6)
 void Evaluator::compile(const std::string& file) {
   std::vector<Diagnostic> problems;
   const auto problem = [&](SourcePosition at, std::string message) {

@@ -72,6 +72,7 @@ double Planner::clearance(int cell) const {
   return distance_[static_cast<std::size_t>(cell)] / 3.0 * grid_.cell_m();
 }
 
+// NOLINTNEXTLINE(readability-function-size): over 80 lines, to be split (issue 18, item 6)
 void Planner::plan_from(double x, double y) {
   // The search writes only within the known cells and their neighbours (the touched box and
   // one cell more): the last search's box is all there is to reset.

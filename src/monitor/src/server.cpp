@@ -206,6 +206,14 @@ void MonitorServer::stop() {
 }
 
 void MonitorServer::routes() {
+  add_read_routes();
+  add_event_stream();
+  add_control_route();
+  add_assets();
+  add_error_handlers();
+}
+
+void MonitorServer::add_read_routes() {
   auto& s = *http_;
   s.Get("/api/net", [this](const httplib::Request&, httplib::Response& res) {
     res.set_content(mission_.net_json(), "application/json");
@@ -235,6 +243,10 @@ void MonitorServer::routes() {
     j["map"] = nlohmann::json::parse(mission_.map_json());
     res.set_content(j.dump(), "application/json");
   });
+}
+
+void MonitorServer::add_event_stream() {
+  auto& s = *http_;
   s.Get("/api/events", [this](const httplib::Request&, httplib::Response& res) {
     if (streams_.fetch_add(1) >= o_.max_streams) {
       streams_.fetch_sub(1);
@@ -266,6 +278,10 @@ void MonitorServer::routes() {
           return sink.write(chunk.data(), chunk.size());
         });
   });
+}
+
+void MonitorServer::add_control_route() {
+  auto& s = *http_;
   s.Post("/api/control", [this](const httplib::Request& req, httplib::Response& res) {
     if (const auto bad = invalid_utf8_at(req.body); bad >= 0)
       return reply_error(res, 400, "the body is not UTF-8 (byte " + std::to_string(bad + 1) + ")");
@@ -280,51 +296,66 @@ void MonitorServer::routes() {
                          "expected {\"command\": \"start\" | \"pause\" | \"step\" | "
                          "\"reset\" | \"fire\" | \"fault\" | \"speed\", ...}");
     const auto command = body["command"].get<std::string>();
-    const auto text = [&](const char* key) -> std::optional<std::string> {
-      if (!body.contains(key) || !body[key].is_string()) return std::nullopt;
-      return body[key].get<std::string>();
-    };
     try {
-      if (command == "start") {
-        mission_.start();
-      } else if (command == "pause") {
-        mission_.pause();
-      } else if (command == "step") {
-        mission_.step();
-      } else if (command == "reset") {
-        const auto world = text("world").value_or("");
-        if (world.empty()) {
-          mission_.reset();
-        } else {
-          const auto file = world_file(world);
-          if (!file)
-            return reply_error(res, 400,
-                               "no such world: a reset takes a shipped world or one the server "
-                               "was started with, by name");
-          mission_.reset(*file);
-        }
-      } else if (command == "fire") {
-        const auto t = text("transition");
-        if (!t) return reply_error(res, 400, "fire needs \"transition\": \"T...\"");
-        if (!mission_.fire(*t)) return reply_error(res, 409, *t + " is not enabled");
-      } else if (command == "fault") {
-        const auto f = text("fault");
-        if (!f) return reply_error(res, 400, "fault needs \"fault\": \"fall\"");
-        mission_.inject_fault(*f);
-      } else if (command == "speed") {
-        if (!body.contains("speed") || !body["speed"].is_number() ||
-            !(body["speed"].get<double>() > 0 && body["speed"].get<double>() <= 1000))
-          return reply_error(res, 400, "speed needs \"speed\": a number in (0, 1000]");
-        mission_.set_speed(body["speed"].get<double>());
-      } else {
-        return reply_error(res, 400, "unknown command '" + command + "'");
-      }
+      if (!run_command(command, body, res)) return;
     } catch (const InputError& e) {
       return reply_error(res, 400, e.what());
     }
     res.set_content(nlohmann::json{{"ok", true}, {"running", mission_.running()}}.dump(),
                     "application/json");
   });
+}
+
+// One control command; false when it was refused (the reply says why).
+bool MonitorServer::run_command(const std::string& command, const nlohmann::json& body,
+                                httplib::Response& res) {
+  const auto text = [&](const char* key) -> std::optional<std::string> {
+    if (!body.contains(key) || !body[key].is_string()) return std::nullopt;
+    return body[key].get<std::string>();
+  };
+  const auto refuse = [&](int status, const std::string& why) {
+    reply_error(res, status, why);
+    return false;
+  };
+  if (command == "start") {
+    mission_.start();
+  } else if (command == "pause") {
+    mission_.pause();
+  } else if (command == "step") {
+    mission_.step();
+  } else if (command == "reset") {
+    const auto world = text("world").value_or("");
+    if (world.empty()) {
+      mission_.reset();
+    } else {
+      const auto file = world_file(world);
+      if (!file)
+        return refuse(400,
+                      "no such world: a reset takes a shipped world or one the server "
+                      "was started with, by name");
+      mission_.reset(*file);
+    }
+  } else if (command == "fire") {
+    const auto t = text("transition");
+    if (!t) return refuse(400, "fire needs \"transition\": \"T...\"");
+    if (!mission_.fire(*t)) return refuse(409, *t + " is not enabled");
+  } else if (command == "fault") {
+    const auto f = text("fault");
+    if (!f) return refuse(400, "fault needs \"fault\": \"fall\"");
+    mission_.inject_fault(*f);
+  } else if (command == "speed") {
+    if (!body.contains("speed") || !body["speed"].is_number() ||
+        !(body["speed"].get<double>() > 0 && body["speed"].get<double>() <= 1000))
+      return refuse(400, "speed needs \"speed\": a number in (0, 1000]");
+    mission_.set_speed(body["speed"].get<double>());
+  } else {
+    return refuse(400, "unknown command '" + command + "'");
+  }
+  return true;
+}
+
+void MonitorServer::add_assets() {
+  auto& s = *http_;
   if (!o_.assets.empty()) {
     s.set_mount_point("/", o_.assets);
   } else if (!embedded_assets().empty()) {
@@ -341,6 +372,10 @@ void MonitorServer::routes() {
                   "the dashboard is not built (web/, `npm run build`); the API is at /api/");
     });
   }
+}
+
+void MonitorServer::add_error_handlers() {
+  auto& s = *http_;
   s.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
     if (res.body.empty()) {
       nlohmann::json j{{"error", "no such resource: " + req.method + " " + req.path}};
@@ -348,7 +383,7 @@ void MonitorServer::routes() {
     }
   });
   s.set_exception_handler(
-      [](const httplib::Request&, httplib::Response& res, std::exception_ptr e) {
+      [](const httplib::Request&, httplib::Response& res, const std::exception_ptr& e) {
         // The reason stays on the server's side: it may hold what a client should not see.
         try {
           std::rethrow_exception(e);

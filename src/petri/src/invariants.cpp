@@ -137,6 +137,7 @@ void keep_minimal(std::vector<Row>& kept, std::vector<Row>& candidates, Budget& 
 
 }  // namespace
 
+// NOLINTNEXTLINE(readability-function-size): over 80 lines, to be split (issue 18, item 6)
 InvariantSet minimal_semiflows(const std::vector<std::vector<std::int64_t>>& matrix,
                                std::size_t constraint_count, const InvariantLimits& limits) {
   const std::size_t items = matrix.size();

@@ -73,7 +73,7 @@ class PnmlReader {
   Diagnostic diag(pugi::xml_node node, Category category, std::string message) const {
     std::ptrdiff_t offset = node ? node.offset_debug() : -1;
     if (offset > 0 && text_[static_cast<std::size_t>(offset - 1)] == '<') --offset;
-    return diag(offset, std::move(category), std::move(message));
+    return diag(offset, category, std::move(message));
   }
   void problem(pugi::xml_node node, std::string message) {
     problems_.push_back(diag(node, "pnml", std::move(message)));

@@ -145,13 +145,11 @@ std::string report_json(const Net& net, const AnalysisReport& r) {
   return j.dump(2) + "\n";
 }
 
-std::string report_text(const Net& net, const AnalysisReport& r) {
+namespace {
+
+void structure_text(std::ostream& o, const Net& net, const StructuralProperties& s) {
   const auto place_id = [&](std::size_t p) { return net.place(p).id; };
   const auto transition_id = [&](std::size_t t) { return net.transition(t).id; };
-  std::ostringstream o;
-  const auto& s = r.structure;
-  o << "net " << net.id() << ": " << net.place_count() << " places, " << net.transition_count()
-    << " transitions\n\n";
   o << "structure\n"
     << "  pure                  " << yes_no(s.pure);
   if (!s.pure) {
@@ -171,7 +169,10 @@ std::string report_text(const Net& net, const AnalysisReport& r) {
     << (s.strictly_conservative ? " (strictly: every transition keeps the token count)" : "")
     << "\n  consistent            "
     << (s.consistent || s.consistent_known ? yes_no(s.consistent) : "unknown") << "\n\n";
+}
 
+void state_space_text(std::ostream& o, const Net& net, const AnalysisReport& r) {
+  const auto place_id = [&](std::size_t p) { return net.place(p).id; };
   o << "state space (" << r.method << (r.complete ? "" : ", INCOMPLETE: " + r.incomplete_reason)
     << ")\n"
     << "  markings              " << r.markings << "\n";
@@ -213,6 +214,11 @@ std::string report_text(const Net& net, const AnalysisReport& r) {
     o << "  components            " << std::fixed << std::setprecision(3) << r.components_seconds
       << " s (liveness, reversibility, home markings)\n";
   }
+}
+
+void liveness_and_invariants_text(std::ostream& o, const Net& net, const AnalysisReport& r) {
+  const auto place_id = [&](std::size_t p) { return net.place(p).id; };
+  const auto transition_id = [&](std::size_t t) { return net.transition(t).id; };
   o << "\nliveness\n"
     << "  quasi-live            " << yes_no(r.quasi_live) << "\n"
     << "  live                  " << yes_no(r.live) << "\n"
@@ -237,6 +243,17 @@ std::string report_text(const Net& net, const AnalysisReport& r) {
   for (const auto& v : r.t_invariants.vectors)
     o << "  " << invariant_text(v, transition_id) << "\n";
   if (r.t_invariants.vectors.empty()) o << "  none\n";
+}
+
+}  // namespace
+
+std::string report_text(const Net& net, const AnalysisReport& r) {
+  std::ostringstream o;
+  o << "net " << net.id() << ": " << net.place_count() << " places, " << net.transition_count()
+    << " transitions\n\n";
+  structure_text(o, net, r.structure);
+  state_space_text(o, net, r);
+  liveness_and_invariants_text(o, net, r);
   return o.str();
 }
 

@@ -341,7 +341,7 @@ Query parse_text_query(const std::string& text, const std::string& source, const
     f = std::move(all);
   }
   std::string why;
-  auto q = classify_formula(id.empty() ? text : std::move(id), f, why);
+  auto q = classify_formula(id.empty() ? std::string(text) : std::move(id), f, why);
   if (!q) parser.fail_at(0, why);
   return std::move(*q);
 }

@@ -90,6 +90,7 @@ std::string map_mismatch(const nlohmann::json& line, const Context& ctx) {
 
 }  // namespace
 
+// NOLINTNEXTLINE(readability-function-size): over 80 lines, to be split (issue 18, item 6)
 ReplayResult replay_log(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error))

@@ -15,7 +15,6 @@ namespace pfnav::supervisor {
 
 namespace {
 
-using robot::Command;
 using robot::Motion;
 
 // Remembered obstacle points are placed by dead reckoning: keep them this far from the body's

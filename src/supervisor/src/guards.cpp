@@ -38,7 +38,7 @@ Guard::Guard(const std::string& expression, Variables& vars, const std::string& 
     p.SetExpr(expression);
     p.Eval();  // parses now, so that errors surface at load time
   } catch (const mu::Parser::exception_type& e) {
-    const std::string token = e.GetToken();
+    const std::string& token = e.GetToken();
     if (e.GetCode() == mu::ecUNASSIGNABLE_TOKEN && !token.empty()) {
       std::string known = known_variables();
       for (const auto& n : user_names) known += ", " + n;

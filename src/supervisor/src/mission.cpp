@@ -26,6 +26,7 @@ class MissionReader {
   explicit MissionReader(std::string file, std::vector<std::string> chain = {})
       : file_(std::move(file)), chain_(std::move(chain)) {}
 
+  // NOLINTNEXTLINE(readability-function-size): over 80 lines, to be split (issue 18, item 6)
   MissionFile read(const std::string& text) {
     const YAML::Node root = yaml::load(text, file_, "mission");
     if (!root.IsMap())

@@ -71,7 +71,7 @@ std::vector<Vec2> polygon_of(const Shape& s) {
 World world_of(const Layout& l, Target target, Pose start) {
   std::vector<Obstacle> obstacles;
   for (const auto& s : l.shapes) obstacles.push_back({polygon_of(s), "generated", {}});
-  return World("generated", l.width, l.height, std::move(obstacles), target, start);
+  return World("generated", l.width, l.height, std::move(obstacles), std::move(target), start);
 }
 
 // Adds up to `count` free-standing shapes with sides in [lo, hi], each `gap` clear of every
@@ -398,7 +398,7 @@ std::string generate_world(const GeneratorOptions& o) {
     for (int k = 0; k < kPlacements / 10; ++k) {
       const auto target = free_point(bare, r, l.target_region, o.body_radius + 0.05);
       if (!target || norm(*target - *start) < 0.3 * std::hypot(w, h)) continue;
-      const std::string yaml = yaml_of(l, o, *target, pose);
+      std::string yaml = yaml_of(l, o, *target, pose);
       try {
         const World built = read_world(yaml, "generated", o.body_radius);
         if (hidden(built)) return yaml;

@@ -46,7 +46,7 @@ KernelPath best_kernel_path();
 class Evaluator {
  public:
   // An unavailable `kernels` path is an std::invalid_argument naming it.
-  explicit Evaluator(Engine engine, std::string file = "<engine>",
+  explicit Evaluator(Engine engine, const std::string& file = "<engine>",
                      WeightedSemantics semantics = WeightedSemantics::kPerRule,
                      Execution execution = Execution::kCompiled,
                      KernelPath kernels = KernelPath::kAuto);

@@ -22,11 +22,14 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "pfnav/monitor/live_mission.hpp"
 
 namespace httplib {
 class Server;
-}
+struct Response;
+}  // namespace httplib
 
 namespace pfnav::monitor {
 
@@ -61,6 +64,12 @@ class MonitorServer {
 
  private:
   void routes();
+  void add_read_routes();
+  void add_event_stream();
+  void add_control_route();
+  bool run_command(const std::string& command, const nlohmann::json& body, httplib::Response& res);
+  void add_assets();
+  void add_error_handlers();
   void protections();
   bool host_allowed(const std::string& host) const;
   bool authorized(const std::string& header, const std::string& query_token) const;
