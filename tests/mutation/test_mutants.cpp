@@ -1,9 +1,9 @@
 // A mutation harness over every reader, through the `pfnav` command as a user runs it: seeded
 // mutants of the shipped files (bytes flipped, lines dropped, repeated or swapped, numbers made
 // extreme, YAML aliases, XML entities, invalid UTF-8, control bytes, deep nesting, cuts). Each
-// mutant must end within 10 s without a signal or an internal error, and a refusal must be exit
-// 2 with a `file:line:col: error:` first line. Failing mutants are kept for reproduction in
-// the test's temporary directory (named in the failure).
+// mutant must end within 10 s (40 s sanitized) without a signal or an internal error, and a refusal
+// must be exit 2 with a `file:line:col: error:` first line. Failing mutants are kept for
+// reproduction in the test's temporary directory (named in the failure).
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -65,9 +65,18 @@ struct Outcome {
   std::string err;
 };
 
+// How long a mutant may take before it counts as hung. The sanitizers make a run 10-20x slower
+// and CI runs two tests beside the harness's two workers on two cores, so they get more.
+#ifdef PFNAV_SANITIZED
+constexpr int kHungSeconds = 40;
+#else
+constexpr int kHungSeconds = 10;
+#endif
+
 Outcome run(const std::string& command, const fs::path& stem) {
   const auto err = stem.string() + ".err";
-  const std::string line = "timeout -s KILL 10 " + command + " >/dev/null 2>" + err + " </dev/null";
+  const std::string line = "timeout -s KILL " + std::to_string(kHungSeconds) + " " + command +
+                           " >/dev/null 2>" + err + " </dev/null";
   const int raw = std::system(line.c_str());
   Outcome o;
   o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
@@ -252,7 +261,7 @@ std::vector<std::string> check(const Reader& reader, const fs::path& dir) {
       const auto o = run(command, stem);
       std::string problem;
       if (o.status >= 124)
-        problem = o.status == 137 ? "hung (killed after 10 s)"
+        problem = o.status == 137 ? "hung (killed after " + std::to_string(kHungSeconds) + " s)"
                                   : "signal " + std::to_string(o.status - 128);
       else if (o.status == 1 || o.err.find("internal error") != std::string::npos)
         problem = "internal error: " + o.err.substr(0, 300);
