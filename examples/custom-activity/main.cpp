@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <pfnav/fuzzy/fll.hpp>
 #include <pfnav/perception/ir_calibration.hpp>
 #include <pfnav/robot/sensors.hpp>
 #include <pfnav/supervisor/activity_registry.hpp>
@@ -102,17 +101,16 @@ int main() {
       return std::make_unique<Beep>(p, beeped);
     });
 
-    // The models every Context needs, from the installed pfnav's data folder (find_package's
-    // pfnav_DATA_DIR, see CMakeLists.txt).
+    // The IR calibration every Context needs (the frames carry ADC counts), from the installed
+    // pfnav's data folder (find_package's pfnav_DATA_DIR, see CMakeLists.txt). No FIS: this
+    // mission does not explore with the wall follower.
     const std::string models = PFNAV_DATA_DIR "/models/";
     const auto ir = pfnav::perception::read_ir_calibration(models + "ir-calibration.csv");
-    pfnav::navigation::WallFollower navigator{
-        pfnav::fuzzy::read_fll_file(models + "wall-follower.fll")};
 
     const auto mission = sup::read_mission_file(MISSION_DIR "/approach.yaml");
     CorridorRobot robot(1.5);
     sup::Variables vars;
-    sup::Context ctx(robot, vars, navigator, ir, pfnav::robot::CameraParams{}, 100);
+    sup::Context ctx(robot, vars, ir, pfnav::robot::CameraParams{}, 100);
     sup::Supervisor supervisor(mission, ctx, registry);
     while (supervisor.cycle()) {
     }

@@ -195,6 +195,15 @@ class WallAhead final : public RobotPort {
   double time_ = 0;
 };
 
+// What a program's own Context needs: its robot, the variables and the IR calibration (no FIS:
+// its missions do not explore with the wall follower).
+struct OwnRobot {
+  WallAhead robot;
+  Variables vars;
+  perception::IrCalibration ir = perception::read_ir_calibration(kModels + "ir-calibration.csv");
+  Context ctx{robot, vars, ir, robot::CameraParams{}, 100};
+};
+
 TEST(ActivityRegistry, AMissionOfItsOwnRunsWithItsOwnActivitiesAndVariables) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("pfnav_registry_" + std::to_string(::getpid()));
@@ -235,22 +244,18 @@ TEST(ActivityRegistry, AMissionOfItsOwnRunsWithItsOwnActivitiesAndVariables) {
         });
   r.add<Finish>("finish");
   const auto mission = read_mission_file((dir / "mission.yaml").string());
-  WallAhead robot;
-  Variables vars;
-  const auto ir = perception::read_ir_calibration(kModels + "ir-calibration.csv");
-  navigation::WallFollower nav{fuzzy::read_fll_file(kModels + "wall-follower.fll")};
-  Context ctx(robot, vars, nav, ir, robot::CameraParams{}, 100);
-  Supervisor sup(mission, ctx, r);
+  OwnRobot own;
+  Supervisor sup(mission, own.ctx, r);
   int cycles = 0;
   while (sup.cycle() && cycles < 200) ++cycles;
-  EXPECT_STREQ(ctx.finished, "own_done");
-  EXPECT_TRUE(ctx.success);
+  EXPECT_STREQ(own.ctx.finished, "own_done");
+  EXPECT_TRUE(own.ctx.success);
   // It stopped where its parameter said: the front beam within 40 cm, not much nearer.
-  EXPECT_LE(robot.gap_m, 0.42);
-  EXPECT_GE(robot.gap_m, 0.30);
+  EXPECT_LE(own.robot.gap_m, 0.42);
+  EXPECT_GE(own.robot.gap_m, 0.30);
   // pfnav's own registry does not know these names: the same mission is refused there.
   try {
-    Supervisor refused(mission, ctx);
+    Supervisor refused(mission, own.ctx);
     ADD_FAILURE();
   } catch (const InputError& e) {
     const auto text = e.diagnostics().front().to_string();
@@ -285,12 +290,8 @@ TEST(ControlCycle, AnActivitysExceptionNamesTheCycleThePlaceAndTheActivity) {
   auto r = shipped_activities();
   r.add<Breaks>("breaks");
   const auto mission = read_mission_file(path);
-  WallAhead robot;
-  Variables vars;
-  const auto ir = perception::read_ir_calibration(kModels + "ir-calibration.csv");
-  navigation::WallFollower nav{fuzzy::read_fll_file(kModels + "wall-follower.fll")};
-  Context ctx(robot, vars, nav, ir, robot::CameraParams{}, 100);
-  Supervisor sup(mission, ctx, r);
+  OwnRobot own;
+  Supervisor sup(mission, own.ctx, r);
   try {
     for (int i = 0; i < 10; ++i) sup.cycle();
     ADD_FAILURE() << "no exception";
@@ -299,6 +300,30 @@ TEST(ControlCycle, AnActivitysExceptionNamesTheCycleThePlaceAndTheActivity) {
     EXPECT_EQ(e.cycle(), 4);
     EXPECT_EQ(e.where(), "place B (activity breaks)");
     EXPECT_STREQ(e.what(), "cycle 4, place B (activity breaks): the gripper is gone");
+  }
+}
+
+// A Context built without the FIS: the wall follower's `explore` says what is missing when it
+// is reached, not before (a mission navigating by map never asks for it).
+TEST(ControlCycle, ExploringWithTheFisThatTheContextWasNotGivenNamesWhatIsMissing) {
+  const pfnav::testing::TempDir dir;
+  dir.file("net.pnml", R"(<pnml><net id="n" type="ptnet"><page id="p">
+    <place id="A"><initialMarking><text>1</text></initialMarking></place>
+    <place id="B"/><transition id="U1"/>
+    <arc id="a" source="A" target="U1"/><arc id="b" source="U1" target="B"/>
+    </page></net></pnml>)");
+  const auto path = dir.file("mission.yaml",
+                             "name: explores\nnet: net.pnml\nplaces:\n  A: explore\n  B: done\n"
+                             "transitions:\n  U1: '0'\n");
+  OwnRobot own;
+  EXPECT_FALSE(own.ctx.has_navigator());
+  Supervisor sup(read_mission_file(path), own.ctx);
+  try {
+    sup.cycle();
+    ADD_FAILURE() << "no exception";
+  } catch (const ControlCycleError& e) {
+    EXPECT_EQ(e.where(), "place A (activity explore)");
+    EXPECT_NE(std::string(e.what()).find("no FIS wall follower"), std::string::npos) << e.what();
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "pfnav/perception/vision.hpp"
 
@@ -43,6 +44,14 @@ void Context::set_body(const robot::BodyParams& body) {
   half_fov_rad = body.camera.fov_deg / 2 * kDeg;
 }
 
+navigation::WallFollower& Context::navigator() const {
+  if (!wall_follower_)
+    throw std::logic_error(
+        "no FIS wall follower: this program built its Context without one (mission: "
+        "`navigator: map`, or give the Context the FIS)");
+  return *wall_follower_;
+}
+
 void Context::set_mission(const MissionFile& mission, std::uint64_t seed) {
   memory = navigation::ObstacleMemory(mission.obstacle_memory_motions);
   memory_margin_m = mission.obstacle_memory_margin_cm / 100;
@@ -50,7 +59,7 @@ void Context::set_mission(const MissionFile& mission, std::uint64_t seed) {
   walk_in_steps = mission.walk_in_steps;
   loops_to_least_visited = mission.loops_to_least_visited;
   turn_piece_deg = mission.turn_piece_deg;
-  navigator.set_last_turn_rule(mission.last_turn_rule);
+  if (wall_follower_) wall_follower_->set_last_turn_rule(mission.last_turn_rule);
   map.reset();
   navigate_by_map = mission.navigate_by_map;
   if (!mission.map.enabled) return;

@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "pfnav/supervisor/context.hpp"
@@ -37,6 +38,24 @@ struct ParameterSpec {
   double min = 0, max = 0;
   std::string unit;  // "cm", "°", "s", ... ("" for counts)
   std::string doc;   // one line
+
+  // The four kinds, each in one line of a schema.
+  static ParameterSpec number(std::string name, double fallback, double min, double max,
+                              std::string unit, std::string doc) {
+    return {std::move(name), Kind::kNumber, {fallback}, min, max, std::move(unit), std::move(doc)};
+  }
+  static ParameterSpec whole(std::string name, int fallback, int min, int max, std::string doc) {
+    return {std::move(name), Kind::kWhole, {double(fallback)}, double(min),
+            double(max),     "",           std::move(doc)};
+  }
+  static ParameterSpec flag(std::string name, bool fallback, std::string doc) {
+    return {std::move(name), Kind::kFlag, {fallback ? 1.0 : 0.0}, 0, 1, "", std::move(doc)};
+  }
+  static ParameterSpec list(std::string name, std::vector<double> fallback, double min, double max,
+                            std::string unit, std::string doc) {
+    return {std::move(name), Kind::kList,   std::move(fallback), min, max,
+            std::move(unit), std::move(doc)};
+  }
 };
 
 struct ActivitySchema {

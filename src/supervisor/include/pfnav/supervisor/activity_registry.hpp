@@ -37,16 +37,19 @@ class ActivityRegistry {
   // ([a-z_][a-z0-9_]*).
   void add(std::string name, ActivitySchema schema, Factory make);
 
-  // A class with `static ActivitySchema schema()` and a constructor from ActivityParameters (or,
-  // without parameters, a default constructor and no schema).
+  // A class with `static ActivitySchema schema()` (none: no parameters) and a constructor from
+  // ActivityParameters (or a default constructor).
   template <class A>
   requires std::derived_from<A, Activity>
   void add(std::string name) {
-    if constexpr (requires { A::schema(); }) {
-      add(std::move(name), A::schema(),
+    ActivitySchema schema;
+    if constexpr (requires { A::schema(); }) schema = A::schema();
+    if constexpr (std::constructible_from<A, const ActivityParameters&>) {
+      add(std::move(name), std::move(schema),
           [](const ActivityParameters& p) { return std::make_unique<A>(p); });
     } else {
-      add(std::move(name), {}, [](const ActivityParameters&) { return std::make_unique<A>(); });
+      add(std::move(name), std::move(schema),
+          [](const ActivityParameters&) { return std::make_unique<A>(); });
     }
   }
 

@@ -43,11 +43,19 @@ struct Stats {
 struct Context {
   Context(RobotPort& r, Variables& v, navigation::WallFollower& n,
           const perception::IrCalibration& i, const robot::CameraParams& c, double f)
-      : robot(r), vars(v), navigator(n), ir(i), camera(c), focal_px(f) {}
+      : robot(r), vars(v), ir(i), camera(c), focal_px(f), wall_follower_(&n) {}
+  // Without the FIS wall follower, for a program whose missions never explore with it (the
+  // `explore` activity then fails its control cycle unless the mission navigates by map).
+  Context(RobotPort& r, Variables& v, const perception::IrCalibration& i,
+          const robot::CameraParams& c, double f)
+      : robot(r), vars(v), ir(i), camera(c), focal_px(f) {}
+
+  // The FIS wall follower; std::logic_error when the context was built without one.
+  navigation::WallFollower& navigator() const;
+  bool has_navigator() const { return wall_follower_ != nullptr; }
 
   RobotPort& robot;
   Variables& vars;
-  navigation::WallFollower& navigator;
   const perception::IrCalibration& ir;
   robot::CameraParams camera;
   double focal_px = 0;
@@ -115,6 +123,8 @@ struct Context {
 
  private:
   robot::Outcome execute(const robot::Command& c, bool counts_as_motion);
+
+  navigation::WallFollower* wall_follower_ = nullptr;
 };
 
 }  // namespace pfnav::supervisor
