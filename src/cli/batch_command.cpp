@@ -57,16 +57,7 @@ supervisor::BatchSpec spec_of(const BatchOptions& o) {
   std::tie(spec.shard, spec.shards) = o.shard.empty() ? std::pair{1, 1} : parse_shard(o.shard);
   spec.out = o.out;
   spec.resume = o.resume;
-  if (!o.link.empty()) {
-    spec.extra_parameters = {{"link", o.link},
-                             {"link_faults", o.link_setup.faults},
-                             {"protocol", o.link_setup.protocol},
-                             {"speed", o.link_setup.speed},
-                             {"watchdog_ms", o.link_setup.watchdog_ms}};
-    spec.run_one = [link = o.link, setup = o.link_setup](const supervisor::RunOptions& r) {
-      return run_linked(r, link, setup);
-    };
-  }
+  if (!o.link.empty()) spec.link = supervisor::BatchLink{o.link, o.link_setup};
   return spec;
 }
 

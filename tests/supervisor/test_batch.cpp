@@ -12,6 +12,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 #include "support/temp_dir.hpp"
 
 namespace pfnav::supervisor {
@@ -106,6 +108,36 @@ TEST(Batch, AnotherBatchsRunsAreRefusedSayingWhatDiffers) {
     ADD_FAILURE();
   } catch (const InputError& e) {
     EXPECT_NE(e.diagnostics().front().message.find("other parameters"), std::string::npos);
+  }
+}
+
+// A linked batch from the library alone: every run over its own in-process emulator, the link's
+// settings in the out file's header, a resume with other settings refused.
+TEST(Batch, ALinkedBatchRunsEachMissionOverItsOwnLinkAndRecordsTheSettings) {
+  const pfnav::testing::TempDir dir;
+  auto linked = spec(2, 2);
+  linked.link = BatchLink{"inproc", {}};
+  linked.link->setup.speed = 50;
+  linked.out = dir.path("linked.jsonl");
+  const auto summary = run_batch(linked);
+  EXPECT_EQ(summary.runs, 2);
+  EXPECT_FALSE(summary.median_pose_error_m);  // the PC does not know the true pose over a link
+  std::ifstream in(linked.out);
+  std::string header;
+  std::getline(in, header);
+  const auto parameters = nlohmann::json::parse(header)["pfnav_batch"];
+  EXPECT_EQ(parameters["link"], "inproc");
+  EXPECT_EQ(parameters["speed"], 50.0);
+  EXPECT_EQ(parameters["protocol"], "pfnav");
+  auto slower = linked;
+  slower.link->setup.speed = 25;
+  slower.resume = true;
+  try {
+    run_batch(slower);
+    ADD_FAILURE() << "a resume with another speed was accepted";
+  } catch (const InputError& e) {
+    const auto text = e.diagnostics().front().to_string();
+    EXPECT_NE(text.find("speed 50.0 there, 25.0 here"), std::string::npos) << text;
   }
 }
 

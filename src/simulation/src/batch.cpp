@@ -42,6 +42,13 @@ nlohmann::json parameters_of(const BatchSpec& s) {
                    {"faults", s.run.faults},
                    {"link", ""}};
   if (s.run.oracle_map) p["oracle_map"] = true;  // (absent: the files of older versions match)
+  if (s.link) {
+    p["link"] = s.link->uri;
+    p["link_faults"] = s.link->setup.faults;
+    p["protocol"] = s.link->setup.protocol;
+    p["speed"] = s.link->setup.speed;
+    p["watchdog_ms"] = s.link->setup.watchdog_ms;
+  }
   for (const auto& [key, value] : s.extra_parameters.items()) p[key] = value;
   return p;
 }
@@ -337,7 +344,11 @@ BatchSummary run_batch(BatchSpec spec) {
   std::vector<std::uint64_t> to_run;
   for (const auto seed : seeds)
     if (!rows.count(seed)) to_run.push_back(seed);
-  if (!spec.run_one) {
+  if (!spec.run_one && spec.link) {
+    spec.run_one = [link = *spec.link](const RunOptions& r) {
+      return run_linked(r, link.uri, link.setup);
+    };
+  } else if (!spec.run_one) {
     // The files are read once for the whole batch (a bad one fails here, before any run).
     if (!to_run.empty()) spec.run.inputs = load_inputs(spec.run);
     spec.run_one = [](const RunOptions& o) { return run_mission(o); };

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "pfnav/simulation/linked_run.hpp"
 #include "pfnav/simulation/simulation.hpp"
 
 namespace pfnav::supervisor {
@@ -40,6 +41,12 @@ struct BatchSummary {
   std::map<std::string, int> outcomes;
 };
 
+// Every run of a batch over a link to its own robot (`pfnav batch --link inproc`).
+struct BatchLink {
+  std::string uri = "inproc";  // each run a LinkSession at this URI (run_linked)
+  LinkSetup setup;
+};
+
 struct BatchSpec {
   RunOptions run;  // seed: the first; run k uses seed + k
   int runs = 100;
@@ -47,11 +54,14 @@ struct BatchSpec {
   int shard = 1, shards = 1;  // run only the seeds seed + k with k % shards == shard - 1
   std::string out;            // append one JSON line per finished run ("": none)
   bool resume = false;        // skip the seeds `out` has already, and count them
-  // How one run is made (default: run_mission, its files read once for the batch); a linked
-  // batch gives its own. Called from several threads at once.
+  // Every run over a link (run_linked); its settings are recorded in the out file's header and
+  // compared on resume and merge, as the RunOptions are.
+  std::optional<BatchLink> link;
+  // How one run is made (default: run_linked with `link`, or run_mission, its files read once
+  // for the batch). Called from several threads at once.
   std::function<RunResult(const RunOptions&)> run_one;
-  // What decides a run's result besides the RunOptions (e.g. a link's settings): recorded in
-  // the out file's header and compared on resume.
+  // What else decides a run_one's results: recorded in the out file's header and compared on
+  // resume (the link's settings are added to it).
   nlohmann::json extra_parameters = nlohmann::json::object();
 };
 
