@@ -14,6 +14,7 @@
 #include "pfnav/fault_handling/add_faults.hpp"
 #include "pfnav/fault_handling/fault_proof.hpp"
 #include "pfnav/petri/pnml.hpp"
+#include "verdict_words.hpp"
 
 namespace pfnav::cli {
 
@@ -43,14 +44,7 @@ const char* kind_word(fh::Fault::Kind k) {
 }
 
 const char* verdict_word(fh::Claim::Verdict v) {
-  switch (v) {
-    case fh::Claim::Verdict::kHolds:
-      return "holds";
-    case fh::Claim::Verdict::kFails:
-      return "FAILS";
-    default:
-      return "undecided";
-  }
+  return claim_word(v != fh::Claim::Verdict::kUndecided, v == fh::Claim::Verdict::kHolds);
 }
 
 std::string id_range(const std::vector<std::string>& ids) {

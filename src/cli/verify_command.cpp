@@ -10,6 +10,7 @@
 #include "pfnav/petri/pnml.hpp"
 #include "pfnav/supervisor/mission.hpp"
 #include "pfnav/supervisor/verification.hpp"
+#include "verdict_words.hpp"
 
 namespace pfnav::cli {
 
@@ -30,14 +31,10 @@ std::vector<std::string> ids(const petri::Net& net, const std::vector<std::uint3
 }
 
 const char* word(const supervisor::PropertyVerdict& v) {
-  switch (v.answer.verdict) {
-    case petri::QueryAnswer::Verdict::kTrue:
-      return "holds";
-    case petri::QueryAnswer::Verdict::kFalse:
-      return "FAILS";
-    default:
-      return "undecided";
-  }
+  const auto verdict = v.answer.verdict;
+  return claim_word(verdict == petri::QueryAnswer::Verdict::kTrue ||
+                        verdict == petri::QueryAnswer::Verdict::kFalse,
+                    verdict == petri::QueryAnswer::Verdict::kTrue);
 }
 
 int run_verify(const VerifyOptions& o) {

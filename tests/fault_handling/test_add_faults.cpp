@@ -4,19 +4,16 @@
 
 #include "pfnav/fault_handling/add_faults.hpp"
 #include "pfnav/petri/pnml.hpp"
+#include "shipped_models.hpp"
 
 namespace pfnav::fault_handling {
 namespace {
 
-const std::string kModels = std::string(PFNAV_SOURCE_DIR) + "/models/";
-
-FaultNet robust() {
-  return add_faults(petri::read_pnml_file(kModels + "supervisor-paper.pnml"),
-                    read_fault_spec_file(kModels + "fault-handling-robust.yaml"));
-}
+using shipped::paper_net;
+using shipped::robust;
 
 TEST(AddFaults, KeepsTheNominalNetFirstAndUnchanged) {
-  const auto paper = petri::read_pnml_file(kModels + "supervisor-paper.pnml");
+  const auto paper = paper_net();
   const auto f = robust();
   ASSERT_EQ(f.nominal_places, paper.place_count());
   ASSERT_EQ(f.nominal_transitions, paper.transition_count());
@@ -90,7 +87,7 @@ TEST(AddFaults, LaysOutNewNodesFromTheSources) {
 }
 
 TEST(AddFaults, DefaultsNameIdAndPlacesWithoutGivenPositions) {
-  const auto paper = petri::read_pnml_file(kModels + "supervisor-paper.pnml");
+  const auto paper = paper_net();
   const auto spec = parse_fault_spec(
       "activities: {P2: searching, P9: exploring}\n"
       "faults:\n"

@@ -7,12 +7,14 @@
 
 #include "pfnav/fault_handling/fault_proof.hpp"
 #include "pfnav/petri/pnml.hpp"
+#include "shipped_models.hpp"
 #include "support/net_fixtures.hpp"
 
 namespace pfnav::fault_handling {
 namespace {
 
-const std::string kModels = std::string(PFNAV_SOURCE_DIR) + "/models/";
+using shipped::paper_net;
+using shipped::robust;
 
 const Claim& claim(const FaultProof& proof, const std::string& name) {
   for (const auto& c : proof.claims)
@@ -21,8 +23,7 @@ const Claim& claim(const FaultProof& proof, const std::string& name) {
 }
 
 TEST(FaultProof, TheRobustNetHoldsEveryClaim) {
-  const auto f = add_faults(petri::read_pnml_file(kModels + "supervisor-paper.pnml"),
-                            read_fault_spec_file(kModels + "fault-handling-robust.yaml"));
+  const auto f = robust();
   const auto proof = prove(f);
   EXPECT_TRUE(proof.holds());
   EXPECT_EQ(proof.markings, 22u);
@@ -97,7 +98,7 @@ TEST(FaultProof, RandomStateMachineSupervisorsStayProvable) {
 }
 
 TEST(FaultProof, ARecoveryIntoTheStopFailsToReturnWithACounterexample) {
-  const auto paper = petri::read_pnml_file(kModels + "supervisor-paper.pnml");
+  const auto paper = paper_net();
   const auto spec = parse_fault_spec(
       "activities: {P2: searching}\n"
       "faults:\n"
@@ -149,8 +150,7 @@ TEST(FaultProof, AFaultOnAnUnreachableActivityIsDeadCode) {
 }
 
 TEST(FaultProof, LimitsLeaveItUndecided) {
-  const auto f = add_faults(petri::read_pnml_file(kModels + "supervisor-paper.pnml"),
-                            read_fault_spec_file(kModels + "fault-handling-robust.yaml"));
+  const auto f = robust();
   petri::QueryLimits limits;
   limits.max_states = 3;
   const auto proof = prove(f, limits);

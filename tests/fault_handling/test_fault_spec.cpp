@@ -7,12 +7,13 @@
 #include "pfnav/fault_handling/add_faults.hpp"
 #include "pfnav/fault_handling/fault_spec.hpp"
 #include "pfnav/petri/pnml.hpp"
+#include "shipped_models.hpp"
 
 namespace pfnav::fault_handling {
 namespace {
 
-const std::string kSpecPath = std::string(PFNAV_SOURCE_DIR) + "/models/fault-handling-robust.yaml";
-const std::string kPaperNet = std::string(PFNAV_SOURCE_DIR) + "/models/supervisor-paper.pnml";
+const std::string& kSpecPath = shipped::kRobustSpec;
+using shipped::paper_net;
 
 const std::string kSmallSpec =
     "activities:\n"
@@ -29,7 +30,7 @@ const std::string kSmallSpec =
 // The first diagnostic of reading `text` and adding it to the paper's net.
 std::string error_of(const std::string& text) {
   try {
-    add_faults(petri::read_pnml_file(kPaperNet), parse_fault_spec(text, "spec.yaml"));
+    add_faults(paper_net(), parse_fault_spec(text, "spec.yaml"));
   } catch (const InputError& e) {
     return e.diagnostics().front().to_string();
   }
@@ -157,7 +158,7 @@ TEST(FaultSpec, CommentCannotCloseTheXmlComment) {
 // Any damage to the shipped spec is read, or refused as bad input: never a crash.
 TEST(FaultSpec, MutatedSpecsAreReadOrRefused) {
   const auto text = read_text_file(kSpecPath);
-  const auto net = petri::read_pnml_file(kPaperNet);
+  const auto net = paper_net();
   std::mt19937 random(20261222);
   int refused = 0, read = 0;
   for (int round = 0; round < 3000; ++round) {

@@ -100,8 +100,9 @@ class Prover {
             Claim::Verdict::kUndecided,
             {}};
     const auto p = petri::p_invariants(net());
-    const auto t = petri::t_invariants(net());
-    const auto s = petri::structural_properties(net(), p, t);
+    // Conservativeness needs only the P-invariants (the T-invariants decide consistency, which
+    // no claim is about: their enumeration can be the slowest part of the proof).
+    const auto s = petri::structural_properties(net(), p, petri::InvariantSet{});
     if (!s.conservative_known) {
       c.evidence = "the P-invariants were not all found (" + p.incomplete_reason + ")";
       return c;
