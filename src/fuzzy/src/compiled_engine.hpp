@@ -186,6 +186,8 @@ class CompiledEngine {
   double weighted_value(const Output& out, std::size_t t, double w) const;
   double defuzzify_weighted(std::size_t o) const;
   double defuzzify_integral(Output& out);
+  double plateau_integral(const Output& out) const;
+  double centroid_integral(Output& out, std::uint32_t from, std::uint32_t to);
   double aggregate_at(const Output& out, double x) const;
   void aggregate_into_scratch(Output& out, std::uint32_t from, std::uint32_t to);
 

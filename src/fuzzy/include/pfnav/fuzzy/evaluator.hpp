@@ -127,7 +127,12 @@ class Evaluator {
   double rule_degree(std::size_t b, std::size_t r);  // and logs it
   void trigger(std::size_t b, std::size_t r, double degree);
   void activate_block(std::size_t b);
+  struct Problems;
   void compile(const std::string& file);
+  void compile_output(const OutputVariable& o, Problems& problems);
+  void bind_functions(std::vector<Term>& terms, Problems& problems);
+  void compile_block(const RuleBlock& block, std::vector<std::size_t>& consequents_per_output,
+                     Problems& problems);
   static bool parse_activation(const std::string& text, CompiledBlock& cb);
   static bool passes_threshold(const CompiledBlock& cb, double degree);
 
