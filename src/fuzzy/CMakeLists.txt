@@ -3,7 +3,7 @@ add_library(pfnav_fuzzy src/term_kinds.cpp src/operators.cpp src/fll_reader.cpp 
                         src/evaluator.cpp src/evaluator_compile.cpp src/fld_table.cpp
                         src/compiled_engine.cpp src/compiled_kernels.cpp src/kernel_path.cpp
                         src/plot.cpp
-                        src/fis_format.cpp src/fcl_format.cpp src/model_format.cpp)
+                        src/fis_reader.cpp src/fis_writer.cpp src/fcl_reader.cpp src/fcl_writer.cpp src/model_format.cpp)
 # -fopenmp-simd: the `omp simd` loops (none reassociates a sum: every kernel path must give the
 # same bits); -fno-trapping-math -fno-math-errno: the branch-free kernels compute every piece
 # and select, which the vectoriser only does when floating-point operations may be speculated
