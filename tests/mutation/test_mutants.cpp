@@ -85,6 +85,48 @@ Outcome run(const std::string& command, const fs::path& stem) {
   return o;
 }
 
+// Numbers a mutant puts where the file had one.
+const std::vector<std::string> kExtremeNumbers = {
+    "-1",     "0",    "1e309", "nan",        "-inf",       "inf", "99999999999999999999",
+    "1e-320", "0x10", "-0",    "4294967296", "2147483648", "1.5", "-999999"};
+// What a mutant inserts: YAML aliases and tags, XML entities, invalid UTF-8, control bytes,
+// brackets, FLL keywords.
+const std::vector<std::string> kNasties = {
+    "&a ",
+    "*a",
+    "&b [*a, *a, *a]",
+    "\xff\xfe",
+    std::string(1, '\0'),
+    "\x1b[2J",
+    "{",
+    "[",
+    "]]]]",
+    "<",
+    "&amp;",
+    "&x;",
+    "<!DOCTYPE x [<!ENTITY x SYSTEM \"file:///etc/passwd\">]>",
+    "\r",
+    "\t",
+    ": :",
+    "- ",
+    "\"",
+    "'",
+    "#",
+    "%",
+    "!!binary",
+    "? ",
+    "\xc3\x28",
+    "\xed\xa0\x80",
+    "if",
+    "then",
+    "and",
+    "or",
+    "with",
+    "is",
+    "very",
+    "(",
+    ")"};
+
 // The mutations.
 class Mutator {
  public:
@@ -128,46 +170,7 @@ class Mutator {
     return out;
   }
 
-  // NOLINTNEXTLINE(readability-function-size): over 80 lines, to be split (issue 18, item 6)
   std::string once(std::string text) {
-    static const std::vector<std::string> numbers = {
-        "-1",     "0",    "1e309", "nan",        "-inf",       "inf", "99999999999999999999",
-        "1e-320", "0x10", "-0",    "4294967296", "2147483648", "1.5", "-999999"};
-    static const std::vector<std::string> nasties = {
-        "&a ",
-        "*a",
-        "&b [*a, *a, *a]",
-        "\xff\xfe",
-        std::string(1, '\0'),
-        "\x1b[2J",
-        "{",
-        "[",
-        "]]]]",
-        "<",
-        "&amp;",
-        "&x;",
-        "<!DOCTYPE x [<!ENTITY x SYSTEM \"file:///etc/passwd\">]>",
-        "\r",
-        "\t",
-        ": :",
-        "- ",
-        "\"",
-        "'",
-        "#",
-        "%",
-        "!!binary",
-        "? ",
-        "\xc3\x28",
-        "\xed\xa0\x80",
-        "if",
-        "then",
-        "and",
-        "or",
-        "with",
-        "is",
-        "very",
-        "(",
-        ")"};
     auto ls = lines(text);
     switch (pick(0, 9)) {
       case 0:  // a byte changed
@@ -193,11 +196,11 @@ class Mutator {
         const auto found = matches(text, number);
         if (found.empty()) return text;
         const auto [p, n] = any_of(found);
-        text.replace(p, n, any_of(numbers));
+        text.replace(p, n, any_of(kExtremeNumbers));
         return text;
       }
       case 6:  // something nasty inserted
-        text.insert(at(text), any_of(nasties));
+        text.insert(at(text), any_of(kNasties));
         return text;
       case 7:  // cut short
         text.resize(at(text));

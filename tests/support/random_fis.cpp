@@ -216,9 +216,108 @@ std::string activation(Dice& d, bool fast_path) {
   }
 }
 
+// Input variable i: its range (into fis.ranges) and 2 to 4 terms.
+void write_input(Writer& w, Dice& dice, std::ostream& out, std::size_t i,
+                 std::vector<std::string>& terms_of, RandomFis& fis) {
+  const double lo = dice.chance(0.5) ? 0.0 : rounded(dice.between(-50, 50));
+  const Range r{lo, lo + rounded(dice.between(1, 200))};
+  fis.ranges.push_back({r.lo, r.hi});
+  out << "InputVariable: " << w.inputs[i] << "\n"
+      << "  enabled: " << (dice.chance(0.95) ? "true" : "false") << "\n"
+      << "  range: " << num(r.lo) << " " << num(r.hi) << "\n"
+      << "  lock-range: " << (dice.chance(0.5) ? "true" : "false") << "\n";
+  const std::size_t terms = 2 + dice.below(3);
+  for (std::size_t t = 0; t < terms; ++t) {
+    terms_of.push_back(w.inputs[i] + "t" + std::to_string(t));
+    out << "  term: " << terms_of[t] << " " << w.input_term(r) << "\n";
+  }
+}
+
+// Output variable o: Mamdani, Takagi–Sugeno or Tsukamoto, and 2 to 4 terms.
+void write_output(Writer& w, Dice& dice, std::ostream& out, std::size_t o, bool fast_path,
+                  std::vector<std::string>& terms_of) {
+  const double lo = dice.chance(0.5) ? 0.0 : rounded(dice.between(-50, 50));
+  const Range r{lo, lo + rounded(dice.between(1, 200))};
+  const std::size_t style = dice.below(3);  // Mamdani, Takagi–Sugeno, Tsukamoto
+  out << "OutputVariable: " << w.outputs[o] << "\n"
+      << "  enabled: " << (dice.chance(0.95) ? "true" : "false") << "\n"
+      << "  range: " << num(r.lo) << " " << num(r.hi) << "\n"
+      << "  lock-range: " << (dice.chance(0.3) ? "true" : "false") << "\n";
+  if (style == 0) {
+    out << "  aggregation: " << (fast_path ? "Maximum" : dice.pick(kSNorms)) << "\n"
+        << "  defuzzifier: " << dice.pick(kIntegral) << " "
+        << std::array<int, 4>{50, 100, 200, 500}[dice.below(4)] << "\n";
+  } else {
+    const char* type = style == 1 ? "TakagiSugeno" : "Tsukamoto";
+    out << "  aggregation: " << (dice.chance(0.5) ? "none" : dice.pick(kSNorms)) << "\n"
+        << "  defuzzifier: " << (dice.chance(0.5) ? "WeightedAverage" : "WeightedSum") << " "
+        << (dice.chance(0.3) ? "Automatic" : type) << "\n";
+  }
+  out << "  default: " << (dice.chance(0.3) ? std::string("nan") : num(w.inside(r))) << "\n"
+      << "  lock-previous: " << (dice.chance(0.2) ? "true" : "false") << "\n";
+  const std::size_t terms = 2 + dice.below(3);
+  for (std::size_t t = 0; t < terms; ++t) {
+    terms_of.push_back(w.outputs[o] + "t" + std::to_string(t));
+    std::string term = style == 0   ? w.shape(kShapes[dice.below(kShapes.size() - 1)], r)
+                       : style == 1 ? w.sugeno_term(r)
+                                    : w.shape(dice.pick(kMonotonic), r);
+    out << "  term: " << terms_of[t] << " " << term << "\n";
+  }
+}
+
+// Rule block b: its operators and rules, a table of the first inputs' terms or free rules.
+void write_block(Writer& w, Dice& dice, std::ostream& out, std::size_t b, bool fast_path,
+                 const std::string& implication,
+                 const std::vector<std::vector<std::string>>& in_terms,
+                 const std::vector<std::vector<std::string>>& out_terms) {
+  const std::size_t n_in = in_terms.size(), n_out = out_terms.size();
+  std::string disjunction = dice.pick(kSNorms);
+  if (fast_path && disjunction == "UnboundedSum") disjunction = "Maximum";
+  out << "RuleBlock: block" << b << "\n"
+      << "  enabled: " << (b == 0 || dice.chance(0.8) ? "true" : "false") << "\n"
+      << "  conjunction: " << dice.pick(kTNorms) << "\n"
+      << "  disjunction: " << disjunction << "\n"
+      << "  implication: " << (fast_path ? implication : dice.pick(kTNorms)) << "\n"
+      << "  activation: " << activation(dice, fast_path) << "\n";
+  // A table: every combination of one term of each of the first inputs, in order (the
+  // compiled evaluator walks such a block as a grid), else free rules.
+  const bool table = fast_path && dice.chance(0.5);
+  const std::size_t axes = std::min<std::size_t>(n_in, 1 + dice.below(3));
+  std::size_t cells = 1;
+  for (std::size_t i = 0; i < axes; ++i) cells *= in_terms[i].size();
+  const std::size_t rules = table ? cells : 2 + dice.below(10);
+  const std::string conj = dice.chance(0.5) ? " and " : " or ";
+  for (std::size_t r = 0; r < rules; ++r) {
+    std::string condition;
+    if (table) {
+      for (std::size_t i = 0, rest = r; i < axes; ++i) {
+        condition +=
+            (i ? conj : "") + w.inputs[i] + " is " + in_terms[i][rest % in_terms[i].size()];
+        rest /= in_terms[i].size();
+      }
+    } else {
+      condition = antecedent(w, in_terms, out_terms, n_out, 2);
+    }
+    out << "  rule: if " << condition << " then ";
+    std::vector<std::size_t> targets;
+    for (std::size_t o = 0; o < n_out; ++o) {
+      if (dice.chance(0.5)) targets.push_back(o);
+    }
+    if (targets.empty()) targets.push_back(dice.below(n_out));
+    if (dice.chance(0.5)) std::reverse(targets.begin(), targets.end());
+    for (std::size_t k = 0; k < targets.size(); ++k) {
+      const std::size_t o = targets[k];
+      out << (k ? " and " : "") << w.outputs[o] << " is "
+          << (dice.chance(table ? 0.03 : 0.15) ? std::string(dice.pick(kHedges)) + " " : "")
+          << out_terms[o][dice.below(out_terms[o].size())];
+    }
+    if (dice.chance(0.25)) out << " with " << num(rounded(dice.between(0.1, 1.0)));
+    out << "\n";
+  }
+}
+
 }  // namespace
 
-// NOLINTNEXTLINE(readability-function-size): over 80 lines, to be split (issue 18, item 6)
 RandomFis random_fis(std::uint64_t seed, bool fast_path, std::size_t row_count) {
   Dice dice(seed * 0x9E3779B97F4A7C15ull + (fast_path ? 2 : 1));
   Writer w{dice, fast_path, {}, {}};
@@ -230,96 +329,12 @@ RandomFis random_fis(std::uint64_t seed, bool fast_path, std::size_t row_count) 
   std::vector<std::vector<std::string>> in_terms(n_in), out_terms(n_out);
   for (std::size_t i = 0; i < n_in; ++i) w.inputs.push_back("in" + std::to_string(i));
   for (std::size_t o = 0; o < n_out; ++o) w.outputs.push_back("out" + std::to_string(o));
-  for (std::size_t i = 0; i < n_in; ++i) {
-    const double lo = dice.chance(0.5) ? 0.0 : rounded(dice.between(-50, 50));
-    const Range r{lo, lo + rounded(dice.between(1, 200))};
-    fis.ranges.push_back({r.lo, r.hi});
-    out << "InputVariable: " << w.inputs[i] << "\n"
-        << "  enabled: " << (dice.chance(0.95) ? "true" : "false") << "\n"
-        << "  range: " << num(r.lo) << " " << num(r.hi) << "\n"
-        << "  lock-range: " << (dice.chance(0.5) ? "true" : "false") << "\n";
-    const std::size_t terms = 2 + dice.below(3);
-    for (std::size_t t = 0; t < terms; ++t) {
-      in_terms[i].push_back(w.inputs[i] + "t" + std::to_string(t));
-      out << "  term: " << in_terms[i][t] << " " << w.input_term(r) << "\n";
-    }
-  }
-  for (std::size_t o = 0; o < n_out; ++o) {
-    const double lo = dice.chance(0.5) ? 0.0 : rounded(dice.between(-50, 50));
-    const Range r{lo, lo + rounded(dice.between(1, 200))};
-    const std::size_t style = dice.below(3);  // Mamdani, Takagi–Sugeno, Tsukamoto
-    out << "OutputVariable: " << w.outputs[o] << "\n"
-        << "  enabled: " << (dice.chance(0.95) ? "true" : "false") << "\n"
-        << "  range: " << num(r.lo) << " " << num(r.hi) << "\n"
-        << "  lock-range: " << (dice.chance(0.3) ? "true" : "false") << "\n";
-    if (style == 0) {
-      out << "  aggregation: " << (fast_path ? "Maximum" : dice.pick(kSNorms)) << "\n"
-          << "  defuzzifier: " << dice.pick(kIntegral) << " "
-          << std::array<int, 4>{50, 100, 200, 500}[dice.below(4)] << "\n";
-    } else {
-      const char* type = style == 1 ? "TakagiSugeno" : "Tsukamoto";
-      out << "  aggregation: " << (dice.chance(0.5) ? "none" : dice.pick(kSNorms)) << "\n"
-          << "  defuzzifier: " << (dice.chance(0.5) ? "WeightedAverage" : "WeightedSum") << " "
-          << (dice.chance(0.3) ? "Automatic" : type) << "\n";
-    }
-    out << "  default: " << (dice.chance(0.3) ? std::string("nan") : num(w.inside(r))) << "\n"
-        << "  lock-previous: " << (dice.chance(0.2) ? "true" : "false") << "\n";
-    const std::size_t terms = 2 + dice.below(3);
-    for (std::size_t t = 0; t < terms; ++t) {
-      out_terms[o].push_back(w.outputs[o] + "t" + std::to_string(t));
-      std::string term = style == 0   ? w.shape(kShapes[dice.below(kShapes.size() - 1)], r)
-                         : style == 1 ? w.sugeno_term(r)
-                                      : w.shape(dice.pick(kMonotonic), r);
-      out << "  term: " << out_terms[o][t] << " " << term << "\n";
-    }
-  }
+  for (std::size_t i = 0; i < n_in; ++i) write_input(w, dice, out, i, in_terms[i], fis);
+  for (std::size_t o = 0; o < n_out; ++o) write_output(w, dice, out, o, fast_path, out_terms[o]);
   const std::size_t blocks = 1 + dice.below(2);
   const std::string implication = dice.pick(kTNorms);  // one for all blocks on the fast path
-  for (std::size_t b = 0; b < blocks; ++b) {
-    std::string disjunction = dice.pick(kSNorms);
-    if (fast_path && disjunction == "UnboundedSum") disjunction = "Maximum";
-    out << "RuleBlock: block" << b << "\n"
-        << "  enabled: " << (b == 0 || dice.chance(0.8) ? "true" : "false") << "\n"
-        << "  conjunction: " << dice.pick(kTNorms) << "\n"
-        << "  disjunction: " << disjunction << "\n"
-        << "  implication: " << (fast_path ? implication : dice.pick(kTNorms)) << "\n"
-        << "  activation: " << activation(dice, fast_path) << "\n";
-    // A table: every combination of one term of each of the first inputs, in order (the
-    // compiled evaluator walks such a block as a grid), else free rules.
-    const bool table = fast_path && dice.chance(0.5);
-    const std::size_t axes = std::min<std::size_t>(n_in, 1 + dice.below(3));
-    std::size_t cells = 1;
-    for (std::size_t i = 0; i < axes; ++i) cells *= in_terms[i].size();
-    const std::size_t rules = table ? cells : 2 + dice.below(10);
-    const std::string conj = dice.chance(0.5) ? " and " : " or ";
-    for (std::size_t r = 0; r < rules; ++r) {
-      std::string condition;
-      if (table) {
-        for (std::size_t i = 0, rest = r; i < axes; ++i) {
-          condition +=
-              (i ? conj : "") + w.inputs[i] + " is " + in_terms[i][rest % in_terms[i].size()];
-          rest /= in_terms[i].size();
-        }
-      } else {
-        condition = antecedent(w, in_terms, out_terms, n_out, 2);
-      }
-      out << "  rule: if " << condition << " then ";
-      std::vector<std::size_t> targets;
-      for (std::size_t o = 0; o < n_out; ++o) {
-        if (dice.chance(0.5)) targets.push_back(o);
-      }
-      if (targets.empty()) targets.push_back(dice.below(n_out));
-      if (dice.chance(0.5)) std::reverse(targets.begin(), targets.end());
-      for (std::size_t k = 0; k < targets.size(); ++k) {
-        const std::size_t o = targets[k];
-        out << (k ? " and " : "") << w.outputs[o] << " is "
-            << (dice.chance(table ? 0.03 : 0.15) ? std::string(dice.pick(kHedges)) + " " : "")
-            << out_terms[o][dice.below(out_terms[o].size())];
-      }
-      if (dice.chance(0.25)) out << " with " << num(rounded(dice.between(0.1, 1.0)));
-      out << "\n";
-    }
-  }
+  for (std::size_t b = 0; b < blocks; ++b)
+    write_block(w, dice, out, b, fast_path, implication, in_terms, out_terms);
   fis.fll = out.str();
   fis.inputs = w.inputs;
   for (std::size_t row = 0; row < row_count; ++row) {

@@ -13,7 +13,6 @@ namespace pfnav::fuzzy {
 
 namespace {
 
-using detail::format_number;
 using detail::trim;
 using namespace detail::fcl;
 

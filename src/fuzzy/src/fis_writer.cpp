@@ -19,7 +19,6 @@ namespace pfnav::fuzzy {
 namespace {
 
 using detail::format_number;
-using detail::trim;
 using namespace detail::fis;
 
 }  // namespace

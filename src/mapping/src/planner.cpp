@@ -72,7 +72,78 @@ double Planner::clearance(int cell) const {
   return distance_[static_cast<std::size_t>(cell)] / 3.0 * grid_.cell_m();
 }
 
-// NOLINTNEXTLINE(readability-function-size): over 80 lines, to be split (issue 18, item 6)
+void Planner::heap_place(std::size_t k, int cell) {
+  heap_[k] = cell;
+  heap_at_[static_cast<std::size_t>(cell)] = static_cast<int>(k);
+}
+
+void Planner::heap_up(std::size_t k) {
+  const int c = heap_[k];
+  while (k > 0 && cost_to(c) < cost_to(heap_[(k - 1) / 2])) {
+    heap_place(k, heap_[(k - 1) / 2]);
+    k = (k - 1) / 2;
+  }
+  heap_place(k, c);
+}
+
+void Planner::heap_down(std::size_t k) {
+  const int c = heap_[k];
+  for (;;) {
+    std::size_t child = 2 * k + 1;
+    if (child >= heap_.size()) break;
+    if (child + 1 < heap_.size() && cost_to(heap_[child + 1]) < cost_to(heap_[child])) ++child;
+    if (!(cost_to(heap_[child]) < cost_to(c))) break;
+    heap_place(k, heap_[child]);
+    k = child;
+  }
+  heap_place(k, c);
+}
+
+int Planner::heap_pop() {
+  const int c = heap_[0];
+  heap_at_[static_cast<std::size_t>(c)] = -2;  // settled
+  const int last = heap_.back();
+  heap_.pop_back();
+  if (!heap_.empty()) {
+    heap_[0] = last;
+    heap_down(0);
+  }
+  return c;
+}
+
+// The eight neighbours of the settled cell `c`, through it if that is cheaper.
+void Planner::relax_neighbours(int c) {
+  const double cell = grid_.cell_m();
+  const double band = std::max(1e-9, spec_.inflate_m - spec_.lethal_m);
+  const int i = grid_.column(c), j = grid_.row(c);
+  for (int dj = -1; dj <= 1; ++dj) {
+    for (int di = -1; di <= 1; ++di) {
+      if (di == 0 && dj == 0) continue;
+      const int a = i + di, b = j + dj;
+      if (a < 0 || b < 0 || a >= side_ || b >= side_) continue;
+      const int n = grid_.at(a, b);
+      if (heap_at_[static_cast<std::size_t>(n)] == -2) continue;
+      const double room = clearance(n);
+      // A lethal cell is passable only on the way out of the lethal band (the robot may
+      // stand in it: dead reckoning drifts, a bump pushes it there), never deeper in.
+      if (room < spec_.lethal_m && !(room > 0 && room >= clearance(c))) continue;
+      double factor = 1;
+      if (room < spec_.inflate_m) factor += spec_.inflation_cost * (spec_.inflate_m - room) / band;
+      if (!grid_.known(n)) factor += spec_.unknown_cost;
+      const double through = cost_to(c) + factor * cell * (di != 0 && dj != 0 ? kDiagonal : 1);
+      if (through >= cost_to(n)) continue;
+      cost_[static_cast<std::size_t>(n)] = through;
+      parent_[static_cast<std::size_t>(n)] = c;
+      if (heap_at_[static_cast<std::size_t>(n)] < 0) {
+        heap_.push_back(n);
+        heap_up(heap_.size() - 1);
+      } else {
+        heap_up(static_cast<std::size_t>(heap_at_[static_cast<std::size_t>(n)]));
+      }
+    }
+  }
+}
+
 void Planner::plan_from(double x, double y) {
   // The search writes only within the known cells and their neighbours (the touched box and
   // one cell more): the last search's box is all there is to reset.
@@ -88,76 +159,15 @@ void Planner::plan_from(double x, double y) {
   plan_box_ = {std::max(0, std::min(t.lo_i, si) - 1), std::max(0, std::min(t.lo_j, sj) - 1),
                std::min(side_ - 1, std::max(t.hi_i, si) + 1),
                std::min(side_ - 1, std::max(t.hi_j, sj) + 1)};
-  const auto less = [&](int a, int b) { return cost_to(a) < cost_to(b); };
-  const auto place = [&](std::size_t k, int c) {
-    heap_[k] = c;
-    heap_at_[static_cast<std::size_t>(c)] = static_cast<int>(k);
-  };
-  const auto up = [&](std::size_t k) {
-    const int c = heap_[k];
-    while (k > 0 && less(c, heap_[(k - 1) / 2])) {
-      place(k, heap_[(k - 1) / 2]);
-      k = (k - 1) / 2;
-    }
-    place(k, c);
-  };
-  const auto down = [&](std::size_t k) {
-    const int c = heap_[k];
-    for (;;) {
-      std::size_t child = 2 * k + 1;
-      if (child >= heap_.size()) break;
-      if (child + 1 < heap_.size() && less(heap_[child + 1], heap_[child])) ++child;
-      if (!less(heap_[child], c)) break;
-      place(k, heap_[child]);
-      k = child;
-    }
-    place(k, c);
-  };
   cost_[static_cast<std::size_t>(start_)] = 0;
   heap_.push_back(start_);
   heap_at_[static_cast<std::size_t>(start_)] = 0;
-  const double cell = grid_.cell_m();
-  const double band = std::max(1e-9, spec_.inflate_m - spec_.lethal_m);
   while (!heap_.empty()) {
-    const int c = heap_[0];
-    heap_at_[static_cast<std::size_t>(c)] = -2;  // settled
-    const int last = heap_.back();
-    heap_.pop_back();
-    if (!heap_.empty()) {
-      heap_[0] = last;
-      down(0);
-    }
+    const int c = heap_pop();
     // Unknown cells end a path (a walk may go one cell into the unknown, no further): the
     // search stays within the known part of the grid, not the whole of the mission's extent.
     if (c != start_ && !grid_.known(c)) continue;
-    const int i = grid_.column(c), j = grid_.row(c);
-    for (int dj = -1; dj <= 1; ++dj) {
-      for (int di = -1; di <= 1; ++di) {
-        if (di == 0 && dj == 0) continue;
-        const int a = i + di, b = j + dj;
-        if (a < 0 || b < 0 || a >= side_ || b >= side_) continue;
-        const int n = grid_.at(a, b);
-        if (heap_at_[static_cast<std::size_t>(n)] == -2) continue;
-        const double room = clearance(n);
-        // A lethal cell is passable only on the way out of the lethal band (the robot may
-        // stand in it: dead reckoning drifts, a bump pushes it there), never deeper in.
-        if (room < spec_.lethal_m && !(room > 0 && room >= clearance(c))) continue;
-        double factor = 1;
-        if (room < spec_.inflate_m)
-          factor += spec_.inflation_cost * (spec_.inflate_m - room) / band;
-        if (!grid_.known(n)) factor += spec_.unknown_cost;
-        const double through = cost_to(c) + factor * cell * (di != 0 && dj != 0 ? kDiagonal : 1);
-        if (through >= cost_to(n)) continue;
-        cost_[static_cast<std::size_t>(n)] = through;
-        parent_[static_cast<std::size_t>(n)] = c;
-        if (heap_at_[static_cast<std::size_t>(n)] < 0) {
-          heap_.push_back(n);
-          up(heap_.size() - 1);
-        } else {
-          up(static_cast<std::size_t>(heap_at_[static_cast<std::size_t>(n)]));
-        }
-      }
-    }
+    relax_neighbours(c);
   }
 }
 

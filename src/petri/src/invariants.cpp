@@ -135,11 +135,8 @@ void keep_minimal(std::vector<Row>& kept, std::vector<Row>& candidates, Budget& 
   }
 }
 
-}  // namespace
-
-// NOLINTNEXTLINE(readability-function-size): over 80 lines, to be split (issue 18, item 6)
-InvariantSet minimal_semiflows(const std::vector<std::vector<std::int64_t>>& matrix,
-                               std::size_t constraint_count, const InvariantLimits& limits) {
+// One row per item: the item's own unit vector, its constraints the matrix's row.
+std::vector<Row> unit_rows(const std::vector<std::vector<std::int64_t>>& matrix) {
   const std::size_t items = matrix.size();
   const std::size_t words = (items + 63) / 64;
   std::vector<Row> rows(items);
@@ -150,6 +147,54 @@ InvariantSet minimal_semiflows(const std::vector<std::vector<std::int64_t>>& mat
     rows[i].support.assign(words, 0);
     rows[i].support[i / 64] |= std::uint64_t{1} << (i % 64);
   }
+  return rows;
+}
+
+// One Farkas step on column `col`: the rows that are zero there stay (into `zero`), each pair
+// of a positive and a negative row is combined to cancel it unless a zero row's support is
+// inside the pair's; the minimal combinations join `zero`.
+void eliminate(std::vector<Row>& rows, std::size_t col, std::vector<Row>& zero, Budget& budget,
+               std::size_t max_rows) {
+  zero.clear();
+  std::vector<Row> pos, neg, made;
+  for (auto& r : rows) {
+    auto& bucket = r.constraint[col] == 0 ? zero : (r.constraint[col] > 0 ? pos : neg);
+    bucket.push_back(std::move(r));
+  }
+  for (const auto& p : pos) {
+    for (const auto& n : neg) {
+      const std::size_t words = p.support.size();
+      std::vector<std::uint64_t> u(words);
+      for (std::size_t w = 0; w < words; ++w) u[w] = p.support[w] | n.support[w];
+      // Cheap pre-filter: a union that already contains a zero row's support is not minimal.
+      budget.spend(zero.size() * words + 1);
+      const bool dominated = std::any_of(zero.begin(), zero.end(),
+                                         [&](const Row& z) { return contains(u, z.support); });
+      if (dominated) continue;
+      budget.spend(p.constraint.size() + p.item.size());
+      // Candidates are held until the minimality filter: bound their memory too.
+      if (made.size() >= 4 * max_rows) throw RowLimit{};
+      made.push_back(combine(p, n, col));
+    }
+  }
+  keep_minimal(zero, made, budget);
+}
+
+// Invariants by support (earlier items first), then by value: a stable order.
+void sort_by_support(std::vector<std::vector<std::int64_t>>& vectors) {
+  std::sort(vectors.begin(), vectors.end(), [](const auto& a, const auto& b) {
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if ((a[i] != 0) != (b[i] != 0)) return a[i] != 0;
+    }
+    return a < b;
+  });
+}
+
+}  // namespace
+
+InvariantSet minimal_semiflows(const std::vector<std::vector<std::int64_t>>& matrix,
+                               std::size_t constraint_count, const InvariantLimits& limits) {
+  std::vector<Row> rows = unit_rows(matrix);
   InvariantSet result;
   std::vector<bool> done(constraint_count, false);
   Budget budget{0, limits.max_work, std::nullopt, 0};
@@ -172,33 +217,7 @@ InvariantSet minimal_semiflows(const std::vector<std::vector<std::int64_t>>& mat
     for (std::size_t step = 0; step < constraint_count; ++step) {
       const std::size_t col = choose_column(rows, done);
       done[col] = true;
-      zero.clear();
-      std::vector<Row> pos, neg, made;
-      for (auto& r : rows) {
-        auto& bucket = r.constraint[col] == 0 ? zero : (r.constraint[col] > 0 ? pos : neg);
-        bucket.push_back(std::move(r));
-      }
-      for (const auto& p : pos) {
-        for (const auto& n : neg) {
-          std::vector<std::uint64_t> u(words);
-          for (std::size_t w = 0; w < words; ++w) u[w] = p.support[w] | n.support[w];
-          // Cheap pre-filter: a union that already contains a zero row's support is not minimal.
-          budget.spend(zero.size() * words + 1);
-          bool dominated = false;
-          for (const auto& z : zero) {
-            if (contains(u, z.support)) {
-              dominated = true;
-              break;
-            }
-          }
-          if (dominated) continue;
-          budget.spend(p.constraint.size() + p.item.size());
-          // Candidates are held until the minimality filter: bound their memory too.
-          if (made.size() >= 4 * limits.max_rows) throw RowLimit{};
-          made.push_back(combine(p, n, col));
-        }
-      }
-      keep_minimal(zero, made, budget);
+      eliminate(rows, col, zero, budget, limits.max_rows);
       rows = std::move(zero);
       if (rows.size() > limits.max_rows) throw RowLimit{};
     }
@@ -215,12 +234,7 @@ InvariantSet minimal_semiflows(const std::vector<std::vector<std::int64_t>>& mat
   }
   if (result.complete)
     for (auto& r : rows) result.vectors.push_back(std::move(r.item));
-  std::sort(result.vectors.begin(), result.vectors.end(), [](const auto& a, const auto& b) {
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      if ((a[i] != 0) != (b[i] != 0)) return a[i] != 0;
-    }
-    return a < b;
-  });
+  sort_by_support(result.vectors);
   return result;
 }
 

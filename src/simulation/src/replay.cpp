@@ -88,24 +88,27 @@ std::string map_mismatch(const nlohmann::json& line, const Context& ctx) {
   return {};
 }
 
-}  // namespace
+// A run log's lines, each a JSON object, with their line numbers in the file.
+struct LogLines {
+  std::vector<nlohmann::json> lines;
+  std::vector<int> line_of;  // each JSON line's number in the file
+  int last_line = 0;
+};
 
-// NOLINTNEXTLINE(readability-function-size): over 80 lines, to be split (issue 18, item 6)
-ReplayResult replay_log(const std::string& path) {
+LogLines read_log_lines(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error))
     throw InputError(Diagnostic{path, {}, "replay", "cannot read the log (not a file)", {}});
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(Diagnostic{path, {}, "replay", "cannot read the log", {}});
-  std::vector<nlohmann::json> lines;
-  std::vector<int> line_of;  // each JSON line's number in the file
-  int line_no = 0;
+  LogLines log;
+  int& line_no = log.last_line;
   for (std::string text; std::getline(in, text);) {
     ++line_no;
     if (text.empty()) continue;
     try {
-      line_of.push_back(line_no);
-      lines.push_back(nlohmann::json::parse(text));
+      log.line_of.push_back(line_no);
+      log.lines.push_back(nlohmann::json::parse(text));
     } catch (const nlohmann::json::parse_error& e) {
       throw InputError(Diagnostic{path,
                                   {line_no, std::max(1, static_cast<int>(e.byte))},
@@ -117,13 +120,45 @@ ReplayResult replay_log(const std::string& path) {
           path, {line_no, 1}, "replay", std::string("not a line of a run log: ") + e.what(), {}});
     }
   }
+  return log;
+}
+
+// One logged cycle run again: what differs from the log ("" when nothing does).
+std::string replay_cycle(const nlohmann::json& line, Supervisor& sup, LoggedRobot& robot,
+                         const Context& ctx) {
+  robot.frames.clear();
+  robot.commands.clear();
+  for (const auto& f : line.at("senses")) robot.frames.push_back(detail::frame_from_json(f));
+  for (const auto& c : line.at("commands"))
+    robot.commands.push_back({detail::command_from_json(c), detail::outcome_from_json(c)});
+  const std::size_t fired_before = sup.fired().size();
+  sup.cycle();
+  const std::string fired = sup.fired().size() > fired_before
+                                ? sup.net().transition(sup.fired().back()).id
+                                : std::string();
+  const auto& logged = line.at("fired");
+  const std::string logged_fired = logged.is_null() ? "" : logged.get<std::string>();
+  if (!robot.problem.empty()) return robot.problem;
+  if (fired != logged_fired)
+    return "fired " + (fired.empty() ? "nothing" : fired) + ", the log says " +
+           (logged_fired.empty() ? "nothing" : logged_fired);
+  if (!robot.commands.empty())
+    return "the log has " + std::to_string(robot.commands.size()) + " more commands";
+  return map_mismatch(line, ctx);
+}
+
+}  // namespace
+
+ReplayResult replay_log(const std::string& path) {
+  const auto log = read_log_lines(path);
+  const auto& lines = log.lines;
   const auto fail = [&](int line, const std::string& m) {
     throw InputError(Diagnostic{path, {line, 1}, "replay", m, {}});
   };
   if (lines.empty() || !lines[0].is_object() || !lines[0].contains("pfnav_log"))
     fail(1, "no run-log header on the first line");
   if (lines.size() < 2)
-    fail(line_no + 1, "the log has no cycles after its header: nothing to check");
+    fail(log.last_line + 1, "the log has no cycles after its header: nothing to check");
   ReplayResult result;
   std::size_t k = 0;  // the line being checked, for errors
   try {
@@ -144,38 +179,22 @@ ReplayResult replay_log(const std::string& path) {
     Supervisor sup(mission, ctx);
     result.mission = mission.name;
     for (k = 1; k < lines.size(); ++k) {
-      const auto& line = lines[k];
-      robot.frames.clear();
-      robot.commands.clear();
-      for (const auto& f : line.at("senses")) robot.frames.push_back(detail::frame_from_json(f));
-      for (const auto& c : line.at("commands"))
-        robot.commands.push_back({detail::command_from_json(c), detail::outcome_from_json(c)});
-      const std::size_t fired_before = sup.fired().size();
-      sup.cycle();
+      const auto problem = replay_cycle(lines[k], sup, robot, ctx);
       ++result.cycles;
-      const std::string fired = sup.fired().size() > fired_before
-                                    ? sup.net().transition(sup.fired().back()).id
-                                    : std::string();
-      const auto& logged = line.at("fired");
-      const std::string logged_fired = logged.is_null() ? "" : logged.get<std::string>();
-      std::string problem = robot.problem;
-      if (problem.empty() && fired != logged_fired)
-        problem = "fired " + (fired.empty() ? "nothing" : fired) + ", the log says " +
-                  (logged_fired.empty() ? "nothing" : logged_fired);
-      if (problem.empty() && !robot.commands.empty())
-        problem = "the log has " + std::to_string(robot.commands.size()) + " more commands";
-      if (problem.empty()) problem = map_mismatch(line, ctx);
       if (!problem.empty()) {
         result.matches = false;
-        result.mismatch = "cycle " + std::to_string(line.at("cycle").get<int>()) + ": " + problem;
+        result.mismatch =
+            "cycle " + std::to_string(lines[k].at("cycle").get<int>()) + ": " + problem;
         return result;
       }
     }
     result.outcome = (ctx.finished ? ctx.finished : "unfinished");
   } catch (const nlohmann::json::exception& e) {
-    fail(line_of[std::min(k, line_of.size() - 1)], std::string("malformed log: ") + e.what());
+    fail(log.line_of[std::min(k, log.line_of.size() - 1)],
+         std::string("malformed log: ") + e.what());
   } catch (const std::out_of_range& e) {
-    fail(line_of[std::min(k, line_of.size() - 1)], std::string("malformed log: ") + e.what());
+    fail(log.line_of[std::min(k, log.line_of.size() - 1)],
+         std::string("malformed log: ") + e.what());
   }
   return result;
 }

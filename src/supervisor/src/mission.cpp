@@ -26,7 +26,6 @@ class MissionReader {
   explicit MissionReader(std::string file, std::vector<std::string> chain = {})
       : file_(std::move(file)), chain_(std::move(chain)) {}
 
-  // NOLINTNEXTLINE(readability-function-size): over 80 lines, to be split (issue 18, item 6)
   MissionFile read(const std::string& text) {
     const YAML::Node root = yaml::load(text, file_, "mission");
     if (!root.IsMap())
@@ -61,41 +60,8 @@ class MissionReader {
         if (!(cycles >= 1 && cycles <= 1e8) || cycles != std::floor(cycles))
           fail(v, "'cycle_limit' is a whole number of cycles from 1 to 100000000");
         m.cycle_limit = static_cast<int>(cycles);
-      } else if (key == "obstacle_memory_motions") {
-        const double motions = number(v, key);
-        if (!(motions >= 0 && motions <= 1000) || motions != std::floor(motions))
-          fail(v, "'obstacle_memory_motions' is a whole number of motions from 0 to 1000");
-        m.obstacle_memory_motions = static_cast<int>(motions);
-      } else if (key == "obstacle_memory_margin_cm") {
-        m.obstacle_memory_margin_cm = number(v, key);
-        if (!(m.obstacle_memory_margin_cm >= 0 && m.obstacle_memory_margin_cm <= 50))
-          fail(v, "'obstacle_memory_margin_cm' is a distance from 0 to 50 cm");
-      } else if (key == "obstacle_memory_edges") {
-        m.obstacle_memory_edges = boolean(v, key);
-      } else if (key == "walk_in_steps") {
-        m.walk_in_steps = boolean(v, key);
-      } else if (key == "loop_break") {
-        const auto how = v.IsScalar() ? v.as<std::string>() : std::string();
-        if (how != "turn_around" && how != "least_visited")
-          fail(v, "'loop_break' is turn_around or least_visited");
-        m.loops_to_least_visited = how == "least_visited";
-      } else if (key == "fis_semantics") {
-        const auto how = v.IsScalar() ? v.as<std::string>() : std::string();
-        if (how != "fuzzylite6" && how != "paper")
-          fail(v, "'fis_semantics' is fuzzylite6 (per rule) or paper (MAX per output set)");
-        m.fis_paper_semantics = how == "paper";
-      } else if (key == "last_turn_rule") {
-        m.last_turn_rule = boolean(v, key);
-      } else if (key == "turn_piece_deg") {
-        m.turn_piece_deg = number(v, key);
-        if (!(m.turn_piece_deg >= 1 && m.turn_piece_deg <= 180))
-          fail(v, "'turn_piece_deg' is an angle from 1 to 180°");
-      } else if (key == "navigator") {
-        const auto how = v.IsScalar() ? v.as<std::string>() : std::string();
-        if (how != "wall_follower" && how != "map") fail(v, "'navigator' is wall_follower or map");
-        m.navigate_by_map = how == "map";
-      } else if (key == "map") {
-        map_block(v, m.map);
+      } else if (navigation_key(key, v, m)) {
+        continue;
       } else if (key == "places") {
         m.places_at = mark(kv.first);
         places(v, m);
@@ -122,6 +88,49 @@ class MissionReader {
   }
 
  private:
+  // The keys of how the mission navigates and remembers; false for any other key.
+  bool navigation_key(const std::string& key, const YAML::Node& v, MissionFile& m) const {
+    if (key == "obstacle_memory_motions") {
+      const double motions = number(v, key);
+      if (!(motions >= 0 && motions <= 1000) || motions != std::floor(motions))
+        fail(v, "'obstacle_memory_motions' is a whole number of motions from 0 to 1000");
+      m.obstacle_memory_motions = static_cast<int>(motions);
+    } else if (key == "obstacle_memory_margin_cm") {
+      m.obstacle_memory_margin_cm = number(v, key);
+      if (!(m.obstacle_memory_margin_cm >= 0 && m.obstacle_memory_margin_cm <= 50))
+        fail(v, "'obstacle_memory_margin_cm' is a distance from 0 to 50 cm");
+    } else if (key == "obstacle_memory_edges") {
+      m.obstacle_memory_edges = boolean(v, key);
+    } else if (key == "walk_in_steps") {
+      m.walk_in_steps = boolean(v, key);
+    } else if (key == "loop_break") {
+      const auto how = v.IsScalar() ? v.as<std::string>() : std::string();
+      if (how != "turn_around" && how != "least_visited")
+        fail(v, "'loop_break' is turn_around or least_visited");
+      m.loops_to_least_visited = how == "least_visited";
+    } else if (key == "fis_semantics") {
+      const auto how = v.IsScalar() ? v.as<std::string>() : std::string();
+      if (how != "fuzzylite6" && how != "paper")
+        fail(v, "'fis_semantics' is fuzzylite6 (per rule) or paper (MAX per output set)");
+      m.fis_paper_semantics = how == "paper";
+    } else if (key == "last_turn_rule") {
+      m.last_turn_rule = boolean(v, key);
+    } else if (key == "turn_piece_deg") {
+      m.turn_piece_deg = number(v, key);
+      if (!(m.turn_piece_deg >= 1 && m.turn_piece_deg <= 180))
+        fail(v, "'turn_piece_deg' is an angle from 1 to 180°");
+    } else if (key == "navigator") {
+      const auto how = v.IsScalar() ? v.as<std::string>() : std::string();
+      if (how != "wall_follower" && how != "map") fail(v, "'navigator' is wall_follower or map");
+      m.navigate_by_map = how == "map";
+    } else if (key == "map") {
+      map_block(v, m.map);
+    } else {
+      return false;
+    }
+    return true;
+  }
+
   // The mission `base:` names (a path from this file's folder, or a shipped mission's name),
   // read as a whole first; this file's keys then replace what it says.
   MissionFile read_base(const YAML::Node& v) const {

@@ -68,6 +68,12 @@ class Planner {
   static constexpr double kInfinity = 1e18;
 
  private:
+  // Dijkstra's indexed binary heap over cells, ordered by cost_to.
+  void heap_place(std::size_t k, int cell);
+  void heap_up(std::size_t k);
+  void heap_down(std::size_t k);
+  int heap_pop();
+  void relax_neighbours(int c);
   bool goal_cell(int cell) const;
   bool open_unknown(int i, int j) const;
   // The cluster of goal cells around `cell` (8-neighbours), with its cheapest cell.
