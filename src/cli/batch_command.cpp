@@ -7,6 +7,9 @@
 // of runs made with other ones is refused, saying what differs; a batch holds an exclusive
 // lock on its --out file while it writes.
 
+#include <unistd.h>
+
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -28,7 +31,7 @@ struct BatchOptions {
   int jobs = 2;
   std::string link;  // "inproc": every run over an in-process link to its own emulator
   LinkSetup link_setup;
-  bool json = false, resume = false;
+  bool json = false, resume = false, progress = false;
   std::string out, shard;
 };
 
@@ -49,6 +52,41 @@ std::pair<int, int> parse_shard(const std::string& s) {
   return {k, n};
 }
 
+// "37/100 runs, 52.1/s, 1 s left" on stderr: over itself on a terminal (at most ten times a
+// second), else a line a second; the last always, then a new line.
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool terminal) : terminal_(terminal) {}
+  void operator()(const supervisor::BatchProgress& p) {
+    const bool last = p.done >= p.total;
+    const double every = terminal_ ? 0.1 : 1.0;
+    if (!last && p.elapsed_s - shown_s_ < every) return;
+    shown_s_ = p.elapsed_s;
+    std::fprintf(stderr, "%sbatch: %d/%d runs, %.1f/s, %s%s", terminal_ ? "\r" : "", p.done,
+                 p.total, p.rate(), left(p).c_str(), terminal_ ? "\033[K" : "\n");
+    if (last && terminal_) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  }
+
+ private:
+  static std::string left(const supervisor::BatchProgress& p) {
+    if (p.done >= p.total) return "done in " + seconds(p.elapsed_s);
+    if (p.rate() <= 0) return "";
+    return seconds(p.eta_s()) + " left";
+  }
+  static std::string seconds(double s) {
+    char text[32];
+    if (s < 120)
+      std::snprintf(text, sizeof text, "%.0f s", s);
+    else
+      std::snprintf(text, sizeof text, "%.0f min %02.0f s", std::floor(s / 60), std::fmod(s, 60));
+    return text;
+  }
+
+  bool terminal_;
+  double shown_s_ = -1;
+};
+
 supervisor::BatchSpec spec_of(const BatchOptions& o) {
   supervisor::BatchSpec spec;
   spec.run = o.run;
@@ -58,6 +96,8 @@ supervisor::BatchSpec spec_of(const BatchOptions& o) {
   spec.out = o.out;
   spec.resume = o.resume;
   if (!o.link.empty()) spec.link = supervisor::BatchLink{o.link, o.link_setup};
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  if (o.progress || terminal) spec.on_progress = ProgressLine(terminal);
   return spec;
 }
 
@@ -80,6 +120,8 @@ void add_batch_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--resume", o->resume, "skip the seeds FILE (--out) already has, and count them");
   cmd->add_option("--shard", o->shard, "K/N: run only seeds seed+k with k % N == K-1");
   cmd->add_flag("--json", o->json, "print the summary as JSON");
+  cmd->add_flag("--progress", o->progress,
+                "show runs done, rate and time left on stderr (the default when it is a terminal)");
   auto merge_files = std::make_shared<std::vector<std::string>>();
   auto merge_json = std::make_shared<bool>(false);
   auto* merge =

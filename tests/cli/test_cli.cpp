@@ -385,6 +385,19 @@ TEST(Cli, BatchDoesNotDependOnJobsAndResumesAndShards) {
   EXPECT_EQ(run("batch --runs 4 --shard 3/2").exit_code, 2);
 }
 
+// Progress on stderr with --progress (a test's stderr is no terminal: a line a second, and the
+// last); none without it, and the summary on stdout either way.
+TEST(Cli, BatchShowsProgressOnStderrWhenAsked) {
+  const auto shown = run("batch --world config1 --runs 6 --progress --json");
+  ASSERT_EQ(shown.exit_code, 0) << shown.err;
+  EXPECT_NE(shown.err.find("batch: 6/6 runs, "), std::string::npos) << shown.err;
+  EXPECT_NE(shown.err.find("done in "), std::string::npos) << shown.err;
+  EXPECT_EQ(shown.err.find('\r'), std::string::npos);  // not over itself: no terminal
+  const auto quiet = run("batch --world config1 --runs 6 --json");
+  EXPECT_EQ(quiet.err, "");
+  EXPECT_EQ(quiet.out, shown.out);
+}
+
 TEST(Cli, BatchRefusesToResumeOrMergeRunsOfAnotherBatch) {
   const auto out = write_temp("params.jsonl", "");
   ASSERT_EQ(run("batch --world config1 --runs 3 --out " + out).exit_code, 0);

@@ -141,6 +141,35 @@ TEST(Batch, ALinkedBatchRunsEachMissionOverItsOwnLinkAndRecordsTheSettings) {
   }
 }
 
+// Progress after every run: the count goes up by one to the total; a resume starts from the runs
+// the file had.
+TEST(Batch, ReportsProgressAfterEveryRun) {
+  const pfnav::testing::TempDir dir;
+  auto first = spec(3, 2);
+  first.out = dir.path("runs.jsonl");
+  std::vector<BatchProgress> seen;
+  first.on_progress = [&](const BatchProgress& p) { seen.push_back(p); };
+  run_batch(first);
+  ASSERT_EQ(seen.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(seen[static_cast<std::size_t>(k)].done, k + 1);
+    EXPECT_EQ(seen[static_cast<std::size_t>(k)].total, 3);
+    EXPECT_EQ(seen[static_cast<std::size_t>(k)].resumed, 0);
+  }
+  EXPECT_GT(seen.back().rate(), 0);
+  EXPECT_EQ(seen.back().eta_s(), 0);
+  auto more = spec(5, 1);
+  more.out = first.out;
+  more.resume = true;
+  seen.clear();
+  more.on_progress = [&](const BatchProgress& p) { seen.push_back(p); };
+  run_batch(more);
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen.front().done, 4);
+  EXPECT_EQ(seen.front().resumed, 3);
+  EXPECT_EQ(seen.back().done, 5);
+}
+
 TEST(Batch, ARunThatFailsStopsTheBatchWithItsError) {
   auto s = spec(20, 2);
   std::atomic<int> made{0};

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -356,6 +357,10 @@ BatchSummary run_batch(BatchSpec spec) {
   std::atomic<std::size_t> next{0};
   std::exception_ptr error;
   std::mutex mutex;
+  const auto started = std::chrono::steady_clock::now();
+  BatchProgress progress;
+  progress.total = static_cast<int>(seeds.size());
+  progress.done = progress.resumed = static_cast<int>(rows.size());
   const auto worker = [&] {
     for (std::size_t k; (k = next++) < to_run.size();) {
       try {
@@ -366,6 +371,12 @@ BatchSummary run_batch(BatchSpec spec) {
         std::lock_guard lock(mutex);
         rows[r.seed] = row_of(nlohmann::json::parse(line));
         if (out.is_open()) out << line << '\n' << std::flush;
+        if (spec.on_progress) {
+          ++progress.done;
+          progress.elapsed_s =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+          spec.on_progress(progress);
+        }
       } catch (...) {
         std::lock_guard lock(mutex);
         if (!error) error = std::current_exception();

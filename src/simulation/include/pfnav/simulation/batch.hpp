@@ -47,6 +47,18 @@ struct BatchLink {
   LinkSetup setup;
 };
 
+// How far a batch has got: called after each finished run, from the thread that ran it (one
+// call at a time).
+struct BatchProgress {
+  int done = 0;     // runs finished, those an --out file had already included
+  int total = 0;    // runs in this batch (this shard's)
+  int resumed = 0;  // of `done`, those the --out file had
+  double elapsed_s = 0;
+  // Runs a second since the batch started, and the seconds left at that rate (0 before a run).
+  double rate() const { return elapsed_s > 0 ? (done - resumed) / elapsed_s : 0; }
+  double eta_s() const { return rate() > 0 ? (total - done) / rate() : 0; }
+};
+
 struct BatchSpec {
   RunOptions run;  // seed: the first; run k uses seed + k
   int runs = 100;
@@ -63,6 +75,7 @@ struct BatchSpec {
   // What else decides a run_one's results: recorded in the out file's header and compared on
   // resume (the link's settings are added to it).
   nlohmann::json extra_parameters = nlohmann::json::object();
+  std::function<void(const BatchProgress&)> on_progress;  // none: quiet
 };
 
 // Runs the batch (InputError for a bad file, a refused resume, an out file another batch
