@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <random>
 
 #include "pfnav/world/geometry.hpp"
 #include "pfnav/world/svg.hpp"
@@ -109,6 +110,53 @@ INSTANTIATE_TEST_SUITE_P(Worlds, ShippedWorld,
                            std::replace(n.begin(), n.end(), '-', '_');
                            return n;
                          });
+
+// The nearest point is what a body first touches: a disk there reaches it, a smaller one does
+// not (random points in every shipped world).
+TEST(World, TheNearestPointIsWhereADiskFirstTouches) {
+  std::mt19937 rng(7);
+  for (const char* name : {"config1", "config2", "cluttered", "u-trap"}) {
+    const auto w = read_world_file(resolve_world(name));
+    std::uniform_real_distribution<double> x(0.05, w.width() - 0.05), y(0.05, w.height() - 0.05);
+    int checked = 0;
+    for (int k = 0; k < 400; ++k) {
+      const Vec2 c{x(rng), y(rng)};
+      if (w.obstacle_at(c) >= 0) continue;
+      const Vec2 p = w.nearest_point(c, false);
+      const double d = norm(p - c);
+      ASSERT_GT(d, 0) << name;
+      EXPECT_TRUE(w.disk_collides(c, d + 1e-6, false)) << name << " at " << c.x << "," << c.y;
+      EXPECT_FALSE(w.disk_collides(c, d - 1e-6, false)) << name << " at " << c.x << "," << c.y;
+      ++checked;
+    }
+    EXPECT_GT(checked, 200) << name;
+  }
+}
+
+// Sixteen collisions in one corner are one cross with "16" beside it; the legend shows each
+// mark by its symbol, the start as a black ring (no place's path colour), the end as a square.
+TEST(WorldSvg, StackedMarksAreCountedAndTheLegendShowsEachSymbol) {
+  const auto w = read_world_file(resolve_world("config1"));
+  std::vector<SvgMark> marks(16, SvgMark{{0.5, 0.5}, "x", "#d62728", "collision"});
+  marks.push_back({{1.5, 1.0}, "x", "#d62728", "collision"});
+  marks.push_back({{1.0, 1.0}, "end", "#000000", "end"});
+  const std::vector<SvgPath> paths{{{{0.2, 0.2}, {1.0, 1.0}}, "#2ca02c", "P6 walking"}};
+  const auto svg = world_svg(w, paths, marks);
+  std::size_t crosses = 0;
+  for (auto at = svg.find("<path d="); at != std::string::npos; at = svg.find("<path d=", at + 1))
+    ++crosses;
+  EXPECT_EQ(crosses, 3u);  // the stack, the lone one, the legend's
+  EXPECT_NE(svg.find(">16</text>"), std::string::npos);
+  EXPECT_EQ(svg.find(">1</text>"), std::string::npos);  // a lone mark has no count
+  EXPECT_NE(svg.find(">end</text>"), std::string::npos);
+  EXPECT_NE(svg.find("stroke=\"#000000\" stroke-width=\"2\"/>\n<text"), std::string::npos);
+  // The start is not drawn in the green of the walk to the goal.
+  const auto start = svg.find(">start</text>");
+  ASSERT_NE(start, std::string::npos);
+  const auto entry = svg.substr(start - 160, 160);  // the legend's start glyph and its label
+  EXPECT_NE(entry.find("#000000"), std::string::npos) << entry;
+  EXPECT_EQ(entry.find("#2ca02c"), std::string::npos) << entry;
+}
 
 std::string error_of(const std::string& yaml) {
   try {

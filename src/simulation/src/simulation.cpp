@@ -53,7 +53,10 @@ class RecordingRobot final : public RobotPort {
     if (truth_) {
       result_.path_m += std::hypot(truth_->pose().x - before.x, truth_->pose().y - before.y);
       const world::Vec2 at{truth_->pose().x, truth_->pose().y};
-      if (o.bumped) result_.marks.push_back({at, "x", "#d62728", "collision"});
+      // A collision is drawn where the body touched (the walk stopped just short of it).
+      if (o.bumped)
+        result_.marks.push_back({truth_->world().nearest_point(at, truth_->target_standing()), "x",
+                                 "#d62728", "collision"});
       if (o.fell) result_.marks.push_back({at, "o", "#9467bd", "fall"});
     } else {
       result_.path_m += o.moved_m;
@@ -522,8 +525,10 @@ std::string run_svg(const RunResult& r, const world::World& w) {
     }
   }
   if (r.last_plan.size() >= 2) paths.push_back({r.last_plan, "#6a1b9a", "last plan (map)"});
+  auto marks = r.marks;
+  if (!r.trajectory.empty()) marks.push_back({r.trajectory.back().at, "end", "#000000", "end"});
   return world::world_svg(
-      w, paths, r.marks,
+      w, paths, marks,
       r.mission + " mission in " + r.world + ", seed " + std::to_string(r.seed) + ": " + r.outcome,
       r.map_cells);
 }

@@ -27,11 +27,15 @@ std::optional<double> ray_circle(Vec2 origin, Vec2 dir, Vec2 center, double radi
   return -b - std::sqrt(disc);
 }
 
-double point_segment_distance(Vec2 p, const Segment& s) {
+Vec2 closest_point(Vec2 p, const Segment& s) {
   const Vec2 e = s.b - s.a;
   const double len2 = dot(e, e);
   const double t = len2 > 0.0 ? std::clamp(dot(p - s.a, e) / len2, 0.0, 1.0) : 0.0;
-  return norm(p - (s.a + t * e));
+  return s.a + t * e;
+}
+
+double point_segment_distance(Vec2 p, const Segment& s) {
+  return norm(p - closest_point(p, s));
 }
 
 bool point_in_polygon(Vec2 p, const std::vector<Vec2>& polygon) {

@@ -9,6 +9,11 @@ namespace pfnav::world {
 namespace {
 constexpr double kScale = 300.0;  // px per metre
 constexpr double kMargin = 40.0;
+// The start is drawn in black, a ring with a heading tick: no place's path colour is mistaken
+// for it.
+constexpr const char* kStartColor = "#000000";
+// Marks this near each other (2 cm) of one kind are drawn once, with their count.
+constexpr double kStackM = 0.02;
 
 // One picture of a world, drawn layer by layer into one stream.
 class WorldPicture {
@@ -93,44 +98,76 @@ class WorldPicture {
     const auto& s = w_.start();
     const Vec2 tip{s.x + 0.08 * std::cos(s.heading), s.y + 0.08 * std::sin(s.heading)};
     o_ << "<circle cx=\"" << x_of(s.x) << "\" cy=\"" << y_of(s.y)
-       << "\" r=\"6\" fill=\"none\" stroke=\"#2ca02c\" stroke-width=\"2\"/>\n";
-    o_ << "<polyline points=\"" << px({s.x, s.y}) << " " << px(tip)
-       << "\" stroke=\"#2ca02c\" stroke-width=\"3\"/>\n";
+       << "\" r=\"6\" fill=\"none\" stroke=\"" << kStartColor << "\" stroke-width=\"2\"/>\n";
+    o_ << "<polyline points=\"" << px({s.x, s.y}) << " " << px(tip) << "\" stroke=\"" << kStartColor
+       << "\" stroke-width=\"3\"/>\n";
   }
 
-  void marks(const std::vector<SvgMark>& marks) {
-    for (const auto& m : marks) {
-      const double cx = x_of(m.at.x), cy = y_of(m.at.y);
-      if (m.symbol == "x") {
-        o_ << "<path d=\"M" << cx - 6 << "," << cy - 6 << " L" << cx + 6 << "," << cy + 6 << " M"
-           << cx - 6 << "," << cy + 6 << " L" << cx + 6 << "," << cy - 6 << "\" stroke=\""
-           << m.color << "\" stroke-width=\"2\"/>\n";
-      } else {
-        o_ << "<circle cx=\"" << cx << "\" cy=\"" << cy << "\" r=\"" << (m.symbol == "o" ? 7 : 3)
-           << "\" fill=\"" << (m.symbol == "o" ? "none" : m.color) << "\" stroke=\"" << m.color
-           << "\" stroke-width=\"2\"/>\n";
-      }
+  // A mark's symbol centred at (cx, cy): "x" a cross, "o" a ring, "end" a square, else a dot.
+  void symbol(const std::string& kind, const std::string& color, double cx, double cy) {
+    if (kind == "x") {
+      o_ << "<path d=\"M" << cx - 6 << "," << cy - 6 << " L" << cx + 6 << "," << cy + 6 << " M"
+         << cx - 6 << "," << cy + 6 << " L" << cx + 6 << "," << cy - 6 << "\" stroke=\"" << color
+         << "\" stroke-width=\"2\"/>\n";
+    } else if (kind == "end") {
+      o_ << "<rect x=\"" << cx - 5 << "\" y=\"" << cy - 5 << "\" width=\"10\" height=\"10\" fill=\""
+         << color << "\"/>\n";
+    } else {
+      o_ << "<circle cx=\"" << cx << "\" cy=\"" << cy << "\" r=\"" << (kind == "o" ? 7 : 3)
+         << "\" fill=\"" << (kind == "o" ? "none" : color) << "\" stroke=\"" << color
+         << "\" stroke-width=\"2\"/>\n";
     }
   }
 
-  // Legend: start, target, then each labelled path colour and mark.
+  // Marks of one kind within kStackM of each other are one symbol with their count beside it
+  // (sixteen collisions in one corner are not one cross).
+  void marks(const std::vector<SvgMark>& marks) {
+    std::vector<bool> drawn(marks.size(), false);
+    for (std::size_t i = 0; i < marks.size(); ++i) {
+      if (drawn[i]) continue;
+      const auto& m = marks[i];
+      int count = 0;
+      for (std::size_t j = i; j < marks.size(); ++j) {
+        const auto& n = marks[j];
+        if (drawn[j] || n.symbol != m.symbol || n.color != m.color || n.label != m.label ||
+            norm(n.at - m.at) > kStackM)
+          continue;
+        drawn[j] = true;
+        ++count;
+      }
+      const double cx = x_of(m.at.x), cy = y_of(m.at.y);
+      symbol(m.symbol, m.color, cx, cy);
+      if (count > 1)
+        o_ << "<text x=\"" << cx + 8 << "\" y=\"" << cy - 6 << "\" font-size=\"11\" fill=\""
+           << m.color << "\">" << count << "</text>\n";
+    }
+  }
+
+  // Legend: start, target, then each labelled path colour (a line) and mark (its symbol).
   void legend(const std::vector<SvgPath>& paths, const std::vector<SvgMark>& marks) {
     double ly = kMargin + 30;
     const double lx = kMargin + w_.width() * kScale + 20;
-    const auto entry = [&](const std::string& color, const std::string& label) {
-      o_ << "<rect x=\"" << lx << "\" y=\"" << ly - 9 << "\" width=\"12\" height=\"12\" fill=\""
-         << color << "\"/><text x=\"" << lx + 18 << "\" y=\"" << ly + 1 << "\">" << label
-         << "</text>\n";
+    const auto label = [&](const std::string& text) {
+      o_ << "<text x=\"" << lx + 18 << "\" y=\"" << ly + 1 << "\">" << text << "</text>\n";
       ly += 18;
     };
-    entry("#2ca02c", "start");
-    entry(w_.target().color, "target");
+    o_ << "<circle cx=\"" << lx + 6 << "\" cy=\"" << ly - 3 << "\" r=\"5\" fill=\"none\" stroke=\""
+       << kStartColor << "\" stroke-width=\"2\"/>\n";
+    label("start");
+    o_ << "<circle cx=\"" << lx + 6 << "\" cy=\"" << ly - 3 << "\" r=\"5\" fill=\""
+       << w_.target().color << "\" stroke=\"#000\"/>\n";
+    label("target");
     std::set<std::string> seen;
     for (const auto& p : paths) {
-      if (!p.label.empty() && seen.insert(p.label).second) entry(p.color, p.label);
+      if (p.label.empty() || !seen.insert(p.label).second) continue;
+      o_ << "<line x1=\"" << lx << "\" y1=\"" << ly - 3 << "\" x2=\"" << lx + 12 << "\" y2=\""
+         << ly - 3 << "\" stroke=\"" << p.color << "\" stroke-width=\"3\"/>\n";
+      label(p.label);
     }
     for (const auto& m : marks) {
-      if (!m.label.empty() && seen.insert(m.label).second) entry(m.color, m.label);
+      if (m.label.empty() || !seen.insert(m.label).second) continue;
+      symbol(m.symbol, m.color, lx + 6, ly - 3);
+      label(m.label);
     }
   }
 

@@ -68,6 +68,26 @@ bool World::disk_collides(Vec2 c, double r, bool target) const {
   return target && norm(c - target_.center) < r + target_.radius;
 }
 
+Vec2 World::nearest_point(Vec2 c, bool target) const {
+  // The arena's walls, then every edge, then the target's rim.
+  Vec2 best{0, c.y};
+  double best_d = std::abs(c.x);
+  const auto consider = [&](Vec2 p) {
+    const double d = norm(p - c);
+    if (d < best_d) best_d = d, best = p;
+  };
+  consider({width_, c.y});
+  consider({c.x, 0});
+  consider({c.x, height_});
+  for (const auto& e : edges_) consider(closest_point(c, e.segment));
+  if (target) {
+    const Vec2 away = c - target_.center;
+    const double d = norm(away);
+    if (d > 0) consider(target_.center + (target_.radius / d) * away);
+  }
+  return best;
+}
+
 int World::obstacle_at(Vec2 p) const {
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
     if (point_in_polygon(p, obstacles_[i].polygon)) return static_cast<int>(i);

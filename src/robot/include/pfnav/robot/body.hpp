@@ -38,6 +38,7 @@ class Body {
   void wait(double seconds) { time_ += std::max(0.0, seconds); }
   const BodyParams& params() const { return p_; }
   const Camera& camera() const { return camera_; }
+  const world::World& world() const { return world_; }
 
  private:
   Outcome walk(double distance, bool long_walk);

@@ -43,6 +43,8 @@ std::optional<double> ray_segment(Vec2 origin, Vec2 dir, const Segment& s);
 // Distance along the ray to the circle's boundary from outside (or 0 from inside).
 std::optional<double> ray_circle(Vec2 origin, Vec2 dir, Vec2 center, double radius);
 double point_segment_distance(Vec2 p, const Segment& s);
+// The point of the segment nearest p.
+Vec2 closest_point(Vec2 p, const Segment& s);
 // Even-odd rule; points on the boundary may go either way.
 bool point_in_polygon(Vec2 p, const std::vector<Vec2>& polygon);
 // Signed area: positive when counter-clockwise.

@@ -16,7 +16,7 @@ struct SvgPath {
 };
 struct SvgMark {
   Vec2 at;
-  std::string symbol;  // "x" (collision), "o" (fall), "dot"
+  std::string symbol;  // "x" (collision), "o" (fall), "end" (a square), "dot"
   std::string color = "#d62728";
   std::string label;
 };

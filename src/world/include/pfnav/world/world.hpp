@@ -53,6 +53,9 @@ class World {
   // Whether a disk of radius r at c overlaps a wall or an obstacle (and, with `target`, the
   // target).
   bool disk_collides(Vec2 c, double r, bool target) const;
+  // The point of a wall, an obstacle or (with `target`) the standing target nearest c: where a
+  // body at c touched what it bumped into.
+  Vec2 nearest_point(Vec2 c, bool target) const;
   // Index of the obstacle containing p, or -1.
   int obstacle_at(Vec2 p) const;
 
