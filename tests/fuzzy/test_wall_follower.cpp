@@ -110,6 +110,12 @@ TEST_F(WallFollower, PlotDrawsEverySetAndTheRuleTable) {
             4u + 3u + 3u + 4u);  // front, left, right, action (walk's singletons are spikes)
   EXPECT_NE(svg.find("rules — front is VeryClose (rows: left, columns: right)"), std::string::npos);
   EXPECT_NE(svg.find(">TurnAround, Short<"), std::string::npos);
+  // A title, each axis named by its variable's description (which says the unit), round ticks.
+  EXPECT_NE(svg.find("class=\"heading\">WallFollower</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">front IR distance, cm</text>"), std::string::npos);
+  for (const char* tick : {">20</text>", ">40</text>", ">60</text>", ">120</text>"})
+    EXPECT_NE(svg.find(tick), std::string::npos) << tick;
+  EXPECT_EQ(svg.find(">31</text>"), std::string::npos);  // not tenths of 20..130
 }
 
 // The careful mission's variant (models/wall-follower-near.fll): the same 36 rules, the side

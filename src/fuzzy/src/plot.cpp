@@ -12,7 +12,8 @@ namespace pfnav::fuzzy {
 
 namespace {
 
-constexpr double kWidth = 720, kPanel = 170, kLeft = 60, kPlotW = 600, kPlotH = 110;
+constexpr double kWidth = 720, kPanel = 185, kLeft = 60, kPlotW = 600, kPlotH = 110;
+constexpr double kHeader = 44;  // the engine's name and description
 constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
                                     "#9467bd", "#8c564b", "#e377c2", "#17becf"};
 
@@ -45,9 +46,25 @@ std::string label(double v) {
   return b;
 }
 
-// One panel: axes, ticks, and each term's curve (or spike for a singleton).
-void panel(std::ostringstream& o, double top, const std::string& title, double lo, double hi,
-           const std::vector<Term>& terms) {
+// Round tick values over [lo, hi]: steps of 1, 2 or 5 times a power of ten, about six of them.
+std::vector<double> round_ticks(double lo, double hi) {
+  const double raw = (hi - lo) / 6;
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = power;
+  for (const double k : {1.0, 2.0, 5.0, 10.0}) {
+    step = k * power;
+    if (step >= raw) break;
+  }
+  std::vector<double> ticks;
+  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step)
+    ticks.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
+  return ticks;
+}
+
+// One panel: axes with round ticks and their labels, and each term's curve (or spike for a
+// singleton).
+void panel(std::ostringstream& o, double top, const std::string& title, const std::string& axis,
+           double lo, double hi, const std::vector<Term>& terms) {
   if (!std::isfinite(lo) || !std::isfinite(hi) || hi <= lo) {
     lo = 0;
     hi = 1;
@@ -59,11 +76,16 @@ void panel(std::ostringstream& o, double top, const std::string& title, double l
   o << "<line x1=\"" << kLeft << "\" y1=\"" << num(py(0)) << "\" x2=\"" << kLeft + kPlotW
     << "\" y2=\"" << num(py(0)) << "\" class=\"axis\"/>\n<line x1=\"" << kLeft << "\" y1=\""
     << num(py(0)) << "\" x2=\"" << kLeft << "\" y2=\"" << num(py(1)) << "\" class=\"axis\"/>\n";
-  for (int k = 0; k <= 10; ++k) {
-    const double x = lo + (hi - lo) * k / 10.0;
-    o << "<text x=\"" << num(px(x)) << "\" y=\"" << num(py(0) + 14) << "\" class=\"tick\">"
-      << label(x) << "</text>\n";
+  for (const double x : round_ticks(lo, hi)) {
+    o << "<line x1=\"" << num(px(x)) << "\" y1=\"" << num(py(0)) << "\" x2=\"" << num(px(x))
+      << "\" y2=\"" << num(py(0) + 4) << "\" class=\"axis\"/>\n<text x=\"" << num(px(x))
+      << "\" y=\"" << num(py(0) + 15) << "\" class=\"tick\">" << label(x) << "</text>\n";
   }
+  o << "<text x=\"" << num(kLeft + kPlotW / 2) << "\" y=\"" << num(py(0) + 30)
+    << "\" class=\"axislabel\">" << esc(axis) << "</text>\n"
+    << "<text x=\"" << kLeft - 34 << "\" y=\"" << num(py(0.5))
+    << "\" class=\"axislabel\" transform=\"rotate(-90 " << kLeft - 34 << " " << num(py(0.5))
+    << ")\">μ</text>\n";
   o << "<text x=\"" << kLeft - 8 << "\" y=\"" << num(py(1) + 4)
     << "\" class=\"tick\" text-anchor=\"end\">1</text>\n"
     << "<text x=\"" << kLeft - 8 << "\" y=\"" << num(py(0) + 4)
@@ -165,13 +187,21 @@ bool rule_table(std::ostringstream& o, double& top, const Engine& e, const RuleB
 
 std::string plot_svg(const Engine& e) {
   std::ostringstream body;
-  double top = 10;
+  body << "<text x=\"" << kLeft << "\" y=\"22\" class=\"heading\">" << esc(e.name) << "</text>\n";
+  if (!e.description.empty())
+    body << "<text x=\"" << kLeft << "\" y=\"38\" class=\"tick\" text-anchor=\"start\">"
+         << esc(e.description) << "</text>\n";
+  double top = kHeader;
+  // The x axis says what the variable is: its description (which names the unit), else its name.
+  const auto axis = [](const Variable& v) {
+    return v.description.empty() ? v.name : v.description;
+  };
   for (const auto& v : e.inputs) {
-    panel(body, top, "input " + v.name, v.minimum, v.maximum, v.terms);
+    panel(body, top, "input " + v.name, axis(v), v.minimum, v.maximum, v.terms);
     top += kPanel;
   }
   for (const auto& v : e.outputs) {
-    panel(body, top, "output " + v.name, v.minimum, v.maximum, v.terms);
+    panel(body, top, "output " + v.name, axis(v), v.minimum, v.maximum, v.terms);
     top += kPanel;
   }
   for (const auto& b : e.rule_blocks) rule_table(body, top, e, b);
@@ -182,10 +212,11 @@ std::string plot_svg(const Engine& e) {
     << "<style>.title{font-size:14px;font-weight:bold}.tick{font-size:10px;text-anchor:middle;fill:"
        "#555}"
        ".axis{stroke:#333;stroke-width:1}.term{font-size:11px;text-anchor:middle}"
+       ".heading{font-size:16px;font-weight:bold}.axislabel{font-size:11px;text-anchor:middle;fill:"
+       "#333}"
        ".head{font-size:11px;font-weight:bold}.rule{font-size:10px}.cell{fill:#f4f4f4;stroke:#ccc}<"
        "/style>\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-    << "<text x=\"" << kLeft << "\" y=\"0\" class=\"title\"></text>\n"
     << body.str() << "</svg>\n";
   return o.str();
 }
