@@ -191,5 +191,39 @@ TEST(Dot, DrawsEveryNodeAndArcWithPinnedPositions) {
   EXPECT_EQ(arcs, 28u);
 }
 
+// Positions that would pile nodes up are left out (Graphviz's `dot` ranks the net instead) and
+// each node's name is written beside it: two transitions of the robust net share a spot.
+TEST(Dot, LeavesOutPositionsThatOverlapAndNamesEachNodeBesideIt) {
+  const auto net = read_pnml(R"(<pnml><net id="n" type="ptnet"><page id="p">
+    <place id="A"><name><text>Robot waiting for an instruction from the operator</text></name>
+      <graphics><position x="0" y="0"/></graphics>
+      <initialMarking><text>1</text></initialMarking></place>
+    <place id="B"><graphics><position x="200" y="0"/></graphics></place>
+    <transition id="U1"><name><text>go</text></name><graphics><position x="100" y="0"/></graphics></transition>
+    <transition id="U2"><graphics><position x="110" y="10"/></graphics></transition>
+    <arc id="a" source="A" target="U1"/><arc id="b" source="U1" target="B"/>
+    <arc id="c" source="B" target="U2"/><arc id="d" source="U2" target="A"/>
+    </page></net></pnml>)",
+                             "overlap.pnml");
+  const auto dot = write_dot(net);
+  EXPECT_EQ(dot.find("pos="), std::string::npos) << dot;
+  EXPECT_NE(dot.find("forcelabels=true"), std::string::npos);
+  // Wrapped at about 22 characters a line.
+  EXPECT_NE(dot.find("xlabel=\"Robot waiting for an\ninstruction from the\noperator\""),
+            std::string::npos)
+      << dot;
+  EXPECT_NE(dot.find("\"U1\" [shape=box"), std::string::npos);
+  EXPECT_NE(dot.find("xlabel=\"go\""), std::string::npos);
+  // The same net with U2 moved clear of U1 keeps its positions (and no names beside).
+  std::string apart = petri::write_pnml(net);
+  const std::string near = "x=\"110\" y=\"10\"";
+  const auto at = apart.find(near);
+  ASSERT_NE(at, std::string::npos) << apart;
+  apart.replace(at, near.size(), "x=\"100\" y=\"90\"");
+  const auto pinned = write_dot(read_pnml(apart, "apart.pnml"));
+  EXPECT_NE(pinned.find("pos=\"100,-90!\""), std::string::npos) << pinned;
+  EXPECT_EQ(pinned.find("xlabel="), std::string::npos);
+}
+
 }  // namespace
 }  // namespace pfnav::petri

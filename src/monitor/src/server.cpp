@@ -8,6 +8,8 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -42,6 +44,95 @@ void reply_error(httplib::Response& res, int status, const std::string& why) {
   res.set_content(
       nlohmann::json{{"error", why}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
       "application/json");
+}
+
+// A control command's refusal: the HTTP status and why.
+struct Refusal {
+  int status;
+  std::string why;
+};
+using WorldLookup = std::function<std::optional<std::string>(const std::string&)>;
+
+std::optional<std::string> text_field(const nlohmann::json& body, const char* key) {
+  if (!body.contains(key) || !body[key].is_string()) return std::nullopt;
+  return body[key].get<std::string>();
+}
+
+std::optional<Refusal> reset_command(LiveMission& m, const nlohmann::json& body,
+                                     const WorldLookup& world_file) {
+  const auto world = text_field(body, "world").value_or("");
+  if (world.empty()) {
+    m.reset();
+    return std::nullopt;
+  }
+  const auto file = world_file(world);
+  if (!file)
+    return Refusal{400,
+                   "no such world: a reset takes a shipped world or one the server was started "
+                   "with, by name"};
+  m.reset(*file);
+  return std::nullopt;
+}
+
+std::optional<Refusal> fire_command(LiveMission& m, const nlohmann::json& body,
+                                    const WorldLookup&) {
+  const auto t = text_field(body, "transition");
+  if (!t) return Refusal{400, "fire needs \"transition\": \"T...\""};
+  if (!m.fire(*t)) return Refusal{409, *t + " is not enabled"};
+  return std::nullopt;
+}
+
+std::optional<Refusal> fault_command(LiveMission& m, const nlohmann::json& body,
+                                     const WorldLookup&) {
+  const auto f = text_field(body, "fault");
+  if (!f) return Refusal{400, "fault needs \"fault\": \"fall\""};
+  m.inject_fault(*f);
+  return std::nullopt;
+}
+
+std::optional<Refusal> speed_command(LiveMission& m, const nlohmann::json& body,
+                                     const WorldLookup&) {
+  const auto& v = body.contains("speed") ? body["speed"] : nlohmann::json();
+  if (!v.is_number() || !(v.get<double>() > 0 && v.get<double>() <= 1000))
+    return Refusal{400, "speed needs \"speed\": a number in (0, 1000]"};
+  m.set_speed(v.get<double>());
+  return std::nullopt;
+}
+
+// The control API's commands (docs/monitor.md); the list is also what a request that names
+// none of them is told.
+struct ControlCommand {
+  const char* name;
+  std::optional<Refusal> (*run)(LiveMission&, const nlohmann::json&, const WorldLookup&);
+};
+const ControlCommand kCommands[] = {
+    {"start",
+     [](LiveMission& m, const nlohmann::json&, const WorldLookup&) -> std::optional<Refusal> {
+       m.start();
+       return std::nullopt;
+     }},
+    {"pause",
+     [](LiveMission& m, const nlohmann::json&, const WorldLookup&) -> std::optional<Refusal> {
+       m.pause();
+       return std::nullopt;
+     }},
+    {"step",
+     [](LiveMission& m, const nlohmann::json&, const WorldLookup&) -> std::optional<Refusal> {
+       m.step();
+       return std::nullopt;
+     }},
+    {"reset", reset_command},
+    {"fire", fire_command},
+    {"fault", fault_command},
+    {"speed", speed_command},
+};
+
+// {"command": "start" | "pause" | ...}, from the table.
+std::string expected_commands() {
+  std::string out = "expected {\"command\": ";
+  for (std::size_t i = 0; i < std::size(kCommands); ++i)
+    out += (i ? " | \"" : "\"") + std::string(kCommands[i].name) + "\"";
+  return out + ", ...}";
 }
 
 bool loopback(const std::string& host) {
@@ -292,9 +383,7 @@ void MonitorServer::add_control_route() {
       return reply_error(res, 400, std::string("the body is not JSON: ") + e.what());
     }
     if (!body.is_object() || !body.contains("command") || !body["command"].is_string())
-      return reply_error(res, 400,
-                         "expected {\"command\": \"start\" | \"pause\" | \"step\" | "
-                         "\"reset\" | \"fire\" | \"fault\" | \"speed\", ...}");
+      return reply_error(res, 400, expected_commands());
     const auto command = body["command"].get<std::string>();
     try {
       if (!run_command(command, body, res)) return;
@@ -309,49 +398,16 @@ void MonitorServer::add_control_route() {
 // One control command; false when it was refused (the reply says why).
 bool MonitorServer::run_command(const std::string& command, const nlohmann::json& body,
                                 httplib::Response& res) {
-  const auto text = [&](const char* key) -> std::optional<std::string> {
-    if (!body.contains(key) || !body[key].is_string()) return std::nullopt;
-    return body[key].get<std::string>();
-  };
-  const auto refuse = [&](int status, const std::string& why) {
-    reply_error(res, status, why);
+  const auto* found = std::find_if(std::begin(kCommands), std::end(kCommands),
+                                   [&](const ControlCommand& c) { return command == c.name; });
+  if (found == std::end(kCommands)) {
+    reply_error(res, 400, "unknown command '" + command + "'");
     return false;
-  };
-  if (command == "start") {
-    mission_.start();
-  } else if (command == "pause") {
-    mission_.pause();
-  } else if (command == "step") {
-    mission_.step();
-  } else if (command == "reset") {
-    const auto world = text("world").value_or("");
-    if (world.empty()) {
-      mission_.reset();
-    } else {
-      const auto file = world_file(world);
-      if (!file)
-        return refuse(400,
-                      "no such world: a reset takes a shipped world or one the server "
-                      "was started with, by name");
-      mission_.reset(*file);
-    }
-  } else if (command == "fire") {
-    const auto t = text("transition");
-    if (!t) return refuse(400, "fire needs \"transition\": \"T...\"");
-    if (!mission_.fire(*t)) return refuse(409, *t + " is not enabled");
-  } else if (command == "fault") {
-    const auto f = text("fault");
-    if (!f) return refuse(400, "fault needs \"fault\": \"fall\"");
-    mission_.inject_fault(*f);
-  } else if (command == "speed") {
-    if (!body.contains("speed") || !body["speed"].is_number() ||
-        !(body["speed"].get<double>() > 0 && body["speed"].get<double>() <= 1000))
-      return refuse(400, "speed needs \"speed\": a number in (0, 1000]");
-    mission_.set_speed(body["speed"].get<double>());
-  } else {
-    return refuse(400, "unknown command '" + command + "'");
   }
-  return true;
+  const auto refusal =
+      found->run(mission_, body, [this](const std::string& name) { return world_file(name); });
+  if (refusal) reply_error(res, refusal->status, refusal->why);
+  return !refusal;
 }
 
 void MonitorServer::add_assets() {
