@@ -34,6 +34,11 @@ TEST(MonitorApi, TheNetHasItsPlacesTransitionsAndArcs) {
   EXPECT_EQ(net["places"][0]["id"], "P1");
   EXPECT_EQ(net["initial_marking"]["P1"], 1);
   EXPECT_GT(net["arcs"].size(), 100u);
+  // What the mission bound, for the dashboard's "why is this not firing": P2 searches, T2's
+  // guard is the text of the mission file.
+  EXPECT_EQ(net["places"][1]["activity"], "search");
+  EXPECT_NE(net["transitions"][1]["guard"].get<std::string>().find("target_visible"),
+            std::string::npos);
   const auto world = json::parse(c.Get("/api/world")->body);
   EXPECT_EQ(world["name"], "config1");
   EXPECT_DOUBLE_EQ(world["width"].get<double>(), 2.0);

@@ -42,6 +42,38 @@ async function waitForServer() {
   fail("pfnav serve did not come up");
 }
 
+// Pairs of the page's elements matching `selector` whose boxes overlap (by more than half a pixel
+// each way: touching edges are no overlap), as "A / B" texts.
+async function overlappingLabels(page, selector) {
+  return page.$$eval(selector, (nodes) => {
+    const boxes = nodes.map((n) => ({ r: n.getBoundingClientRect(), text: n.textContent.trim() }))
+      .filter((b) => b.r.width > 0 && b.r.height > 0);
+    const found = [];
+    for (let i = 0; i < boxes.length; ++i)
+      for (let j = i + 1; j < boxes.length; ++j) {
+        const a = boxes[i].r, b = boxes[j].r;
+        if (a.left + 0.5 < b.right && b.left + 0.5 < a.right && a.top + 0.5 < b.bottom && b.top + 0.5 < a.bottom)
+          found.push(`${boxes[i].text} / ${boxes[j].text}`);
+      }
+    return found;
+  });
+}
+
+// Every place and transition carries its id and its meaning, and no two labels overlap.
+async function checkNetLabels(page, places, transitions) {
+  const labels = await page.$$eval("#net .label", (ls) => ls.map((l) => l.textContent));
+  if (labels.length !== places + transitions) fail(`${labels.length} net labels for ${places + transitions} nodes`);
+  const p2 = await page.textContent('#net .place[data-id="P2"] .label');
+  if (!/^P2.*search/i.test(p2)) fail(`P2's label does not say what it is: ${p2}`);
+  const overlaps = await overlappingLabels(page, "#net .label");
+  if (overlaps.length) fail(`net labels overlap: ${overlaps.slice(0, 5).join("; ")}`);
+}
+
+async function checkArenaLabels(page) {
+  const overlaps = await overlappingLabels(page, "#arena text, #arena-legend li, #path-legend .path-key");
+  if (overlaps.length) fail(`arena labels overlap: ${overlaps.slice(0, 5).join("; ")}`);
+}
+
 async function run() {
   await waitForServer();
   browser = await chromium.launch({
@@ -56,7 +88,18 @@ async function run() {
   await page.waitForFunction(() => document.querySelectorAll("#net .place").length === 22);
   await page.waitForFunction(() => document.querySelectorAll("#arena .obstacle").length === 2);
   if ((await page.textContent("#place")) !== "P1") fail("the mission does not start in P1");
-  await page.screenshot({ path: `${artifacts}/01-loaded.png` });
+  // The robust net: labelled, laid out without overlaps; T1 (P1 → P2) enabled by the marking,
+  // and its guard shown with the values of its variables.
+  await checkNetLabels(page, 22, 53);
+  await checkArenaLabels(page);
+  await page.waitForSelector('#net .transition.enabled[data-id="T1"]');
+  if (await page.$('#net .transition.enabled[data-id="T2"]')) fail("T2 is shown enabled without a token in P2");
+  await page.click('#net .transition[data-id="T2"] rect', { force: true });
+  await page.waitForFunction(() => /guard: target_visible.*now target_visible = 0/.test(document.querySelector("#net-detail").textContent));
+  // The time series: a real chart with its axes and legend.
+  for (const text of ["front IR (cm)", "target (px)", "FIS walk (cm)"])
+    if (!(await page.textContent("#series .u-legend")).includes(text)) fail(`the chart's legend lacks ${text}`);
+  await page.screenshot({ path: `${artifacts}/01-loaded.png`, fullPage: true });
 
   // Start: the token leaves P1 and the robot moves.
   const x0 = await page.getAttribute("#arena .robot", "data-x");
@@ -71,7 +114,12 @@ async function run() {
     await sleep(100);
   }
   if (visited.size < 2) fail(`the token did not move through the places in 40 s: ${[...visited]}`);
-  await page.screenshot({ path: `${artifacts}/02-running.png` });
+  // The map mission's own map is drawn under the arena; the path is coloured by place.
+  await page.waitForFunction(() => (document.querySelector("#arena image.map")?.getAttribute("href") ?? "").startsWith("data:image/png"),
+    null, { timeout: 20000 });
+  await page.waitForSelector("#path-legend .path-key");
+  await checkArenaLabels(page);
+  await page.screenshot({ path: `${artifacts}/02-running.png`, fullPage: true });
 
   // Pause: nothing moves; step: one cycle.
   await page.click("#pause");
@@ -96,7 +144,7 @@ async function run() {
     document.querySelector('#net .place[data-id="P2"]').classList.contains("marked"));
   await page.waitForFunction(() => document.querySelector("#place").textContent === "P2");
   await page.waitForFunction(() => document.querySelector("#events").textContent.includes("T1: P1 → P2"));
-  await page.screenshot({ path: `${artifacts}/03-fired-T1.png` });
+  await page.screenshot({ path: `${artifacts}/03-fired-T1.png`, fullPage: true });
   // A transition that is not enabled: the page says so.
   await page.selectOption("#transition", "T9");
   await page.click("#fire");
@@ -107,7 +155,7 @@ async function run() {
   await page.click("#step");
   await page.waitForFunction(() =>
     document.querySelector('#net .place[data-id="P11"]').classList.contains("marked"));
-  await page.screenshot({ path: `${artifacts}/04-fallen.png` });
+  await page.screenshot({ path: `${artifacts}/04-fallen.png`, fullPage: true });
 
   // Replay a run log of another world: scrub to its start and to its end.
   const log = `${artifacts}/replayed.log`;
@@ -120,14 +168,39 @@ async function run() {
   const cycles = Number(await page.getAttribute("#scrub", "max")) + 1;
   if (cycles < 20) fail(`the replayed log has only ${cycles} cycles`);
   if (!(await page.textContent("#events")).includes("T10")) fail("the replay's end is not the knock-down");
-  await page.screenshot({ path: `${artifacts}/05-replay-end.png` });
+  await page.screenshot({ path: `${artifacts}/05-replay-end.png`, fullPage: true });
   await page.$eval("#scrub", (e) => { e.value = "0"; e.dispatchEvent(new Event("input")); });
   await page.waitForFunction(() => document.querySelector("#replay-status").textContent.startsWith("replaying: cycle 1 "));
   if ((await page.textContent("#events")).includes("T10")) fail("scrubbing back did not rewind");
-  await page.screenshot({ path: `${artifacts}/06-replay-start.png` });
+  await page.screenshot({ path: `${artifacts}/06-replay-start.png`, fullPage: true });
   await page.click("#live");
   await page.waitForFunction(() => document.querySelector("#replay-status").textContent === "live");
   if (errors.length) fail(`page errors: ${errors.join("; ")}`);
+  await paperNet(page);
+}
+
+// The paper's mission in the cluttered arena, fast: its net laid out and labelled, and the
+// collisions its wall follower makes marked in the arena and listed among the events.
+async function paperNet(page) {
+  const paperPort = port + 1;
+  const paper = spawn(binary, ["serve", "--port", String(paperPort), "--assets", resolve(here, "../dist"),
+    "--mission", "paper", "--world", "cluttered", "--seed", "3", "--speed", "1000", "--start"],
+    { stdio: ["ignore", "inherit", "inherit"] });
+  try {
+    for (let i = 0; i < 100; ++i) {
+      try { if ((await fetch(`http://127.0.0.1:${paperPort}/api/state`)).ok) break; } catch {}
+      await sleep(100);
+    }
+    await page.goto(`http://127.0.0.1:${paperPort}/`);
+    await page.waitForFunction(() => document.querySelectorAll("#net .place").length === 10);
+    await checkNetLabels(page, 10, 14);
+    await page.waitForSelector("#arena .collision", { timeout: 60000 });
+    await page.waitForFunction(() => document.querySelector("#events").textContent.includes("collision"));
+    await checkArenaLabels(page);
+    await page.screenshot({ path: `${artifacts}/07-paper-net-collisions.png`, fullPage: true });
+  } finally {
+    paper.kill("SIGTERM");
+  }
 }
 
 try {

@@ -4,6 +4,8 @@ export interface NetNode {
   id: string;
   name: string;
   position?: [number, number];
+  activity?: string; // a place's activity (docs/supervisor.md)
+  guard?: string; // a transition's guard, as the mission file writes it
 }
 export interface Net {
   name: string;
@@ -36,6 +38,7 @@ export interface CycleState {
   fired?: string | null;
   fis?: { inputs: number[]; activation: number[]; action: string; walk_cm: number; rules?: number[] };
   link?: Record<string, number>;
+  commands?: { motion: string; bumped?: boolean; fell?: boolean; angle_deg?: number }[];
 }
 export interface State {
   sequence: number;
@@ -44,6 +47,16 @@ export interface State {
   running: boolean;
   speed: number;
   world: string;
+  map?: RobotMap | null;
+}
+// The robot's own map (docs/monitor.md): one character a cell, rows from the lowest.
+export interface RobotMap {
+  cell_m: number;
+  frame: [number, number, number];
+  corner: [number, number];
+  columns: number;
+  rows: number;
+  cells: string;
 }
 
 async function json<T>(response: Response): Promise<T> {

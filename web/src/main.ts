@@ -9,7 +9,9 @@ import {
   getWorld,
   type CycleState,
   type Net,
+  type NetNode,
   type State,
+  type World,
 } from "./api";
 import { ArenaView } from "./arena_view";
 import { FisView } from "./fis_view";
@@ -53,8 +55,9 @@ function keepWorldSelected(world: string) {
 async function main() {
   const [net, world, first] = await Promise.all([getNet(), getWorld(), getState()]);
   const netView = new NetView($<HTMLElement>("net") as unknown as SVGSVGElement, net);
-  let arena = new ArenaView($<HTMLElement>("arena") as unknown as SVGSVGElement, world);
-  const series = new SeriesView($<HTMLCanvasElement>("series"));
+  const newArena = (svg: SVGSVGElement, w: World) => new ArenaView(svg, w, showPathLegend);
+  let arena = newArena($<HTMLElement>("arena") as unknown as SVGSVGElement, world);
+  const series = new SeriesView($("series"));
   const fis = new FisView($("fis"));
   const events = $<HTMLOListElement>("events");
   const select = $<HTMLSelectElement>("transition");
@@ -62,10 +65,33 @@ async function main() {
   let lastSequence = 0;
   const moves = tokenMoves(net);
 
+  let latest: CycleState | undefined;
+  let selected: string | undefined; // the transition whose guard is shown
+  const showDetail = () => {
+    const t = net.transitions.find((n) => n.id === selected);
+    if (!t || !latest) return;
+    $("net-detail").replaceChildren(...transitionDetail(t, latest, netView.enabled().includes(t.id)));
+  };
+  $("net").addEventListener("click", (e) => {
+    const g = (e.target as Element).closest(".transition") as SVGGElement | null;
+    if (!g?.dataset.id) return;
+    selected = g.dataset.id;
+    showDetail();
+  });
+  let linkLosses = 0;
+  const event = (text: string, kind: string) => {
+    const li = document.createElement("li");
+    li.textContent = text;
+    li.className = kind;
+    events.prepend(li);
+    while (events.children.length > 200) events.lastChild?.remove();
+  };
   const show = (s: CycleState, running?: boolean) => {
+    latest = s;
     netView.update(s.marking ?? net.initial_marking, s.fired);
     arena.update(s);
-    series.push(s.variables);
+    series.push(s);
+    showDetail();
     fis.update(s);
     showLink(s.link);
     // The header names what the net shows: the places marked after this cycle's firing (the
@@ -73,12 +99,14 @@ async function main() {
     $("place").textContent = s.marking ? markedPlaces(s.marking) : s.place ?? "–";
     $("cycle").textContent = String(s.cycle);
     $("time").textContent = (s.time_s ?? 0).toFixed(1);
-    if (s.fired) {
-      const li = document.createElement("li");
-      li.textContent = `cycle ${s.cycle}: ${s.fired}: ${moves.get(s.fired) ?? "?"}`;
-      events.prepend(li);
-      while (events.children.length > 200) events.lastChild?.remove();
+    if (s.fired) event(`cycle ${s.cycle}: ${s.fired}: ${moves.get(s.fired) ?? "?"}`, "fired");
+    for (const c of s.commands ?? []) {
+      if (c.bumped) event(`cycle ${s.cycle}: collision (${c.motion.replaceAll("_", " ")})`, "collision");
+      if (c.fell) event(`cycle ${s.cycle}: fall (${c.motion.replaceAll("_", " ")})`, "fall");
     }
+    const losses = s.link?.link_losses ?? 0;
+    if (losses > linkLosses) event(`cycle ${s.cycle}: link lost (${losses} in all)`, "link");
+    linkLosses = losses;
     if (running !== undefined) setRunning(running);
   };
   // Over a link: its statistics (docs/protocol.md), the most telling first.
@@ -143,14 +171,17 @@ async function main() {
   const scrub = $<HTMLInputElement>("scrub");
   const fresh = async (worldName?: string) => {
     arenaSvg.replaceChildren();
-    arena = new ArenaView(arenaSvg, await getWorld(worldName));
+    arena = newArena(arenaSvg, await getWorld(worldName));
     series.clear();
     events.replaceChildren();
+    linkLosses = 0;
   };
   const drawUpTo = async (k: number) => {
     if (!replaying) return;
     await fresh(replayWorld);
     for (let i = 0; i <= k && i < replaying.length; ++i) show(replaying[i]);
+    series.setAll(replaying); // the whole run, the scrubbed cycle marked
+    series.mark(replaying[k]?.time_s ?? null);
     $("replay-status").textContent = `replaying: cycle ${replaying[k]?.cycle ?? 0} of ${replaying.length}`;
     $("world").textContent = `${replayWorld ?? "?"} (log)`;
   };
@@ -189,11 +220,54 @@ async function main() {
     const w = await getWorld();
     const svg = $<HTMLElement>("arena") as unknown as SVGSVGElement;
     svg.replaceChildren();
-    arena = new ArenaView(svg, w);
+    arena = newArena(svg, w);
     series.clear();
     events.replaceChildren();
+    linkLosses = 0;
     showState(await getState());
   };
+
+  // The robot's map is in /api/state only (it is large for the event stream): fetched once a
+  // second while live.
+  setInterval(async () => {
+    if (replaying || document.hidden) return;
+    try {
+      arena.setMap((await getState()).map);
+    } catch {
+      // the next tick tries again; the stream's own error shows a lost server
+    }
+  }, 1000);
+}
+
+// Which place each path colour stands for, in the order they were first marked.
+function showPathLegend(colours: Map<string, string>) {
+  const items = [...colours].map(([place, colour]) => {
+    const span = document.createElement("span");
+    span.className = "path-key";
+    span.dataset.place = place;
+    span.style.setProperty("--colour", colour);
+    span.textContent = place;
+    return span;
+  });
+  $("path-legend").replaceChildren("path by place: ", ...items);
+}
+
+// A transition's guard with the current value of each variable in it, and whether the tokens
+// enable it (a guard that holds fires only an enabled transition).
+function transitionDetail(t: NetNode, s: CycleState, enabled: boolean): Node[] {
+  const guard = t.guard || "true";
+  const names = [...new Set(guard.match(/[A-Za-z_][A-Za-z_0-9]*/g) ?? [])];
+  const values = names
+    .filter((n) => s.variables && n in s.variables)
+    .map((n) => `${n} = ${Number(s.variables![n].toFixed(3))}`);
+  const head = document.createElement("b");
+  head.textContent = `${t.id}: ${t.name}`;
+  const rest = document.createTextNode(
+    ` — guard: ${guard}${values.length ? ` (now ${values.join(", ")})` : ""} — ${
+      enabled ? "enabled by the marking" : "not enabled: an input place lacks tokens"
+    }`,
+  );
+  return [head, rest];
 }
 
 main().catch((err) => {

@@ -213,11 +213,18 @@ std::string LiveMission::net_json() const {
     return o;
   };
   j["places"] = nlohmann::json::array();
-  for (std::size_t p = 0; p < net.place_count(); ++p) j["places"].push_back(node(net.place(p)));
+  const auto& supervisor = run_->supervisor();
+  for (std::size_t p = 0; p < net.place_count(); ++p) {
+    auto o = node(net.place(p));
+    o["activity"] = supervisor.activity_name(p);
+    j["places"].push_back(o);
+  }
   j["transitions"] = nlohmann::json::array();
   j["arcs"] = nlohmann::json::array();
   for (std::size_t t = 0; t < net.transition_count(); ++t) {
-    j["transitions"].push_back(node(net.transition(t)));
+    auto o = node(net.transition(t));
+    o["guard"] = supervisor.guard_text(t);
+    j["transitions"].push_back(o);
     for (const auto& a : net.pre(t))
       j["arcs"].push_back(
           {{"from", net.place(a.place).id}, {"to", net.transition(t).id}, {"weight", a.weight}});

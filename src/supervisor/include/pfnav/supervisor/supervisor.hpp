@@ -48,6 +48,9 @@ class Supervisor {
   int cycles() const { return cycles_; }
   // The first marked place with an activity (the net's "current activity").
   std::size_t current_place() const;
+  // What the mission bound: a place's activity name, a transition's guard as written.
+  const std::string& activity_name(std::size_t place) const { return activity_name_.at(place); }
+  const std::string& guard_text(std::size_t transition) const { return guard_text_.at(transition); }
 
  private:
   void enter(std::size_t place);
