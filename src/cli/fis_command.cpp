@@ -14,6 +14,7 @@
 #include "pfnav/fuzzy/fll.hpp"
 #include "pfnav/fuzzy/formats.hpp"
 #include "pfnav/fuzzy/plot.hpp"
+#include "pfnav/fuzzy/surface.hpp"
 
 namespace pfnav::cli {
 
@@ -346,20 +347,68 @@ void add_fis_convert(CLI::App* fis, int& exit_code) {
   });
 }
 
+// "NAME=VALUE" for --at: an input held at a value on the surface.
+std::pair<std::string, double> held_input(const std::string& text) {
+  const auto eq = text.find('=');
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    if (eq != std::string::npos && eq > 0) value = std::stod(text.substr(eq + 1), &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (eq == std::string::npos || eq == 0 || used == 0 || eq + 1 + used != text.size() ||
+      !std::isfinite(value))
+    throw InputError(Diagnostic{"--at", {}, "usage", "'" + text + "' is not NAME=NUMBER", {}});
+  return {text.substr(0, eq), value};
+}
+
 void add_fis_plot(CLI::App* fis, int& exit_code) {
-  auto plot_model = std::make_shared<std::string>();
-  auto plot_file = std::make_shared<std::string>();
+  struct Options {
+    std::string model, file;
+    bool surface = false;
+    fuzzy::SurfaceSpec spec;
+    std::vector<std::string> at;
+  };
+  auto o = std::make_shared<Options>();
   auto* plot = fis->add_subcommand(
-      "plot", "Draw the membership functions of every variable and the rule table as SVG.");
-  plot->add_option("model", *plot_model, "the FIS: an FLL, FIS (MATLAB) or FCL file")
+      "plot",
+      "Draw the membership functions of every variable and the rule table as SVG, or with "
+      "--surface the control surface: one output over two inputs (a heat map).");
+  plot->add_option("model", o->model, "the FIS: an FLL, FIS (MATLAB) or FCL file")
       ->required()
       ->check(CLI::ExistingFile);
-  plot->add_option("--svg", *plot_file, "the SVG file to write")->required();
-  plot->callback([plot_model, plot_file, &exit_code] {
-    const auto svg = fuzzy::plot_svg(fuzzy::read_model_file(*plot_model));
-    std::ofstream out(*plot_file, std::ios::binary);
+  plot->add_option("--svg", o->file, "the SVG file to write")->required();
+  plot->add_flag("--surface", o->surface, "draw the control surface instead");
+  plot->add_option("--x", o->spec.x, "the surface's horizontal input (default: the first)");
+  plot->add_option("--y", o->spec.y, "the surface's vertical input (default: the second)");
+  plot->add_option("--output", o->spec.output, "the output drawn (default: the first)");
+  plot->add_option("--at", o->at,
+                   "NAME=VALUE: hold another input at a value (default: its range's middle); "
+                   "repeatable");
+  plot->add_option("--resolution", o->spec.columns, "samples along each axis")
+      ->check(CLI::Range(2, 400))
+      ->default_val(56);
+  plot->callback([o, &exit_code] {
+    const auto engine = fuzzy::read_model_file(o->model);
+    std::string svg;
+    if (o->surface) {
+      for (const auto& a : o->at) o->spec.at.push_back(held_input(a));
+      o->spec.rows = o->spec.columns;
+      svg = fuzzy::surface_svg(engine, fuzzy::sample_surface(engine, o->spec, o->model));
+    } else {
+      if (!o->at.empty() || !o->spec.x.empty() || !o->spec.y.empty() || !o->spec.output.empty())
+        throw InputError(Diagnostic{"fis plot",
+                                    {},
+                                    "usage",
+                                    "--x, --y, --output and --at draw a surface: add --surface",
+                                    {}});
+      svg = fuzzy::plot_svg(engine);
+    }
+    std::ofstream out(o->file, std::ios::binary);
     out << svg;
-    if (!out) throw InputError(Diagnostic{*plot_file, {}, "io", "cannot write file", {}});
+    if (!out) throw InputError(Diagnostic{o->file, {}, "io", "cannot write file", {}});
+    std::printf("wrote %s\n", o->file.c_str());
     exit_code = kExitOk;
   });
 }

@@ -1,5 +1,5 @@
 find_package(muparser REQUIRED)
-add_library(pfnav_fuzzy src/term_kinds.cpp src/operators.cpp src/fll_reader.cpp src/fll_writer.cpp
+add_library(pfnav_fuzzy src/term_kinds.cpp src/operators.cpp src/fll_reader.cpp src/fll_writer.cpp src/surface.cpp
                         src/evaluator.cpp src/evaluator_compile.cpp src/fld_table.cpp
                         src/compiled_engine.cpp src/compiled_kernels.cpp src/kernel_path.cpp
                         src/plot.cpp

@@ -11,7 +11,7 @@ add_custom_command(
           "${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake"
   DEPENDS ${PFNAV_WEB_DIST_FILES} "${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake"
   COMMENT "Embedding the dashboard (web/dist)")
-add_library(pfnav_monitor src/live_mission.cpp src/server.cpp "${PFNAV_EMBEDDED}")
+add_library(pfnav_monitor src/live_mission.cpp src/fis_json.cpp src/server.cpp "${PFNAV_EMBEDDED}")
 pfnav_module(pfnav_monitor monitor)
 target_link_libraries(pfnav_monitor PUBLIC pfnav::simulation
                                     PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)

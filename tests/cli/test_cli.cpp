@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -110,6 +111,26 @@ TEST(Cli, DotFileIsWritten) {
   std::string first;
   std::getline(in, first);
   EXPECT_EQ(first, "digraph \"furlan2017-supervisor\" {");
+}
+
+TEST(Cli, FisPlotDrawsTheControlSurfaceAndSaysWhere) {
+  const std::string fll = std::string(PFNAV_SOURCE_DIR) + "/models/wall-follower.fll";
+  const auto svg = ::testing::TempDir() + "/surface_" + std::to_string(getpid()) + ".svg";
+  const auto r = run("fis plot " + fll + " --surface --output walk --at right=130 --svg " + svg);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "wrote " + svg + "\n");
+  std::ifstream in(svg);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("walk over front × left"), std::string::npos);
+  EXPECT_NE(text.find("held: right = 130"), std::string::npos);
+  const auto bad = run("fis plot " + fll + " --surface --at right=far --svg " + svg);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("'right=far' is not NAME=NUMBER"), std::string::npos) << bad.err;
+  const auto axis = run("fis plot " + fll + " --surface --at front=50 --svg " + svg);
+  EXPECT_EQ(axis.exit_code, 2);
+  EXPECT_NE(axis.err.find("input 'front' is an axis of the surface"), std::string::npos)
+      << axis.err;
+  EXPECT_EQ(run("fis plot " + fll + " --output walk --svg " + svg).exit_code, 2);  // not --surface
 }
 
 TEST(Cli, FirePrintsTheStateEquation) {

@@ -1,5 +1,5 @@
 add_executable(fuzzy_tests test_fll.cpp test_conformance.cpp test_oracle.cpp test_wall_follower.cpp
-                           test_compiled.cpp test_formats.cpp test_random_engines.cpp
+                           test_compiled.cpp test_formats.cpp test_random_engines.cpp test_surface.cpp
                            ${PROJECT_SOURCE_DIR}/tests/support/random_fis.cpp)
 target_link_libraries(fuzzy_tests PRIVATE pfnav::fuzzy GTest::gtest_main)
 target_include_directories(fuzzy_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -39,6 +39,20 @@ TEST(MonitorApi, TheNetHasItsPlacesTransitionsAndArcs) {
   EXPECT_EQ(net["places"][1]["activity"], "search");
   EXPECT_NE(net["transitions"][1]["guard"].get<std::string>().find("target_visible"),
             std::string::npos);
+  // The FIS for the dashboard: the rules' text in the log's order, sampled memberships, the
+  // control surfaces (action and walk over front × left at five values of right).
+  const auto fis = json::parse(c.Get("/api/fis")->body);
+  ASSERT_EQ(fis["rules"].size(), 36u);
+  EXPECT_EQ(fis["rules"][0].get<std::string>().rfind("if front is", 0), 0u);
+  EXPECT_EQ(fis["inputs"][0]["name"], "front");
+  EXPECT_EQ(fis["inputs"][0]["terms"][0]["membership"].size(), 111u);
+  EXPECT_DOUBLE_EQ(fis["inputs"][0]["terms"][0]["membership"][0].get<double>(),
+                   1.0);  // VeryClose at 20
+  EXPECT_TRUE(fis["outputs"][0]["categorical"].get<bool>());
+  ASSERT_EQ(fis["surfaces"].size(), 10u);
+  EXPECT_EQ(fis["surfaces"][0]["values"].size(), 32u * 32u);
+  EXPECT_EQ(fis["surfaces"][9]["output"], "walk");
+  EXPECT_DOUBLE_EQ(fis["surfaces"][4]["held"]["right"].get<double>(), 130.0);
   const auto world = json::parse(c.Get("/api/world")->body);
   EXPECT_EQ(world["name"], "config1");
   EXPECT_DOUBLE_EQ(world["width"].get<double>(), 2.0);

@@ -99,6 +99,13 @@ async function run() {
   // The time series: a real chart with its axes and legend.
   for (const text of ["front IR (cm)", "target (px)", "FIS walk (cm)"])
     if (!(await page.textContent("#series .u-legend")).includes(text)) fail(`the chart's legend lacks ${text}`);
+  // The FIS panel: each rule's text, each input's term degrees, the control surface.
+  const rules = await page.$$eval("#fis .rule-list li", (ls) => ls.map((l) => l.textContent));
+  if (rules.length !== 36 || !rules.every((r) => /^if front is \w+ and left is \w+ and right is \w+ then action is \w+/.test(r)))
+    fail(`the FIS panel does not list the 36 rules as text: ${rules.slice(0, 2)}`);
+  if (!/front: \w+ \d\.\d\d/.test(await page.textContent("#fis .fis-terms"))) fail("no term degrees in the FIS panel");
+  if (!(await page.textContent("#fis .surface-note")).includes("action over front (→) × left (↑), right ="))
+    fail("the control surface does not say what it shows");
   await page.screenshot({ path: `${artifacts}/01-loaded.png`, fullPage: true });
 
   // Start: the token leaves P1 and the robot moves.
@@ -194,6 +201,8 @@ async function paperNet(page) {
     await page.goto(`http://127.0.0.1:${paperPort}/`);
     await page.waitForFunction(() => document.querySelectorAll("#net .place").length === 10);
     await checkNetLabels(page, 10, 14);
+    // The paper's wall follower runs its FIS: the rules that fire are shown active.
+    await page.waitForSelector("#fis .rule-list li.active", { timeout: 30000 });
     await page.waitForSelector("#arena .collision", { timeout: 60000 });
     await page.waitForFunction(() => document.querySelector("#events").textContent.includes("collision"));
     await checkArenaLabels(page);

@@ -59,6 +59,34 @@ export interface RobotMap {
   cells: string;
 }
 
+// The mission's FIS (GET /api/fis).
+export interface FisVariable {
+  name: string;
+  description: string;
+  range?: [number, number];
+  terms: { name: string; membership?: number[] }[];
+  categorical?: boolean;
+}
+export interface FisSurface {
+  x: string;
+  y: string;
+  output: string;
+  columns: number;
+  rows: number;
+  x_range: [number, number];
+  y_range: [number, number];
+  values: (number | null)[];
+  held?: Record<string, number>;
+}
+export interface Fis {
+  name: string;
+  description: string;
+  inputs: FisVariable[];
+  outputs: FisVariable[];
+  rules: string[];
+  surfaces: FisSurface[];
+}
+
 async function json<T>(response: Response): Promise<T> {
   const body = await response.json();
   if (!response.ok) throw new Error(body.error ?? `HTTP ${response.status}`);
@@ -77,6 +105,7 @@ export const getWorld = (name?: string) =>
   read(name ? `/api/world?name=${encodeURIComponent(name)}` : "/api/world").then((r) =>
     json<World>(r),
   );
+export const getFis = () => read("/api/fis").then((r) => json<Fis>(r));
 export const getState = () => read("/api/state").then((r) => json<State>(r));
 export const eventsUrl = () =>
   token ? `/api/events?token=${encodeURIComponent(token)}` : "/api/events";

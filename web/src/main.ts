@@ -4,6 +4,7 @@ import "./style.css";
 import {
   control,
   eventsUrl,
+  getFis,
   getNet,
   getState,
   getWorld,
@@ -53,12 +54,12 @@ function keepWorldSelected(world: string) {
 }
 
 async function main() {
-  const [net, world, first] = await Promise.all([getNet(), getWorld(), getState()]);
+  const [net, world, first, fisModel] = await Promise.all([getNet(), getWorld(), getState(), getFis()]);
   const netView = new NetView($<HTMLElement>("net") as unknown as SVGSVGElement, net);
   const newArena = (svg: SVGSVGElement, w: World) => new ArenaView(svg, w, showPathLegend);
   let arena = newArena($<HTMLElement>("arena") as unknown as SVGSVGElement, world);
   const series = new SeriesView($("series"));
-  const fis = new FisView($("fis"));
+  const fis = new FisView($("fis"), fisModel);
   const events = $<HTMLOListElement>("events");
   const select = $<HTMLSelectElement>("transition");
   for (const t of net.transitions) select.add(new Option(`${t.id} — ${t.name}`, t.id));

@@ -7,59 +7,21 @@
 #include <sstream>
 
 #include "pfnav/fuzzy/operators.hpp"
+#include "svg_text.hpp"
 
 namespace pfnav::fuzzy {
 
 namespace {
 
+using svg::esc;
+using svg::label;
+using svg::num;
+using svg::round_ticks;
+
 constexpr double kWidth = 720, kPanel = 185, kLeft = 60, kPlotW = 600, kPlotH = 110;
 constexpr double kHeader = 44;  // the engine's name and description
 constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
                                     "#9467bd", "#8c564b", "#e377c2", "#17becf"};
-
-std::string esc(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
-  }
-  return out;
-}
-
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f", v);
-  return b;
-}
-
-std::string label(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
-
-// Round tick values over [lo, hi]: steps of 1, 2 or 5 times a power of ten, about six of them.
-std::vector<double> round_ticks(double lo, double hi) {
-  const double raw = (hi - lo) / 6;
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = power;
-  for (const double k : {1.0, 2.0, 5.0, 10.0}) {
-    step = k * power;
-    if (step >= raw) break;
-  }
-  std::vector<double> ticks;
-  for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step)
-    ticks.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
-  return ticks;
-}
 
 // One panel: axes with round ticks and their labels, and each term's curve (or spike for a
 // singleton).
@@ -205,20 +167,14 @@ std::string plot_svg(const Engine& e) {
     top += kPanel;
   }
   for (const auto& b : e.rule_blocks) rule_table(body, top, e, b);
-  std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\""
-    << num(top + 10) << "\" viewBox=\"0 0 " << kWidth << ' ' << num(top + 10)
-    << "\" font-family=\"Helvetica, Arial, sans-serif\">\n"
-    << "<style>.title{font-size:14px;font-weight:bold}.tick{font-size:10px;text-anchor:middle;fill:"
-       "#555}"
-       ".axis{stroke:#333;stroke-width:1}.term{font-size:11px;text-anchor:middle}"
-       ".heading{font-size:16px;font-weight:bold}.axislabel{font-size:11px;text-anchor:middle;fill:"
-       "#333}"
-       ".head{font-size:11px;font-weight:bold}.rule{font-size:10px}.cell{fill:#f4f4f4;stroke:#ccc}<"
-       "/style>\n"
-    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-    << body.str() << "</svg>\n";
-  return o.str();
+  return svg::document(
+      kWidth, top + 10,
+      ".title{font-size:14px;font-weight:bold}.tick{font-size:10px;text-anchor:middle;fill:#555}"
+      ".axis{stroke:#333;stroke-width:1}.term{font-size:11px;text-anchor:middle}"
+      ".heading{font-size:16px;font-weight:bold}.axislabel{font-size:11px;text-anchor:middle;"
+      "fill:#333}.head{font-size:11px;font-weight:bold}.rule{font-size:10px}"
+      ".cell{fill:#f4f4f4;stroke:#ccc}",
+      body.str());
 }
 
 }  // namespace pfnav::fuzzy

@@ -243,6 +243,15 @@ std::string LiveMission::summary_json() const {
   return supervisor::run_json(run_->result());
 }
 
+std::string LiveMission::fis_json() const {
+  fuzzy::Engine engine;
+  {
+    std::lock_guard lock(run_mutex_);
+    engine = run_->fis();
+  }
+  return monitor::fis_json(engine);  // sampled outside the lock: the loop keeps running
+}
+
 std::string LiveMission::map_json() const {
   std::lock_guard lock(run_mutex_);
   return run_->map_json();

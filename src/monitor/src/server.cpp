@@ -309,6 +309,9 @@ void MonitorServer::add_read_routes() {
   s.Get("/api/net", [this](const httplib::Request&, httplib::Response& res) {
     res.set_content(mission_.net_json(), "application/json");
   });
+  s.Get("/api/fis", [this](const httplib::Request&, httplib::Response& res) {
+    res.set_content(mission_.fis_json(), "application/json");
+  });
   s.Get("/api/world", [this](const httplib::Request& req, httplib::Response& res) {
     if (!req.has_param("name")) return res.set_content(mission_.world_json(), "application/json");
     const auto file = world_file(req.get_param_value("name"));  // another, for a replayed log

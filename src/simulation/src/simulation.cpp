@@ -422,6 +422,9 @@ const Supervisor& MissionRun::supervisor() const {
 const world::World& MissionRun::world() const {
   return impl_->setup.world;
 }
+const fuzzy::Engine& MissionRun::fis() const {
+  return impl_->models.navigator.fis().engine();
+}
 std::string MissionRun::state_json() const {
   return impl_->state_json();
 }

@@ -25,6 +25,8 @@ struct Published {
 
 // A world as the monitor API gives it (GET /api/world).
 std::string world_json(const world::World& w);
+// The dashboard's view of a FIS (/api/fis; LiveMission::fis_json).
+std::string fis_json(const fuzzy::Engine& e);
 
 class LiveMission {
  public:
@@ -66,6 +68,11 @@ class LiveMission {
   std::string net_json() const;
   std::string summary_json() const;
   std::string world_name() const;
+  // The mission's FIS for the dashboard (docs/monitor.md, /api/fis): its variables with each
+  // term's membership sampled over the range, its rules' text in the order of the log's
+  // `fis.rules`, and control surfaces of each output over the first two inputs at five values
+  // of the third.
+  std::string fis_json() const;
   // The robot's map now (MissionRun::map_json): "null" without one.
   std::string map_json() const;
   // The arena: {"name", "width", "height", "obstacles": [[[x, y], ...]], "target", "start"}.

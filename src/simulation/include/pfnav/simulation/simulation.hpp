@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "pfnav/fuzzy/engine.hpp"
 #include "pfnav/mapping/mapper.hpp"
 #include "pfnav/robot/body_params.hpp"
 #include "pfnav/robot/simulated_robot.hpp"
@@ -109,6 +110,8 @@ class MissionRun {
   double time_s() const;     // the robot's clock (cheap: result() copies the whole path)
   const Supervisor& supervisor() const;
   const world::World& world() const;
+  // The mission's FIS (the wall follower's), as read.
+  const fuzzy::Engine& fis() const;
   // The last cycle as a JSON object with the keys of a log line (docs/cli.md).
   std::string state_json() const;
   // The robot's map now, compact (the monitor's /api/state "map"; docs/monitor.md): the part of
