@@ -37,6 +37,7 @@ TEST(MonitorApi, TheNetHasItsPlacesTransitionsAndArcs) {
   // What the mission bound, for the dashboard's "why is this not firing": P2 searches, T2's
   // guard is the text of the mission file.
   EXPECT_EQ(net["places"][1]["activity"], "search");
+  EXPECT_EQ(net["places"][1]["color"].get<std::string>().size(), 7u);  // "#rrggbb", as the SVG's
   EXPECT_NE(net["transitions"][1]["guard"].get<std::string>().find("target_visible"),
             std::string::npos);
   // The FIS for the dashboard: the rules' text in the log's order, sampled memberships, the

@@ -111,6 +111,25 @@ TEST(MapNavigation, TheMapIsServedOneCharacterACell) {
   const int r = static_cast<int>(std::floor(-corner[1].get<double>() / 0.04));
   const char at_start = cells[static_cast<std::size_t>(r * j["columns"].get<int>() + c)];
   EXPECT_TRUE(at_start == '.' || at_start == ',') << at_start;
+  // The exploration goals are free cells of the box; the plan is a chain of neighbouring cells.
+  ASSERT_FALSE(j.at("goals").empty());
+  for (const auto& goal : j["goals"]) {
+    const int gc = goal[0].get<int>(), gr = goal[1].get<int>();
+    ASSERT_TRUE(gc >= 0 && gr >= 0 && gc < j["columns"].get<int>() && gr < j["rows"].get<int>());
+    const char cell = cells[static_cast<std::size_t>(gr * j["columns"].get<int>() + gc)];
+    EXPECT_TRUE(cell == '.' || cell == ',') << cell;
+  }
+  const auto& plan = j.at("plan");
+  for (std::size_t k = 1; k < plan.size(); ++k)
+    EXPECT_LE(std::hypot(plan[k][0].get<double>() - plan[k - 1][0].get<double>(),
+                         plan[k][1].get<double>() - plan[k - 1][1].get<double>()),
+              0.04 * std::sqrt(2.0) + 1e-9);
+  // Serving the map changes nothing in the run: the same steps after it as without.
+  MissionRun twin(o);
+  for (int k = 0; k < 40 && twin.step(); ++k) {
+  }
+  for (int k = 0; k < 20 && run.step() && twin.step(); ++k)
+    EXPECT_EQ(run.state_json(), twin.state_json());
   RunOptions robust;
   robust.mission = "robust";
   EXPECT_EQ(MissionRun(robust).map_json(), "null");

@@ -5,6 +5,7 @@ export interface NetNode {
   name: string;
   position?: [number, number];
   activity?: string; // a place's activity (docs/supervisor.md)
+  color?: string; // a place's colour on the trajectory SVG ("#rrggbb")
   guard?: string; // a transition's guard, as the mission file writes it
 }
 export interface Net {
@@ -57,6 +58,8 @@ export interface RobotMap {
   columns: number;
   rows: number;
   cells: string;
+  goals?: [number, number][]; // exploration goals, as (column, row) of the cells above
+  plan?: [number, number][]; // the path to the pursued goal, in the map's frame (goal first)
 }
 
 // The mission's FIS (GET /api/fis).

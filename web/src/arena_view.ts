@@ -18,6 +18,7 @@ const MAP_COLOURS: Record<string, [number, number, number, number]> = {
   ",": [110, 160, 230, 110],
   "#": [40, 40, 40, 200],
 };
+const GOAL_COLOUR = [255, 160, 40, 170]; // an exploration goal (frontier or unsearched floor)
 
 export class ArenaView {
   private paths: SVGGElement;
@@ -26,19 +27,27 @@ export class ArenaView {
   private rays: { line: SVGLineElement; hit: SVGCircleElement }[];
   private fov: SVGPathElement;
   private mapImage: SVGImageElement;
+  private plan: SVGPolylineElement;
   private segment: { place: string; line: SVGPolylineElement; points: string[] } | null = null;
   private colours = new Map<string, string>();
   private onColours: (colours: Map<string, string>) => void;
   private collisions = 0;
   private falls = 0;
 
-  constructor(svg: SVGSVGElement, private world: World, onColours: (c: Map<string, string>) => void = () => {}) {
+  // `placeColours`: the trajectory SVG's colour of each place (/api/net), others from a palette.
+  constructor(
+    svg: SVGSVGElement,
+    private world: World,
+    onColours: (c: Map<string, string>) => void = () => {},
+    private placeColours: Map<string, string> = new Map(),
+  ) {
     this.onColours = onColours;
     svg.setAttribute("viewBox", `-0.05 -0.05 ${world.width + 0.1} ${world.height + 0.17}`);
     // World y grows upwards, SVG y downwards: one group flips it.
     const g = el("g", { transform: `translate(0 ${world.height}) scale(1 -1)` }, svg);
     el("rect", { x: 0, y: 0, width: world.width, height: world.height, class: "walls" }, g);
     this.mapImage = el("image", { class: "map", "image-rendering": "pixelated" }, g);
+    this.plan = el("polyline", { class: "plan" }, g);
     for (const o of world.obstacles)
       el("polygon", { points: o.map((p) => p.join(",")).join(" "), class: "obstacle" }, g);
     const t = world.target;
@@ -68,7 +77,7 @@ export class ArenaView {
   placeColour(place: string): string {
     let c = this.colours.get(place);
     if (!c) {
-      c = PALETTE[this.colours.size % PALETTE.length];
+      c = this.placeColours.get(place) ?? PALETTE[this.colours.size % PALETTE.length];
       this.colours.set(place, c);
       this.onColours(this.colours);
     }
@@ -145,6 +154,7 @@ export class ArenaView {
   setMap(m: RobotMap | null | undefined) {
     if (!m || !m.columns || !m.rows) {
       this.mapImage.removeAttribute("href");
+      this.plan.setAttribute("points", "");
       return;
     }
     const canvas = document.createElement("canvas");
@@ -154,15 +164,16 @@ export class ArenaView {
     if (!g) return;
     const image = g.createImageData(m.columns, m.rows);
     for (let k = 0; k < m.columns * m.rows; ++k) image.data.set(MAP_COLOURS[m.cells[k]] ?? MAP_COLOURS["?"], 4 * k);
+    for (const [c, r] of m.goals ?? []) image.data.set(GOAL_COLOUR, 4 * (r * m.columns + c));
     g.putImageData(image, 0, 0);
     const [fx, fy, fh] = m.frame;
     this.mapImage.setAttribute("href", canvas.toDataURL());
     this.mapImage.setAttribute("width", String(m.columns));
     this.mapImage.setAttribute("height", String(m.rows));
-    this.mapImage.setAttribute(
-      "transform",
-      `translate(${fx} ${fy}) rotate(${(fh * 180) / Math.PI}) translate(${m.corner[0]} ${m.corner[1]}) scale(${m.cell_m})`,
-    );
+    const frame = `translate(${fx} ${fy}) rotate(${(fh * 180) / Math.PI})`;
+    this.mapImage.setAttribute("transform", `${frame} translate(${m.corner[0]} ${m.corner[1]}) scale(${m.cell_m})`);
+    this.plan.setAttribute("transform", frame);
+    this.plan.setAttribute("points", (m.plan ?? []).map((p) => p.join(",")).join(" "));
   }
 
   // Dead reckoning starts at 0: put it at the world's start (linked robots have no true pose).

@@ -56,7 +56,8 @@ function keepWorldSelected(world: string) {
 async function main() {
   const [net, world, first, fisModel] = await Promise.all([getNet(), getWorld(), getState(), getFis()]);
   const netView = new NetView($<HTMLElement>("net") as unknown as SVGSVGElement, net);
-  const newArena = (svg: SVGSVGElement, w: World) => new ArenaView(svg, w, showPathLegend);
+  const placeColours = new Map(net.places.filter((p) => p.color).map((p) => [p.id, p.color!]));
+  const newArena = (svg: SVGSVGElement, w: World) => new ArenaView(svg, w, showPathLegend, placeColours);
   let arena = newArena($<HTMLElement>("arena") as unknown as SVGSVGElement, world);
   const series = new SeriesView($("series"));
   const fis = new FisView($("fis"), fisModel);

@@ -217,6 +217,9 @@ std::string LiveMission::net_json() const {
   for (std::size_t p = 0; p < net.place_count(); ++p) {
     auto o = node(net.place(p));
     o["activity"] = supervisor.activity_name(p);
+    const auto style = run_->place_styles().find(net.place(p).id);
+    if (style != run_->place_styles().end() && !style->second.color.empty())
+      o["color"] = style->second.color;  // the path's colour on the trajectory SVG
     j["places"].push_back(o);
   }
   j["transitions"] = nlohmann::json::array();

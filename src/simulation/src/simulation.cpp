@@ -30,7 +30,7 @@ const char* activity_color(const std::string& activity) {
   return it == kColors.end() ? "" : it->second;
 }
 
-std::map<std::string, PlaceStyle> place_styles(const MissionFile& m, const petri::Net& net) {
+std::map<std::string, PlaceStyle> styles_of_places(const MissionFile& m, const petri::Net& net) {
   std::map<std::string, PlaceStyle> styles;
   for (const auto& b : m.activities) {
     const auto p = net.find_place(b.place);
@@ -232,7 +232,7 @@ struct MissionRun::Impl {
     ctx.set_mission(models.mission, o.seed);
     if (o.oracle_map) give_true_map();
     supervisor = std::make_unique<Supervisor>(models.mission, ctx);
-    result.place_styles = place_styles(models.mission, supervisor->net());
+    result.place_styles = styles_of_places(models.mission, supervisor->net());
     if (!o.log_path.empty()) open_log();
     result.trajectory.push_back({where(), place_id()});
     state_place = supervisor->current_place();  // cycle 0: the initial marking, the first frame
@@ -422,6 +422,9 @@ const Supervisor& MissionRun::supervisor() const {
 const world::World& MissionRun::world() const {
   return impl_->setup.world;
 }
+const std::map<std::string, PlaceStyle>& MissionRun::place_styles() const {
+  return impl_->result.place_styles;
+}
 const fuzzy::Engine& MissionRun::fis() const {
   return impl_->models.navigator.fis().engine();
 }
@@ -458,6 +461,18 @@ std::string MissionRun::map_json() const {
     j["rows"] = 0;
   }
   j["cells"] = cells;
+  // The exploration goals and the path to the one pursued, as the last plan left them (read
+  // only: planning here would change the run).
+  const auto& planner = ctx.map->planner();
+  j["goals"] = nlohmann::json::array();
+  for (int r = box.lo_j; r <= box.hi_j; ++r)
+    for (int c = box.lo_i; c <= box.hi_i; ++c)
+      if (planner.start() >= 0 && planner.is_goal(g.at(c, r)))
+        j["goals"].push_back({c - box.lo_i, r - box.lo_j});
+  j["plan"] = nlohmann::json::array();
+  if (ctx.map_goal >= 0 && planner.reachable(ctx.map_goal))
+    for (int c = ctx.map_goal; c >= 0; c = planner.parent(c))
+      j["plan"].push_back({g.x_of(g.column(c)), g.y_of(g.row(c))});
   return j.dump();
 }
 

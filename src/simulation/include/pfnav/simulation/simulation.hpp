@@ -112,6 +112,8 @@ class MissionRun {
   const world::World& world() const;
   // The mission's FIS (the wall follower's), as read.
   const fuzzy::Engine& fis() const;
+  // Each place's colour and label on the trajectory pictures (RunResult::place_styles).
+  const std::map<std::string, PlaceStyle>& place_styles() const;
   // The last cycle as a JSON object with the keys of a log line (docs/cli.md).
   std::string state_json() const;
   // The robot's map now, compact (the monitor's /api/state "map"; docs/monitor.md): the part of
