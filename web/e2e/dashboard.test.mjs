@@ -96,6 +96,17 @@ async function run() {
   if (await page.$('#net .transition.enabled[data-id="T2"]')) fail("T2 is shown enabled without a token in P2");
   await page.click('#net .transition[data-id="T2"] rect', { force: true });
   await page.waitForFunction(() => /guard: target_visible.*now target_visible = 0/.test(document.querySelector("#net-detail").textContent));
+  // The wheel zooms into the net, a double click fits it again.
+  const fit = await page.getAttribute("#net", "viewBox");
+  await page.hover("#net");
+  await page.mouse.wheel(0, -300);
+  await page.waitForFunction((v) => document.querySelector("#net").getAttribute("viewBox") !== v, fit);
+  await page.dblclick("#net");
+  if ((await page.getAttribute("#net", "viewBox")) !== fit) fail("a double click does not fit the net again");
+  // The rays: a hit ends in a dot, a beam that sees nothing within 130 cm is dashed.
+  const rays = await page.$$eval("#arena .ray", (rs) => rs.map((r) => r.classList.contains("far")));
+  const dots = await page.$$eval("#arena .ray-hit", (ds) => ds.filter((d) => d.style.display !== "none").length);
+  if (rays.length !== 3 || dots !== rays.filter((far) => !far).length) fail(`rays ${rays} and hit dots ${dots} disagree`);
   // The time series: a real chart with its axes and legend.
   for (const text of ["front IR (cm)", "target (px)", "FIS walk (cm)"])
     if (!(await page.textContent("#series .u-legend")).includes(text)) fail(`the chart's legend lacks ${text}`);
@@ -162,6 +173,8 @@ async function run() {
   await page.click("#step");
   await page.waitForFunction(() =>
     document.querySelector('#net .place[data-id="P11"]').classList.contains("marked"));
+  await page.waitForSelector("#arena .fall");  // marked where it fell, and listed
+  await page.waitForFunction(() => document.querySelector("#events").textContent.includes("fall"));
   await page.screenshot({ path: `${artifacts}/04-fallen.png`, fullPage: true });
 
   // Replay a run log of another world: scrub to its start and to its end.

@@ -33,6 +33,7 @@ export class ArenaView {
   private onColours: (colours: Map<string, string>) => void;
   private collisions = 0;
   private falls = 0;
+  private fallen = false;
 
   // `placeColours`: the trajectory SVG's colour of each place (/api/net), others from a palette.
   constructor(
@@ -77,7 +78,9 @@ export class ArenaView {
   placeColour(place: string): string {
     let c = this.colours.get(place);
     if (!c) {
-      c = this.placeColours.get(place) ?? PALETTE[this.colours.size % PALETTE.length];
+      const used = new Set(this.colours.values());
+      c = this.placeColours.get(place) ?? PALETTE.find((p) => !used.has(p) && ![...this.placeColours.values()].includes(p)) ??
+        PALETTE[this.colours.size % PALETTE.length];
       this.colours.set(place, c);
       this.onColours(this.colours);
     }
@@ -100,10 +103,11 @@ export class ArenaView {
     const p1 = [x + reach * Math.cos(h + pan - half), y + reach * Math.sin(h + pan - half)];
     const p2 = [x + reach * Math.cos(h + pan + half), y + reach * Math.sin(h + pan + half)];
     this.fov.setAttribute("d", `M${x},${y}L${p1.join(",")}L${p2.join(",")}Z`);
-    for (const c of s.commands ?? []) {
-      if (c.bumped) this.mark("collision", x, y, ++this.collisions);
-      if (c.fell) this.mark("fall", x, y, ++this.falls);
-    }
+    for (const c of s.commands ?? []) if (c.bumped) this.mark("collision", x, y, ++this.collisions);
+    // A fall: a motion's, or one injected (the robot lies down without a command saying so).
+    const fallen = (v.fallen ?? 0) > 0;
+    if ((s.commands ?? []).some((c) => c.fell) || (fallen && !this.fallen)) this.mark("fall", x, y, ++this.falls);
+    this.fallen = fallen;
   }
 
   counts() {

@@ -81,6 +81,7 @@ async function main() {
     showDetail();
   });
   let linkLosses = 0;
+  let wasFallen = false;
   const event = (text: string, kind: string) => {
     const li = document.createElement("li");
     li.textContent = text;
@@ -106,6 +107,9 @@ async function main() {
       if (c.bumped) event(`cycle ${s.cycle}: collision (${c.motion.replaceAll("_", " ")})`, "collision");
       if (c.fell) event(`cycle ${s.cycle}: fall (${c.motion.replaceAll("_", " ")})`, "fall");
     }
+    const fallen = (s.variables?.fallen ?? 0) > 0;
+    if (fallen && !wasFallen && !(s.commands ?? []).some((c) => c.fell)) event(`cycle ${s.cycle}: fall`, "fall");
+    wasFallen = fallen;
     const losses = s.link?.link_losses ?? 0;
     if (losses > linkLosses) event(`cycle ${s.cycle}: link lost (${losses} in all)`, "link");
     linkLosses = losses;
@@ -177,6 +181,7 @@ async function main() {
     series.clear();
     events.replaceChildren();
     linkLosses = 0;
+    wasFallen = false;
   };
   const drawUpTo = async (k: number) => {
     if (!replaying) return;
@@ -226,6 +231,7 @@ async function main() {
     series.clear();
     events.replaceChildren();
     linkLosses = 0;
+    wasFallen = false;
     showState(await getState());
   };
 
