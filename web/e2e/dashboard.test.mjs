@@ -94,15 +94,27 @@ async function run() {
   await checkArenaLabels(page);
   await page.waitForSelector('#net .transition.enabled[data-id="T1"]');
   if (await page.$('#net .transition.enabled[data-id="T2"]')) fail("T2 is shown enabled without a token in P2");
-  await page.click('#net .transition[data-id="T2"] rect', { force: true });
-  await page.waitForFunction(() => /guard: target_visible.*now target_visible = 0/.test(document.querySelector("#net-detail").textContent));
-  // The wheel zooms into the net, a double click fits it again.
-  const fit = await page.getAttribute("#net", "viewBox");
+  // Too large to read whole, the robust net is shown around the marked place (P1 in the middle
+  // of the panel); the wheel zooms (and stops the following), a double click shows it whole.
+  if ((await page.getAttribute("#net", "data-following")) !== "true") fail("the robust net is not followed");
+  const centred = await page.evaluate(() => {
+    const panel = document.querySelector("#net").getBoundingClientRect();
+    const p1 = document.querySelector('#net .place[data-id="P1"] circle').getBoundingClientRect();
+    return Math.abs(p1.x + p1.width / 2 - (panel.x + panel.width / 2)) < 5 &&
+      Math.abs(p1.y + p1.height / 2 - (panel.y + panel.height / 2)) < 5 && p1.width >= 18;
+  });
+  if (!centred) fail("P1 is not shown centred and readable");
+  await page.screenshot({ path: `${artifacts}/00-following.png` });
+  const before = await page.getAttribute("#net", "viewBox");
   await page.hover("#net");
   await page.mouse.wheel(0, -300);
-  await page.waitForFunction((v) => document.querySelector("#net").getAttribute("viewBox") !== v, fit);
+  await page.waitForFunction((v) => document.querySelector("#net").getAttribute("viewBox") !== v, before);
+  if ((await page.getAttribute("#net", "data-following")) !== "false") fail("zooming did not stop the following");
   await page.dblclick("#net");
-  if ((await page.getAttribute("#net", "viewBox")) !== fit) fail("a double click does not fit the net again");
+  if ((await page.getAttribute("#net", "viewBox")) !== (await page.getAttribute("#net", "data-fit")))
+    fail("a double click does not show the whole net");
+  await page.click('#net .transition[data-id="T2"] rect', { force: true });
+  await page.waitForFunction(() => /guard: target_visible.*now target_visible = 0/.test(document.querySelector("#net-detail").textContent));
   // The rays: a hit ends in a dot, a beam that sees nothing within 130 cm is dashed.
   const rays = await page.$$eval("#arena .ray", (rs) => rs.map((r) => r.classList.contains("far")));
   const dots = await page.$$eval("#arena .ray-hit", (ds) => ds.filter((d) => d.style.display !== "none").length);

@@ -2,7 +2,9 @@
 // as bars, arcs as arrows, every node labelled with its id and its Table 1 meaning; the marked
 // places filled, the enabled transitions outlined, the last fired one highlighted. The PNML
 // positions are used when no two labelled nodes would overlap there, otherwise a layered layout
-// (dagre, left to right). The wheel zooms, a drag pans, a double click fits the net again.
+// (dagre, left to right or top to bottom). A net too large to read whole is shown around the
+// marked place, following the token; the wheel zooms, a drag pans (both stop the following), a
+// double click shows the whole net.
 import dagre, { type graphlib } from "@dagrejs/dagre";
 import type { Net } from "./api";
 import { el } from "./svg";
@@ -12,6 +14,7 @@ const PLACE_R = 13;
 const BAR = { width: 7, height: 26 };
 const LABEL_LINE = 12; // px between the lines of a label
 const WRAP = 20; // characters a label line holds
+const MIN_SCALE = 1; // below this the 10 px labels are too small to read at a glance
 
 interface Drawn {
   id: string;
@@ -38,6 +41,8 @@ export class NetView {
   private transitions = new Map<string, SVGGElement>();
   private inputs = new Map<string, { place: string; weight: number }[]>();
   private fit = "0 0 100 100";
+  private at = new Map<string, [number, number]>();
+  private following = false;
   readonly layout: "positions" | "layered";
 
   constructor(private svg: SVGSVGElement, net: Net) {
@@ -79,6 +84,13 @@ export class NetView {
     const y1 = Math.max(...boxes.map((b) => b.y + b.height)) + pad;
     this.fit = `${x0} ${y0} ${x1 - x0} ${y1 - y0}`;
     svg.setAttribute("viewBox", this.fit);
+    this.at = at;
+    // A net too large to read whole in the panel (the robust net's 75 nodes) is shown at a
+    // readable scale around the marked place, following the token until the user zooms or pans.
+    const panel = svg.getBoundingClientRect();
+    this.following = Math.min(panel.width / (x1 - x0), panel.height / (y1 - y0)) < MIN_SCALE;
+    svg.dataset.following = String(this.following);
+    svg.dataset.fit = this.fit;
     svg.dataset.layout = this.layout;
     this.zoomAndPan();
   }
@@ -175,6 +187,7 @@ export class NetView {
     const view = () => svg.getAttribute("viewBox")!.split(" ").map(Number);
     svg.addEventListener("wheel", (e) => {
       e.preventDefault();
+      this.stopFollowing();
       const [x, y, w, h] = view();
       const r = svg.getBoundingClientRect();
       const fx = (e.clientX - r.left) / r.width, fy = (e.clientY - r.top) / r.height;
@@ -187,16 +200,36 @@ export class NetView {
     svg.addEventListener("pointerleave", () => (drag = null));
     svg.addEventListener("pointermove", (e) => {
       if (!drag || e.buttons === 0) return;
+      if (Math.hypot(e.clientX - drag.x, e.clientY - drag.y) > 3) this.stopFollowing();
       const r = svg.getBoundingClientRect();
       const [x, y, w, h] = drag.view;
       const scale = Math.max(w / r.width, h / r.height);
       svg.setAttribute("viewBox", `${x - (e.clientX - drag.x) * scale} ${y - (e.clientY - drag.y) * scale} ${w} ${h}`);
     });
     svg.addEventListener("pointerup", () => (drag = null));
-    svg.addEventListener("dblclick", () => svg.setAttribute("viewBox", this.fit));
+    svg.addEventListener("dblclick", () => {
+      this.stopFollowing();
+      svg.setAttribute("viewBox", this.fit);
+    });
+  }
+
+  private stopFollowing() {
+    this.following = false;
+    this.svg.dataset.following = "false";
+  }
+
+  // The view at MIN_SCALE centred on the first marked place.
+  private follow(marking: Record<string, number>) {
+    const place = [...this.places.keys()].find((id) => (marking[id] ?? 0) > 0);
+    const centre = place ? this.at.get(place) : undefined;
+    if (!centre) return;
+    const panel = this.svg.getBoundingClientRect();
+    const w = (panel.width || 800) / MIN_SCALE, h = (panel.height || 600) / MIN_SCALE;
+    this.svg.setAttribute("viewBox", `${centre[0] - w / 2} ${centre[1] - h / 2} ${w} ${h}`);
   }
 
   update(marking: Record<string, number>, fired: string | null | undefined) {
+    if (this.following) this.follow(marking);
     for (const [id, g] of this.places) {
       const n = marking[id] ?? 0;
       g.classList.toggle("marked", n > 0);
