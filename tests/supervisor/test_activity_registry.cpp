@@ -270,14 +270,19 @@ TEST(ActivityRegistry, AMissionOfItsOwnRunsWithItsOwnActivitiesAndVariables) {
 namespace pfnav::supervisor {
 namespace {
 
-// An exception inside a control cycle says the cycle, the place and its activity.
-TEST(ControlCycle, AnActivitysExceptionNamesTheCycleThePlaceAndTheActivity) {
-  const pfnav::testing::TempDir dir;
+// net.pnml in `dir`: A (marked) → U1 → B, for a mission file beside it.
+void write_two_place_net(const pfnav::testing::TempDir& dir) {
   dir.file("net.pnml", R"(<pnml><net id="n" type="ptnet"><page id="p">
     <place id="A"><initialMarking><text>1</text></initialMarking></place>
     <place id="B"/><transition id="U1"/>
     <arc id="a" source="A" target="U1"/><arc id="b" source="U1" target="B"/>
     </page></net></pnml>)");
+}
+
+// An exception inside a control cycle says the cycle, the place and its activity.
+TEST(ControlCycle, AnActivitysExceptionNamesTheCycleThePlaceAndTheActivity) {
+  const pfnav::testing::TempDir dir;
+  write_two_place_net(dir);
   const auto path = dir.file("mission.yaml",
                              "name: breaks\nnet: net.pnml\nplaces:\n  A: wait\n  B: breaks\n"
                              "transitions:\n  U1: '1'\n");
@@ -307,11 +312,7 @@ TEST(ControlCycle, AnActivitysExceptionNamesTheCycleThePlaceAndTheActivity) {
 // is reached, not before (a mission navigating by map never asks for it).
 TEST(ControlCycle, ExploringWithTheFisThatTheContextWasNotGivenNamesWhatIsMissing) {
   const pfnav::testing::TempDir dir;
-  dir.file("net.pnml", R"(<pnml><net id="n" type="ptnet"><page id="p">
-    <place id="A"><initialMarking><text>1</text></initialMarking></place>
-    <place id="B"/><transition id="U1"/>
-    <arc id="a" source="A" target="U1"/><arc id="b" source="U1" target="B"/>
-    </page></net></pnml>)");
+  write_two_place_net(dir);
   const auto path = dir.file("mission.yaml",
                              "name: explores\nnet: net.pnml\nplaces:\n  A: explore\n  B: done\n"
                              "transitions:\n  U1: '0'\n");

@@ -5,12 +5,11 @@
 #include <cstddef>
 #include <string>
 
+#include "name_table.hpp"
+
 namespace pfnav::fuzzy::detail::fcl {
 
-struct Names {
-  const char* fll;
-  const char* fcl;
-};
+using Names = NamePair;  // {fll, fcl}
 inline constexpr Names kNorms[] = {
     {"Minimum", "MIN"},           {"AlgebraicProduct", "PROD"}, {"BoundedDifference", "BDIF"},
     {"DrasticProduct", "DPROD"},  {"EinsteinProduct", "EPROD"}, {"HamacherProduct", "HPROD"},
@@ -24,18 +23,11 @@ inline constexpr Names kDefuzzifiers[] = {{"Centroid", "COG"},         {"Bisecto
 
 template <std::size_t N>
 std::string to_fcl(const Names (&table)[N], const std::string& fll) {
-  for (const auto& n : table) {
-    if (fll == n.fll) return n.fcl;
-  }
-  return fll;
+  return to_other(table, fll);
 }
 template <std::size_t N>
 std::string from_fcl(const Names (&table)[N], const std::string& fcl) {
-  if (fcl == "NONE") return "";
-  for (const auto& n : table) {
-    if (fcl == n.fcl) return n.fll;
-  }
-  return fcl;
+  return fcl == "NONE" ? "" : from_other(table, fcl);
 }
 
 }  // namespace pfnav::fuzzy::detail::fcl

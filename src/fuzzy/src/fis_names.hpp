@@ -6,14 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "name_table.hpp"
 #include "pfnav/fuzzy/engine.hpp"
 
 namespace pfnav::fuzzy::detail::fis {
 
-struct Names {
-  const char* fll;
-  const char* fis;
-};
+using Names = NamePair;  // {fll, fis}
 inline constexpr Names kNorms[] = {{"Minimum", "min"},
                                    {"AlgebraicProduct", "prod"},
                                    {"BoundedDifference", "bounded_difference"},
@@ -55,20 +53,13 @@ inline constexpr Names kTerms[] = {{"Concave", "concavemf"},
                                    {"Triangle", "trimf"},
                                    {"ZShape", "zmf"}};
 
-// A name in one column from the other; unknown names pass through, as in fuzzylite.
 template <std::size_t N>
 std::string to_fis(const Names (&table)[N], const std::string& fll) {
-  for (const auto& n : table) {
-    if (fll == n.fll) return n.fis;
-  }
-  return fll;
+  return to_other(table, fll);
 }
 template <std::size_t N>
 std::string from_fis(const Names (&table)[N], const std::string& fis) {
-  for (const auto& n : table) {
-    if (fis == n.fis) return n.fll;
-  }
-  return fis;
+  return from_other(table, fis);
 }
 
 // FIS orders some parameters differently from FLL: index i of the FIS list is FLL's order[i].

@@ -1,6 +1,8 @@
 #pragma once
-// Lookup in a fixed table of FLL names: one loop for norms, defuzzifiers and activations.
+// Lookup in a fixed table of FLL names: one loop for norms, defuzzifiers and activations; and
+// the two-way tables between FLL's names and another format's (FIS, FCL).
 
+#include <cstddef>
 #include <string>
 #include <utility>
 
@@ -15,6 +17,28 @@ bool lookup_name(const std::pair<const char*, T> (&table)[N], const std::string&
     }
   }
   return false;
+}
+
+// One thing's name in FLL and in another format.
+struct NamePair {
+  const char* fll;
+  const char* other;
+};
+
+// A name in one column from the other; unknown names pass through, as in fuzzylite.
+template <std::size_t N>
+std::string to_other(const NamePair (&table)[N], const std::string& fll) {
+  for (const auto& n : table) {
+    if (fll == n.fll) return n.other;
+  }
+  return fll;
+}
+template <std::size_t N>
+std::string from_other(const NamePair (&table)[N], const std::string& other) {
+  for (const auto& n : table) {
+    if (other == n.other) return n.fll;
+  }
+  return other;
 }
 
 }  // namespace pfnav::fuzzy::detail
