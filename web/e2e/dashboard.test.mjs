@@ -209,21 +209,42 @@ async function run() {
   await page.waitForFunction(() => document.querySelector("#replay-status").textContent === "live");
   if (errors.length) fail(`page errors: ${errors.join("; ")}`);
   await paperNet(page);
+  await harshLink(page);
+}
+
+// Starts `pfnav serve ARGS...` on another port and loads the dashboard from it; the server is
+// stopped when `body` ends.
+async function withServer(page, offset, args, body) {
+  const p = port + offset;
+  const server = spawn(binary, ["serve", "--port", String(p), "--assets", resolve(here, "../dist"), ...args],
+    { stdio: ["ignore", "inherit", "inherit"] });
+  try {
+    for (let i = 0; i < 100; ++i) {
+      try { if ((await fetch(`http://127.0.0.1:${p}/api/state`)).ok) break; } catch {}
+      await sleep(100);
+    }
+    await page.goto(`http://127.0.0.1:${p}/`);
+    await body();
+  } finally {
+    server.kill("SIGTERM");
+  }
+}
+
+// Over a link with every fault at once: the link panel's statistics, its losses among the events.
+async function harshLink(page) {
+  await withServer(page, 2, ["--link", "inproc", "--link-faults", "harsh", "--speed", "100", "--start"], async () => {
+    await page.waitForFunction(() => !document.querySelector("#link-panel").hidden);
+    await page.waitForFunction(() => document.querySelector("#events").textContent.includes("link lost"),
+      null, { timeout: 60000 });
+    if (!(await page.textContent("#link")).includes("retransmissions")) fail("the link panel lacks its statistics");
+    await page.screenshot({ path: `${artifacts}/08-harsh-link.png`, fullPage: true });
+  });
 }
 
 // The paper's mission in the cluttered arena, fast: its net laid out and labelled, and the
 // collisions its wall follower makes marked in the arena and listed among the events.
 async function paperNet(page) {
-  const paperPort = port + 1;
-  const paper = spawn(binary, ["serve", "--port", String(paperPort), "--assets", resolve(here, "../dist"),
-    "--mission", "paper", "--world", "cluttered", "--seed", "3", "--speed", "1000", "--start"],
-    { stdio: ["ignore", "inherit", "inherit"] });
-  try {
-    for (let i = 0; i < 100; ++i) {
-      try { if ((await fetch(`http://127.0.0.1:${paperPort}/api/state`)).ok) break; } catch {}
-      await sleep(100);
-    }
-    await page.goto(`http://127.0.0.1:${paperPort}/`);
+  await withServer(page, 1, ["--mission", "paper", "--world", "cluttered", "--seed", "3", "--speed", "1000", "--start"], async () => {
     await page.waitForFunction(() => document.querySelectorAll("#net .place").length === 10);
     await checkNetLabels(page, 10, 14);
     // The paper's wall follower runs its FIS: the rules that fire are shown active.
@@ -232,9 +253,7 @@ async function paperNet(page) {
     await page.waitForFunction(() => document.querySelector("#events").textContent.includes("collision"));
     await checkArenaLabels(page);
     await page.screenshot({ path: `${artifacts}/07-paper-net-collisions.png`, fullPage: true });
-  } finally {
-    paper.kill("SIGTERM");
-  }
+  });
 }
 
 try {
