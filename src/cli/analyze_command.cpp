@@ -7,6 +7,7 @@
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/petri/analysis.hpp"
 #include "pfnav/petri/pnml.hpp"
+#include "written_file.hpp"
 
 namespace pfnav::cli {
 
@@ -36,15 +37,12 @@ std::uint64_t default_memory_mib() {
   return 1024;
 }
 
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw InputError(Diagnostic{path, {}, "io", "cannot write file", {}});
-}
-
 int run_analyze(const AnalyzeOptions& o) {
   const auto net = petri::read_pnml_file(o.net);
-  if (!o.dot.empty()) write_file(o.dot, petri::write_dot(net));
+  if (!o.dot.empty()) {
+    write_text_file(o.dot, petri::write_dot(net));
+    say_written(o.dot);
+  }
   petri::AnalysisOptions options;
   options.exploration.max_states = o.max_states;
   options.exploration.max_memory_bytes =

@@ -20,6 +20,7 @@
 #include "mission_options.hpp"
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/simulation/batch.hpp"
+#include "written_file.hpp"
 
 namespace pfnav::cli {
 
@@ -135,6 +136,7 @@ void add_batch_command(CLI::App& app, int& exit_code) {
   cmd->callback([o, cmd, &exit_code] {
     if (cmd->got_subcommand("merge")) return;
     print_summary(supervisor::run_batch(spec_of(*o)), o->json);
+    say_written(o->out);
     exit_code = kExitOk;
   });
 }

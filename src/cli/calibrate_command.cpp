@@ -13,6 +13,7 @@
 #include "pfnav/perception/calibration.hpp"
 #include "pfnav/perception/vision.hpp"
 #include "pfnav/robot/sensors.hpp"
+#include "written_file.hpp"
 
 namespace pfnav::cli {
 
@@ -137,9 +138,8 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
           fit.converged ? "" : "  (the fit did not converge)");
     }
     if (!o->svg.empty()) {
-      std::ofstream out(o->svg, std::ios::binary);
-      out << plot(samples, fit);
-      if (!out) throw InputError(Diagnostic{o->svg, {}, "io", "cannot write file", {}});
+      write_text_file(o->svg, plot(samples, fit));
+      say_written(o->svg);
     }
     exit_code = fit.converged ? kExitOk : kExitIncomplete;
   });

@@ -15,6 +15,7 @@
 #include "pfnav/fuzzy/formats.hpp"
 #include "pfnav/fuzzy/plot.hpp"
 #include "pfnav/fuzzy/surface.hpp"
+#include "written_file.hpp"
 
 namespace pfnav::cli {
 
@@ -339,9 +340,8 @@ void add_fis_convert(CLI::App* fis, int& exit_code) {
     if (*convert_out == "-") {
       std::cout << text;
     } else {
-      std::ofstream out(*convert_out, std::ios::binary);
-      out << text;
-      if (!out) throw InputError(Diagnostic{*convert_out, {}, "io", "cannot write file", {}});
+      write_text_file(*convert_out, text);
+      say_written(*convert_out);
     }
     exit_code = kExitOk;
   });
@@ -405,9 +405,7 @@ void add_fis_plot(CLI::App* fis, int& exit_code) {
                                     {}});
       svg = fuzzy::plot_svg(engine);
     }
-    std::ofstream out(o->file, std::ios::binary);
-    out << svg;
-    if (!out) throw InputError(Diagnostic{o->file, {}, "io", "cannot write file", {}});
+    write_text_file(o->file, svg);
     std::printf("wrote %s\n", o->file.c_str());
     exit_code = kExitOk;
   });

@@ -10,6 +10,7 @@
 #include "pfnav/common/diagnostic.hpp"
 #include "pfnav/simulation/simulation.hpp"
 #include "serve_live.hpp"
+#include "written_file.hpp"
 
 namespace pfnav::cli {
 
@@ -56,10 +57,11 @@ void add_run_command(CLI::App& app, int& exit_code) {
           r.fired.size());
     }
     if (!svg->empty()) {
-      std::ofstream out(*svg, std::ios::binary);
-      out << supervisor::run_svg(r, world::read_world_file(world::resolve_world(o->world)));
-      if (!out) throw InputError(Diagnostic{*svg, {}, "io", "cannot write file", {}});
+      write_text_file(
+          *svg, supervisor::run_svg(r, world::read_world_file(world::resolve_world(o->world))));
+      say_written(*svg);
     }
+    say_written(o->log_path);
     exit_code = r.success ? kExitOk : kExitIncomplete;
   });
 }

@@ -12,6 +12,7 @@
 #include "pfnav/world/generator.hpp"
 #include "pfnav/world/svg.hpp"
 #include "pfnav/world/world.hpp"
+#include "written_file.hpp"
 
 namespace pfnav::cli {
 
@@ -56,9 +57,8 @@ void add_generate_command(CLI::App& world, int& exit_code) {
     if (o->out.empty()) {
       std::fwrite(yaml.data(), 1, yaml.size(), stdout);
     } else {
-      std::ofstream out(o->out, std::ios::binary);
-      out << yaml;
-      if (!out) throw InputError(Diagnostic{o->out, {}, "io", "cannot write file", {}});
+      write_text_file(o->out, yaml);
+      say_written(o->out);
     }
     exit_code = kExitOk;
   });
@@ -86,9 +86,8 @@ void add_world_command(CLI::App& app, int& exit_code) {
         w.target().center.x, w.target().center.y, w.start().x, w.start().y,
         w.start().heading * 180.0 / 3.14159265358979323846);
     if (!svg->empty()) {
-      std::ofstream out(*svg, std::ios::binary);
-      out << world::world_svg(w);
-      if (!out) throw InputError(Diagnostic{*svg, {}, "io", "cannot write file", {}});
+      write_text_file(*svg, world::world_svg(w));
+      say_written(*svg);
     }
     exit_code = kExitOk;
   });

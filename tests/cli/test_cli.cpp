@@ -133,6 +133,21 @@ TEST(Cli, FisPlotDrawsTheControlSurfaceAndSaysWhere) {
   EXPECT_EQ(run("fis plot " + fll + " --output walk --svg " + svg).exit_code, 2);  // not --surface
 }
 
+// A file written says where to a person at a terminal, and nothing to a script.
+TEST(Cli, WrittenFilesAreNamedOnATerminalOnly) {
+  const auto world = ::testing::TempDir() + "/said_" + std::to_string(getpid()) + ".yaml";
+  const std::string generate = "world generate --kind rooms --seed 3 --out " + world;
+  const auto quiet = run(generate);
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+  if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1) here";
+  // script(1) gives the command a pseudo-terminal and copies what it shows to our stdout.
+  const auto seen =
+      run_command("script -qec '" + std::string(PFNAV_BINARY) + " " + generate + "' /dev/null");
+  EXPECT_EQ(seen.exit_code, 0);
+  EXPECT_NE(seen.out.find("pfnav: wrote " + world), std::string::npos) << seen.out;
+}
+
 TEST(Cli, FirePrintsTheStateEquation) {
   const auto r = run("fire " + pfnav::testing::paper_net_path() + " T1 T11");
   ASSERT_EQ(r.exit_code, 0) << r.err;
