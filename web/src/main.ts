@@ -89,13 +89,18 @@ async function main() {
     events.prepend(li);
     while (events.children.length > 200) events.lastChild?.remove();
   };
-  const show = (s: CycleState, running?: boolean) => {
+  // `replayed`: one of a log's cycles drawn again up to the scrubbed one — the chart takes the
+  // whole log at once and the FIS panel only the last cycle (redrawing them per cycle made
+  // scrubbing a long log quadratic).
+  const show = (s: CycleState, running?: boolean, replayed = false) => {
     latest = s;
     netView.update(s.marking ?? net.initial_marking, s.fired);
     arena.update(s);
-    series.push(s);
-    showDetail();
-    fis.update(s);
+    if (!replayed) {
+      series.push(s);
+      showDetail();
+      fis.update(s);
+    }
     showLink(s.link);
     // The header names what the net shows: the places marked after this cycle's firing (the
     // log's `place` is where the cycle ran, before it).
@@ -186,7 +191,8 @@ async function main() {
   const drawUpTo = async (k: number) => {
     if (!replaying) return;
     await fresh(replayWorld);
-    for (let i = 0; i <= k && i < replaying.length; ++i) show(replaying[i]);
+    const last = Math.min(k, replaying.length - 1);
+    for (let i = 0; i <= last; ++i) show(replaying[i], undefined, i < last);
     series.setAll(replaying); // the whole run, the scrubbed cycle marked
     series.mark(replaying[k]?.time_s ?? null);
     $("replay-status").textContent = `replaying: cycle ${replaying[k]?.cycle ?? 0} of ${replaying.length}`;
