@@ -2,7 +2,7 @@
 # but the exploring moves come from the robot's map instead of the FIS — frontier and
 # unsearched-floor goals, planned walks on an inflated costmap over floor the beams have seen, the
 # front beam's veto — and the pose from the map's particle filter. On 1000 generated arenas it
-# beats the wall follower (97.6 against 89.4 % success, 86.7 against 44.3 % collision-free) and in
+# beats the wall follower (97.1 against 89.4 % success, 90.2 against 44.3 % collision-free) and in
 # the shipped worlds on collisions and in total; it is 1.3-1.5x slower at the paper's scale and
 # about ten times costlier to simulate. With the true map given (--oracle-map) it is the oracle
 # that navigation is compared against.
@@ -13,8 +13,14 @@
 base: robust                 # the shipped robust mission, found from any folder
 name: map
 navigator: map
-# The wall follower's memory and loop breaking are the robust mission's, not the map's.
-obstacle_memory_motions: 0
+# The IR hits of the last 12 motions, in the odometry frame (never corrected by the map, so
+# they keep their place relative to the body when the map's estimate jumps): a walk keeps 2 cm
+# sideways from them. The map holds the same walls, but placed from poses 10-50° off after a
+# while; on 1000 generated worlds the memory took collision-free runs from 867 to 902
+# (docs/navigation.md, "The obstacle memory on the map").
+obstacle_memory_motions: 12
+obstacle_memory_margin_cm: 2
+# Loop breaking is the robust mission's, not the map's.
 loop_break: turn_around
 # Walks go as 5 cm walks with the IR read after each: each is one step (the body's 4 cm steps
 # round to one), so a metre takes less time than in long walks, drifts less, and the map and

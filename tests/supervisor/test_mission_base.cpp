@@ -78,7 +78,8 @@ TEST(MissionBase, AShippedBaseIsFoundByNameOrFileNameFromAnyFolder) {
   const auto map = read_mission_file(resolve_mission("map"));
   ASSERT_EQ(map.bases.size(), 1u);
   EXPECT_TRUE(map.navigate_by_map);
-  EXPECT_EQ(map.obstacle_memory_motions, 0);
+  EXPECT_EQ(map.obstacle_memory_motions, 12);  // its own, not the base's 6
+  EXPECT_EQ(map.obstacle_memory_margin_cm, 2);
 }
 
 TEST(MissionBase, AVariantWithNothingOfItsOwnRunsAsItsBase) {

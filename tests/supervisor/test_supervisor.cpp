@@ -11,7 +11,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "map_moves.hpp"  // the map navigator's moves (src/supervisor/src)
+#include "activities/walks.hpp"  // remembered_clearance (src/supervisor/src)
+#include "map_moves.hpp"         // the map navigator's moves (src/supervisor/src)
 #include "pfnav/fuzzy/fll.hpp"
 #include "pfnav/perception/ir_calibration.hpp"
 #include "pfnav/petri/firing.hpp"
@@ -349,6 +350,37 @@ TEST(Activities, AWalkToTheGoalStepsRoundARememberedCorner) {
   EXPECT_EQ(h.vars[Var::kStepDone], 1);
   EXPECT_EQ(h.vars[Var::kBlocked], 0);
   EXPECT_EQ(h.ctx.ignore_target_moves, 0);
+}
+
+// The map's estimate jumps when the particles are resampled; the body does not move. The
+// memory's points are kept by odometry alone, so a corner the beams saw stays where it is
+// relative to the body, and so does a target given in the estimate's frame.
+TEST(Activities, TheMemoryKeepsItsCornersRelativeToTheBodyWhenTheEstimateJumps) {
+  Harness h;
+  h.ctx.memory = navigation::ObstacleMemory(6);
+  h.ctx.memory.record(0.25, 0.08, h.ctx.stats.motions);  // 25 cm ahead, 8 cm to the left
+  const auto before = activities::remembered_clearance(h.ctx, 0.0, {});
+  ASSERT_LT(before.travel_m, 0.25);
+  EXPECT_EQ(before.side, 1);
+  h.ctx.x = 1.0;  // the estimate moves and turns: the body stands where it stood
+  h.ctx.y = -0.5;
+  h.ctx.heading = 1.2;
+  const auto after = activities::remembered_clearance(h.ctx, 1.2, {});
+  EXPECT_NEAR(after.travel_m, before.travel_m, 1e-9);
+  EXPECT_EQ(after.side, 1);
+  // Facing 90° right of where the corner is, nothing is in the way.
+  EXPECT_GT(activities::remembered_clearance(h.ctx, 1.2 - M_PI / 2, {}).travel_m, 1.0);
+  // A point 30 cm ahead in the estimate's frame is 30 cm ahead in the odometry's.
+  const auto t = h.ctx.to_odometry(
+      navigation::Disk{1.0 + 0.3 * std::cos(1.2), -0.5 + 0.3 * std::sin(1.2), 0.05});
+  EXPECT_NEAR(t.x, 0.3, 1e-12);
+  EXPECT_NEAR(t.y, 0.0, 1e-12);
+  EXPECT_EQ(t.radius, 0.05);
+  // Walking moves both frames along the body's heading in each.
+  h.ctx.command({robot::Motion::kWalkShort, 0});
+  EXPECT_GT(h.ctx.odometry.x, 0.0);
+  EXPECT_NEAR(h.ctx.odometry.y, 0.0, 1e-12);
+  EXPECT_NEAR(std::atan2(h.ctx.y + 0.5, h.ctx.x - 1.0), 1.2, 1e-9);
 }
 
 TEST(Activities, NearTheTargetWhatStopsTheWalkIsTheTargetNotACornerToStepRound) {

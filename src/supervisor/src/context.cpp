@@ -83,14 +83,14 @@ void Context::perceive(const robot::SensorFrame& f) {
     const double cm = ir.range(f.ir_adc[i]).cm;
     vars[kBeams[i]] = cm;
     if (f.fallen) continue;
-    const double angle = heading + ir_deg[i] * kDeg;
+    const double angle = odometry.heading + ir_deg[i] * kDeg;
     const double cos_a = std::cos(angle), sin_a = std::sin(angle);
-    const navigation::BeamReading reading{x + ir_offset_m * cos_a, y + ir_offset_m * sin_a, angle,
-                                          cm / 100};
+    const navigation::BeamReading reading{odometry.x + ir_offset_m * cos_a,
+                                          odometry.y + ir_offset_m * sin_a, angle, cm / 100};
     // Far readings are too noisy to place an obstacle; they never limit a walk anyway.
     if (cm < kRememberBelowCm) {
       const double along = ir_offset_m + cm / 100;
-      memory.record(x + along * cos_a, y + along * sin_a, stats.motions);
+      memory.record(odometry.x + along * cos_a, odometry.y + along * sin_a, stats.motions);
     }
     if (memory_edges && last_readings_valid) {
       const auto edge = navigation::edge_points(last_readings[i], reading);
@@ -170,30 +170,36 @@ robot::Outcome Context::execute(const robot::Command& c, bool counts_as_motion) 
     if (c.motion == robot::Motion::kGetUp && o.duration_s > 0) map->fell();
   }
   // Dead reckoning: what was asked for, not what happened.
+  double turned = 0;
   switch (c.motion) {
     case robot::Motion::kTurnLeft:
-      heading += std::fabs(c.angle_deg) * kDeg;
+      turned = std::fabs(c.angle_deg) * kDeg;
       break;
     case robot::Motion::kTurnRight:
-      heading -= std::fabs(c.angle_deg) * kDeg;
+      turned = -std::fabs(c.angle_deg) * kDeg;
       break;
     case robot::Motion::kTurnAround:
-      heading += std::numbers::pi;
+      turned = std::numbers::pi;
       break;
     default:
       if (o.moved_m > 0) {  // the robot reports how far its steps went (odometry)
         x += o.moved_m * std::cos(heading);
         y += o.moved_m * std::sin(heading);
+        odometry.x += o.moved_m * std::cos(odometry.heading);
+        odometry.y += o.moved_m * std::sin(odometry.heading);
         unwalked_turn = 0;
         unwalked_changes = 0;
       }
   }
+  heading += turned;
+  odometry.heading += turned;
   if (o.bumped) {
     ++stats.bumps;
     // Something the beams missed touches the front half of the body: remember it there.
     for (const double deg : {0.0, 35.0, -35.0}) {
-      const double at = heading + deg * kDeg, along = radius_m + 0.01;
-      memory.record(x + along * std::cos(at), y + along * std::sin(at), stats.motions);
+      const double at = odometry.heading + deg * kDeg, along = radius_m + 0.01;
+      memory.record(odometry.x + along * std::cos(at), odometry.y + along * std::sin(at),
+                    stats.motions);
     }
   }
   if (map && navigate_by_map) {
@@ -204,6 +210,16 @@ robot::Outcome Context::execute(const robot::Command& c, bool counts_as_motion) 
   }
   perceive(robot.sense());
   return o;
+}
+
+navigation::Pose2 Context::to_odometry(double heading_here) const {
+  return {odometry.x, odometry.y, odometry.heading + (heading_here - heading)};
+}
+
+navigation::Disk Context::to_odometry(navigation::Disk d) const {
+  const double turn = odometry.heading - heading, dx = d.x - x, dy = d.y - y;
+  return {odometry.x + dx * std::cos(turn) - dy * std::sin(turn),
+          odometry.y + dx * std::sin(turn) + dy * std::cos(turn), d.radius};
 }
 
 void Context::look() {

@@ -30,8 +30,8 @@ navigation::Disk seen_target(const Context& c) {
 navigation::Clearance remembered_clearance(const Context& c, double heading,
                                            navigation::Disk target, double widen_m) {
   const double relax = std::clamp(1 - c.unwalked_changes / kMarginRelaxChanges, 0.0, 1.0);
-  return c.memory.clearance({c.x, c.y, heading}, c.radius_m, relax * c.memory_margin_m + widen_m,
-                            10.0, c.stats.motions, target);
+  return c.memory.clearance(c.to_odometry(heading), c.radius_m, relax * c.memory_margin_m + widen_m,
+                            10.0, c.stats.motions, c.to_odometry(target));
 }
 navigation::Clearance remembered_clearance(const Context& c, double heading) {
   return remembered_clearance(c, heading, seen_target(c));

@@ -79,7 +79,7 @@ struct Context {
   bool search_when_free = false;  // and then look again at once
   int escape_moves_left = 0;      // after leaving a loop: walk on that way while the front is clear
   LoopDetector loops;
-  // IR hits of the last motions, in the dead-reckoned frame (off unless the mission asks).
+  // IR hits of the last motions, in the odometry frame (off unless the mission asks).
   navigation::ObstacleMemory memory{0};
   double memory_margin_m = 0.03;  // walks keep this far sideways from remembered points
   // Edges seen between a beam's last reading and its next go into the memory too (the mission
@@ -94,6 +94,14 @@ struct Context {
   int loops_broken = 0;
   // Dead reckoning from the commanded motions (the supervisor does not know the true pose).
   double x = 0, y = 0, heading = 0;
+  // Dead reckoning alone, never corrected by the map: the obstacle memory's frame, whose points
+  // must keep their place relative to the body when the map's estimate jumps. Without a map
+  // navigator it is (x, y, heading).
+  navigation::Pose2 odometry;
+  // In the odometry frame: the body facing `heading_here` (an angle of the activities' frame,
+  // that of x, y, heading), and a disk given in the activities' frame.
+  navigation::Pose2 to_odometry(double heading_here) const;
+  navigation::Disk to_odometry(navigation::Disk d) const;
   // The robot's map and its pose on it, when the mission keeps one (mission `map:`); its frame
   // is the dead-reckoned one's (the start at the origin, heading 0).
   std::unique_ptr<mapping::Mapper> map;
