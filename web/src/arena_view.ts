@@ -78,9 +78,9 @@ export class ArenaView {
   placeColour(place: string): string {
     let c = this.colours.get(place);
     if (!c) {
-      const used = new Set(this.colours.values());
-      c = this.placeColours.get(place) ?? PALETTE.find((p) => !used.has(p) && ![...this.placeColours.values()].includes(p)) ??
-        PALETTE[this.colours.size % PALETTE.length];
+      // A palette colour neither a place's own nor one given out already.
+      const taken = new Set([...this.colours.values(), ...this.placeColours.values()]);
+      c = this.placeColours.get(place) ?? PALETTE.find((p) => !taken.has(p)) ?? PALETTE[this.colours.size % PALETTE.length];
       this.colours.set(place, c);
       this.onColours(this.colours);
     }

@@ -89,9 +89,9 @@ async function main() {
     events.prepend(li);
     while (events.children.length > 200) events.lastChild?.remove();
   };
-  // `replayed`: one of a log's cycles drawn again up to the scrubbed one — the chart takes the
-  // whole log at once and the FIS panel only the last cycle (redrawing them per cycle made
-  // scrubbing a long log quadratic).
+  // `replayed`: one of a log's cycles drawn again up to the scrubbed one — the caller gives the
+  // chart the whole log at once and the detail and FIS panels the scrubbed cycle (redrawing
+  // them per cycle made scrubbing a long log quadratic).
   const show = (s: CycleState, running?: boolean, replayed = false) => {
     latest = s;
     netView.update(s.marking ?? net.initial_marking, s.fired);
@@ -192,7 +192,9 @@ async function main() {
     if (!replaying) return;
     await fresh(replayWorld);
     const last = Math.min(k, replaying.length - 1);
-    for (let i = 0; i <= last; ++i) show(replaying[i], undefined, i < last);
+    for (let i = 0; i <= last; ++i) show(replaying[i], undefined, true);
+    showDetail();
+    if (last >= 0) fis.update(replaying[last]);
     series.setAll(replaying); // the whole run, the scrubbed cycle marked
     series.mark(replaying[k]?.time_s ?? null);
     $("replay-status").textContent = `replaying: cycle ${replaying[k]?.cycle ?? 0} of ${replaying.length}`;
@@ -230,14 +232,7 @@ async function main() {
 
   $("reset").onclick = async () => {
     await act({ command: "reset", world: $<HTMLSelectElement>("reset-world").value });
-    const w = await getWorld();
-    const svg = $<HTMLElement>("arena") as unknown as SVGSVGElement;
-    svg.replaceChildren();
-    arena = newArena(svg, w);
-    series.clear();
-    events.replaceChildren();
-    linkLosses = 0;
-    wasFallen = false;
+    await fresh();
     showState(await getState());
   };
 

@@ -71,9 +71,8 @@ export class SeriesView {
   }
 
   clear() {
-    this.columns = [[], ...SERIES.map(() => [])];
     this.marker = null;
-    this.plot.setData(this.columns as uPlot.AlignedData);
+    this.setAll([]);
   }
 
   private drawMarker(u: uPlot) {

@@ -216,15 +216,17 @@ std::string surface_svg(const Engine& e, const Surface& s) {
     o << "<text x=\"" << kLeft << "\" y=\"40\" class=\"note\">held: " << esc(held) << "</text>\n";
   const double cw = kSide / s.columns, ch = kSide / s.rows;
   o << "<g shape-rendering=\"crispEdges\">\n";
-  for (int r = 0; r < s.rows; ++r) {
-    for (int c = 0; c < s.columns;) {  // a run of cells of one colour as one rectangle
-      const std::string fill = colour(out, s.value(c, r));
+  for (int r = 0; r < s.rows && s.columns > 0; ++r) {
+    // A run of cells of one colour as one rectangle; the cell that ends a run begins the next.
+    std::string fill = colour(out, s.value(0, r)), next;
+    for (int c = 0; c < s.columns;) {
       int end = c + 1;
-      while (end < s.columns && colour(out, s.value(end, r)) == fill) ++end;
+      while (end < s.columns && (next = colour(out, s.value(end, r))) == fill) ++end;
       o << "<rect x=\"" << num(kLeft + c * cw) << "\" y=\"" << num(kTop + kSide - (r + 1) * ch)
         << "\" width=\"" << num((end - c) * cw + 0.3) << "\" height=\"" << num(ch + 0.3)
         << "\" fill=\"" << fill << "\"/>\n";
       c = end;
+      fill = next;
     }
   }
   o << "</g>\n<rect x=\"" << kLeft << "\" y=\"" << kTop << "\" width=\"" << kSide << "\" height=\""
