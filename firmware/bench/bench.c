@@ -6,13 +6,18 @@
  *   sensors: a body device's sensor block unpacked, packed into a sensor frame and encoded (what
  *            each 38 ms sensor frame costs, without the bus transfer);
  *   cycle:   one 38 ms period of the robot: a sensor frame, a heartbeat received and the
- *            motion-status poll's Dynamixel packet encoded and its answer decoded.
+ *            motion-status poll's Dynamixel packet encoded and its answer decoded;
+ *   servos:  one 10 ms tick of the cm530 board's motion player on a walk (18 servos
+ *            interpolated) and the SYNC WRITE of their goals encoded (what the cm530 board adds
+ *            to every motion poll, without the bus transfer); the book is the test's
+ *            (firmware/tests/motions/sample.mtn).
  * Prints "bench NAME RUNS INSTRUCTIONS_PER_RUN" lines on USART1, then "bench done". */
 #include <string.h>
 
 #include "clock.h"
 #include "pfnav_dxl.h"
 #include "pfnav_link.h"
+#include "pfnav_motion.h"
 #include "stm32f1.h"
 #include "uart.h"
 
@@ -28,6 +33,9 @@ static uint8_t pc_command[PFL_MAX_FRAME], pc_heartbeat[PFL_MAX_FRAME];
 static size_t command_size, heartbeat_size;
 static uint8_t block[BODY_SENSORS_SIZE];
 static volatile uint32_t sink;
+extern const pfm_book pfm_stock_book;
+static pfm_player player;
+static uint8_t servo_ids[18];
 
 void usart1_handler(void) {
   uart_isr(&out);
@@ -124,7 +132,18 @@ static void status_poll(void) {
   for (i = 0; i < n; ++i) sink += (uint32_t)dxl_decoder_push(&d, packet[i], &answer);
 }
 
+static void servo_tick(void) {
+  dxl_packet packet;
+  uint16_t goals[18];
+  unsigned i;
+  if (!pfm_tick(&player, 10)) (void)pfm_start_motion(&player, 2, 0); /* walk on */
+  for (i = 0; i < 18u; ++i) goals[i] = player.pose[servo_ids[i]];
+  (void)dxl_sync_write16(&packet, 30, servo_ids, goals, 18);
+  sink += (uint32_t)dxl_encode(&packet, bytes, sizeof bytes);
+}
+
 int main(void) {
+  uint16_t centre[PFM_IDS];
   pfl_sensor m;
   pfl_frame hello;
   uint32_t k;
@@ -167,6 +186,13 @@ int main(void) {
     status_poll();
   }
   report("cycle", now_counts() - t0);
+  for (k = 0; k < 18u; ++k) servo_ids[k] = (uint8_t)(k + 1u);
+  for (k = 0; k < PFM_IDS; ++k) centre[k] = 512u;
+  pfm_init(&player, &pfm_stock_book, centre);
+  (void)pfm_start_motion(&player, 2, 0);
+  t0 = now_counts();
+  for (k = 0; k < RUNS; ++k) servo_tick();
+  report("servos", now_counts() - t0);
   print("bench done\n");
   uart_flush(&out);
   for (;;) {

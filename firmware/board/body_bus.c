@@ -8,6 +8,18 @@
 static dxl_packet request, answer;
 static uint8_t bytes[DXL_MAX_PACKET];
 
+static void send(body_bus* b, size_t n) {
+  if (b->send)
+    b->send(b->port, bytes, n);
+  else
+    uart_write(b->port, bytes, n);
+}
+
+void body_bus_send(body_bus* b, const dxl_packet* p) {
+  const size_t n = dxl_encode(p, bytes, sizeof bytes);
+  if (n > 0) send(b, n);
+}
+
 /* Sends the request and waits for the status packet of its device. */
 static int transact(body_bus* b) {
   const size_t n = dxl_encode(&request, bytes, sizeof bytes);
@@ -17,7 +29,7 @@ static int transact(body_bus* b) {
   while (uart_read(b->port, &byte, 1) == 1) { /* a late answer to an earlier request */
   }
   dxl_decoder_init(&b->decoder);
-  uart_write(b->port, bytes, n);
+  send(b, n);
   while (b->now_ms() - start < b->timeout_ms) {
     if (uart_read(b->port, &byte, 1) != 1) {
       wait_for_interrupt(); /* the byte's or the clock's interrupt wakes it */

@@ -33,6 +33,7 @@
 #define USART_BRR(base) REG32((base) + 0x08u)
 #define USART_CR1(base) REG32((base) + 0x0Cu)
 #define USART_SR_ORE (1u << 3)
+#define USART_SR_TC (1u << 6) /* the last byte has left the shift register */
 #define USART_SR_RXNE (1u << 5)
 #define USART_SR_TXE (1u << 7)
 #define USART_CR1_RE (1u << 2)
@@ -51,10 +52,20 @@
 #define ADC1_BASE 0x40012400u
 #define ADC_SR REG32(ADC1_BASE + 0x00u)
 #define ADC_CR2 REG32(ADC1_BASE + 0x08u)
+#define ADC_SMPR1 REG32(ADC1_BASE + 0x0Cu) /* sample times of channels 10..17, 3 bits each */
+#define ADC_SMPR2 REG32(ADC1_BASE + 0x10u) /* channels 0..9 */
 #define ADC_SQR3 REG32(ADC1_BASE + 0x34u)
 #define ADC_DR REG32(ADC1_BASE + 0x4Cu)
 #define ADC_SR_EOC (1u << 1)
 #define ADC_CR2_ADON (1u << 0)
+#define ADC_CR2_CAL (1u << 2)
+#define ADC_CR2_RSTCAL (1u << 3)
+#define RCC_CFGR_ADCPRE_DIV6 (2u << 14) /* ADC clock: 72 MHz / 6 = 12 MHz (14 MHz at most) */
+
+/* AFIO: the debug port's pins (PB3 and PB4 are JTAG's after reset). */
+#define AFIO_MAPR REG32(0x40010004u)
+#define AFIO_MAPR_SWJ_MASK (7u << 24)
+#define AFIO_MAPR_SWJ_SWD_ONLY (2u << 24) /* JTAG off, SWD on: PB3, PB4, PA15 free */
 
 /* Cortex-M3 core: SysTick and the NVIC. */
 #define SYST_CSR REG32(0xE000E010u)

@@ -21,8 +21,9 @@ extern "C" {
 #define DXL_BROADCAST 0xFEu
 
 #define DXL_PING 0x01u
-#define DXL_READ 0x02u  /* params: address, count */
-#define DXL_WRITE 0x03u /* params: address, data... */
+#define DXL_READ 0x02u       /* params: address, count */
+#define DXL_WRITE 0x03u      /* params: address, data... */
+#define DXL_SYNC_WRITE 0x83u /* to DXL_BROADCAST, no answer: address, width, (id, data)... */
 
 /* Error bits of a status packet. */
 #define DXL_ERR_RANGE 0x08u       /* an address or count outside the device's table */
@@ -57,6 +58,11 @@ typedef struct {
 void dxl_decoder_init(dxl_decoder* d);
 /* 1 and a packet when the byte completes one. */
 int dxl_decoder_push(dxl_decoder* d, uint8_t byte, dxl_packet* out);
+
+/* A SYNC WRITE of one u16 register (address) to each of count devices; 0 when it does not fit
+ * one packet (count > 39). */
+int dxl_sync_write16(dxl_packet* p, uint8_t address, const uint8_t* ids, const uint16_t* values,
+                     unsigned count);
 
 /* Little-endian register access. */
 void dxl_put16(uint8_t* p, uint16_t v);

@@ -23,6 +23,22 @@ size_t dxl_encode(const dxl_packet* p, uint8_t* out, size_t capacity) {
   return size;
 }
 
+int dxl_sync_write16(dxl_packet* p, uint8_t address, const uint8_t* ids, const uint16_t* values,
+                     unsigned count) {
+  unsigned i;
+  if (2u + 3u * count > DXL_MAX_PARAMS) return 0;
+  p->id = DXL_BROADCAST;
+  p->code = DXL_SYNC_WRITE;
+  p->count = (uint8_t)(2u + 3u * count);
+  p->params[0] = address;
+  p->params[1] = 2u;
+  for (i = 0; i < count; ++i) {
+    p->params[2u + 3u * i] = ids[i];
+    dxl_put16(p->params + 3u + 3u * i, values[i]);
+  }
+  return 1;
+}
+
 void dxl_decoder_init(dxl_decoder* d) {
   memset(d, 0, sizeof *d);
 }

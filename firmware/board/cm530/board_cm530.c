@@ -1,17 +1,19 @@
 /* The cm530 board: the BIOLOID's CM-530 (STM32F103RE, 8 MHz crystal, 72 MHz), the PC's link
  * through the ZIG-110A on UART5 (TX PC12, RX PD2) at its fixed 57 600 baud
- * (../shared/notes/hardware.md). What this board does not have yet, and says so to the PC
- * instead of pretending: the motion-page player that would drive the 18 AX-12A servos over the
- * Dynamixel bus (USART1 on PB6/PB7 with the direction pins PB4/PB5) through the stock walking
- * pages, and the IR ports' ADC channels (to measure on the board). Every motion is answered
- * refused and the sensor frames carry no readings (firmware/README.md). */
+ * (../shared/notes/hardware.md); the motions played from the motion book built into the image
+ * on the servos (servos.h), the IR sensors read on three OLLO ports (ir_ports.h). What it does
+ * not read, and says so instead of pretending: a fall (no gyro is read), the camera's regions
+ * (the HaViMo2's protocol on the Dynamixel bus is not implemented) — firmware/README.md. */
 #include "board.h"
 #include "clock.h"
+#include "ir_ports.h"
+#include "servos.h"
 #include "stm32f1.h"
 #include "uart.h"
 
 #define CORE_HZ 72000000u
 #define APB1_HZ 36000000u
+#define APB2_HZ 72000000u
 #define ZIGBEE_BAUD 57600u
 
 static uart zigbee;
@@ -44,6 +46,8 @@ void board_init(void) {
   GPIO_CRL(3) = (GPIO_CRL(3) & ~(0xFu << 8)) | (0x4u << 8);
   clock_init(CORE_HZ);
   uart_init(&zigbee, UART5_BASE, APB1_HZ / ZIGBEE_BAUD, IRQ_UART5);
+  ir_ports_init();
+  servos_init(APB2_HZ);
 }
 
 uint32_t board_ms(void) {
@@ -59,24 +63,24 @@ void board_link_write(const uint8_t* bytes, size_t size) {
 }
 
 int board_start_motion(uint8_t motion, int16_t angle_cdeg) {
-  (void)motion;
-  (void)angle_cdeg;
-  return 0; /* no motion-page player yet: the PC is told the motion was refused */
+  return servos_start(motion, angle_cdeg, clock_ms());
 }
 
 int board_motion_ended(pfl_status* result) {
-  (void)result;
-  return 0;
+  return servos_ended(clock_ms(), result);
 }
 
 void board_stop(int new_session) {
-  (void)new_session; /* nothing moves */
+  (void)new_session; /* the robot stays where it is in either case */
+  servos_halt();
 }
 
 int board_read_sensors(pfl_sensor* m) {
   static const pfl_sensor none;
   *m = none;
   m->time_ms = clock_ms();
+  ir_ports_read(m->ir_adc);
+  m->pan_cdeg = servos_pan_cdeg();
   return 1;
 }
 
@@ -93,4 +97,6 @@ void board_idle(void) {
   wait_for_interrupt();
 }
 
-void board_fault(void) {}
+void board_fault(void) {
+  servos_halt();
+}
