@@ -44,8 +44,13 @@ typedef struct {
   uint16_t mm_per_page;   /* walks: the nominal length reported (the board cannot measure) */
 } pfm_motion;
 
-#define PFM_MOTIONS 9u
+/* pfnav's motions, in pfnav::robot::Motion's order (pfl_command's motion). */
+#define PFM_WALK_SHORT 0u
+#define PFM_WALK_LONG 2u
+#define PFM_TURN_LEFT 3u
+#define PFM_TURN_AROUND 5u
 #define PFM_PAN 6u /* the camera pan: a servo's goal, not a page */
+#define PFM_MOTIONS 9u
 
 typedef struct {
   const pfm_page* pages; /* pages[0] is unused: page numbers start at 1 */

@@ -164,7 +164,9 @@ int pfm_start_motion(pfm_player* p, uint8_t motion, int16_t angle_cdeg) {
     started = start_pan(p, angle_cdeg);
   } else {
     if (m->page == PFM_NO_PAGE) return 0;
-    pages = motion >= 3u && motion <= 5u ? turn_pages(m, angle_cdeg, motion == 5u) : m->pages;
+    pages = motion >= PFM_TURN_LEFT && motion <= PFM_TURN_AROUND
+                ? turn_pages(m, angle_cdeg, motion == PFM_TURN_AROUND)
+                : m->pages;
     started = pfm_play(p, m->page, pages);
   }
   if (started) {
@@ -213,7 +215,7 @@ int pfm_tick(pfm_player* p, uint32_t dt_ms) {
 
 uint16_t pfm_nominal_mm(const pfm_player* p) {
   uint32_t mm;
-  if (p->motion > 2u) return 0; /* not a walk */
+  if (p->motion > PFM_WALK_LONG) return 0; /* not a walk */
   mm = (uint32_t)p->book->motions[p->motion].mm_per_page * p->book->motions[p->motion].pages;
   return (uint16_t)(mm > 0xFFFFu ? 0xFFFFu : mm);
 }
