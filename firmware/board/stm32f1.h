@@ -48,6 +48,14 @@
 #define GPIO_CRH(port) REG32(GPIO_BASE(port) + 0x04u)
 #define GPIO_BSRR(port) REG32(GPIO_BASE(port) + 0x10u)
 
+/* A pin's 4 configuration bits (mode and CNF): 0x0 analog, 0x2 push-pull output, 0x4 floating
+ * input, 0x8 pulled input, 0xB alternate-function push-pull. */
+static inline void gpio_mode(unsigned port, unsigned pin, uint32_t mode) {
+  volatile uint32_t* cr = pin < 8u ? &GPIO_CRL(port) : &GPIO_CRH(port);
+  const unsigned shift = 4u * (pin % 8u);
+  *cr = (*cr & ~(0xFu << shift)) | (mode << shift);
+}
+
 /* ADC1 (the CM-530's IR ports). */
 #define ADC1_BASE 0x40012400u
 #define ADC_SR REG32(ADC1_BASE + 0x00u)

@@ -116,14 +116,19 @@ void pfm_init(pfm_player* p, const pfm_book* book, const uint16_t pose[PFM_IDS])
   memcpy(p->target, pose, sizeof p->target);
 }
 
-int pfm_play(pfm_player* p, uint8_t page, uint16_t stop_after) {
-  if (page_of(p, page) == NULL) return 0;
+/* A new motion from the pose the servos hold: nothing asked of the last one carries over. */
+static void begin_motion(pfm_player* p, uint16_t stop_after) {
   p->motion = 0xFFu;
   p->stop_asked = 0;
   p->stop_after = stop_after;
   p->pages_begun = 0;
   p->elapsed_ms = 0;
   p->broken = 0;
+}
+
+int pfm_play(pfm_player* p, uint8_t page, uint16_t stop_after) {
+  if (page_of(p, page) == NULL) return 0;
+  begin_motion(p, stop_after);
   return enter(p, page) || !p->broken;
 }
 
@@ -146,10 +151,7 @@ static int start_pan(pfm_player* p, int16_t angle_cdeg) {
   p->target[id] = (uint16_t)goal;
   travel = (uint32_t)(goal > p->pose[id] ? goal - p->pose[id] : p->pose[id] - goal);
   p->page = PFM_NO_PAGE;
-  p->stop_asked = 0;
-  p->stop_after = 0;
-  p->pages_begun = 0;
-  p->broken = 0;
+  begin_motion(p, 0);
   begin_move(p, travel * PFM_PAN_UNIT_CDEG * 1000u / PFM_PAN_CDEG_PER_S);
   return 1;
 }
@@ -169,10 +171,7 @@ int pfm_start_motion(pfm_player* p, uint8_t motion, int16_t angle_cdeg) {
                 : m->pages;
     started = pfm_play(p, m->page, pages);
   }
-  if (started) {
-    p->motion = motion;
-    p->elapsed_ms = 0;
-  }
+  if (started) p->motion = motion;
   return started;
 }
 

@@ -41,9 +41,8 @@ void board_init(void) {
   clocks_72mhz();
   RCC_APB2ENR |= RCC_APB2_AFIO | RCC_APB2_GPIOC | RCC_APB2_GPIOD;
   RCC_APB1ENR |= RCC_APB1_UART5;
-  /* PC12: alternate-function push-pull, 50 MHz (0xB); PD2: floating input (0x4). */
-  GPIO_CRH(2) = (GPIO_CRH(2) & ~(0xFu << 16)) | (0xBu << 16);
-  GPIO_CRL(3) = (GPIO_CRL(3) & ~(0xFu << 8)) | (0x4u << 8);
+  gpio_mode(2, 12, 0xBu); /* PC12, ZIGBEE_TXD: alternate-function push-pull, 50 MHz */
+  gpio_mode(3, 2, 0x4u);  /* PD2, ZIGBEE_RXD: floating input */
   clock_init(CORE_HZ);
   uart_init(&zigbee, UART5_BASE, APB1_HZ / ZIGBEE_BAUD, IRQ_UART5);
   ir_ports_init();

@@ -33,12 +33,6 @@ static const ollo_port ports[6] = {{PORT_A, 0, 1}, {PORT_A, 2, 3},  {PORT_C, 6, 
                                    {PORT_C, 8, 9}, {PORT_A, 8, 11}, {PORT_B, 8, 9}};
 static const uint8_t sensors[3] = {CM530_IR_FRONT, CM530_IR_LEFT, CM530_IR_RIGHT};
 
-static void gpio_mode(unsigned gpio, unsigned pin, uint32_t mode) {
-  volatile uint32_t* cr = pin < 8u ? &GPIO_CRL(gpio) : &GPIO_CRH(gpio);
-  const unsigned shift = 4u * (pin % 8u);
-  *cr = (*cr & ~(0xFu << shift)) | (mode << shift);
-}
-
 static void spin(unsigned n) {
   volatile unsigned i;
   for (i = 0; i < n; ++i) {

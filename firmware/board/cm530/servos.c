@@ -62,10 +62,10 @@ void servos_init(uint32_t apb2_hz) {
   unsigned i;
   RCC_APB2ENR |= RCC_APB2_GPIOB | RCC_APB2_AFIO | RCC_APB2_USART1;
   AFIO_MAPR = (AFIO_MAPR & ~AFIO_MAPR_SWJ_MASK) | AFIO_MAPR_SWJ_SWD_ONLY; /* PB4 from JTAG */
-  /* PB4, PB5: push-pull outputs (0x2); PB6: alternate push-pull (0xB); PB7: input pulled up
-   * (0x8 with its ODR bit set). */
-  GPIO_CRL(PORT_B) =
-      (GPIO_CRL(PORT_B) & 0x0000FFFFu) | (0x2u << 16) | (0x2u << 20) | (0xBu << 24) | (0x8u << 28);
+  gpio_mode(PORT_B, PIN_TX_ENABLE, 0x2u);
+  gpio_mode(PORT_B, PIN_RX_ENABLE, 0x2u);
+  gpio_mode(PORT_B, 6, 0xBu); /* DXL_TXD */
+  gpio_mode(PORT_B, 7, 0x8u); /* DXL_RXD, pulled up by its output bit below */
   GPIO_BSRR(PORT_B) = (1u << 7) | (1u << (PIN_TX_ENABLE + 16u)) | (1u << PIN_RX_ENABLE);
   uart_init(&dxl_uart, USART1_BASE, apb2_hz / DXL_BAUD, IRQ_USART1);
   bus.port = &dxl_uart;
