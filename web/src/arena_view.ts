@@ -28,7 +28,7 @@ export class ArenaView {
   private fov: SVGPathElement;
   private mapImage: SVGImageElement;
   private plan: SVGPolylineElement;
-  private segment: { place: string; line: SVGPolylineElement; points: string[] } | null = null;
+  private segment: { place: string; line: SVGPolylineElement; last: [number, number] } | null = null;
   private colours = new Map<string, string>();
   private onColours: (colours: Map<string, string>) => void;
   private collisions = 0;
@@ -37,7 +37,7 @@ export class ArenaView {
 
   // `placeColours`: the trajectory SVG's colour of each place (/api/net), others from a palette.
   constructor(
-    svg: SVGSVGElement,
+    private svg: SVGSVGElement,
     private world: World,
     onColours: (c: Map<string, string>) => void = () => {},
     private placeColours: Map<string, string> = new Map(),
@@ -114,18 +114,25 @@ export class ArenaView {
     return { collisions: this.collisions, falls: this.falls };
   }
 
-  // A new polyline each time the marked place changes, in that place's colour.
+  // A new polyline each time the marked place changes, in that place's colour. Points are
+  // appended to the line's point list: rewriting its attribute made a long run quadratic.
   private extendPath(place: string, x: number, y: number) {
-    const point = `${x},${y}`;
     if (!this.segment || this.segment.place !== place) {
-      const line = el("polyline", { class: "path", stroke: this.placeColour(place) }, this.paths);
+      const line = el("polyline", { class: "path", stroke: this.placeColour(place) }, this.paths) as SVGPolylineElement;
       line.dataset.place = place;
-      const points = this.segment ? [this.segment.points.at(-1)!, point] : [point];
-      this.segment = { place, line, points };
-    } else {
-      this.segment.points.push(point);
+      const from = this.segment?.last;
+      this.segment = { place, line, last: [x, y] };
+      if (from) this.appendPoint(line, from[0], from[1]);
     }
-    this.segment.line.setAttribute("points", this.segment.points.join(" "));
+    this.appendPoint(this.segment.line, x, y);
+    this.segment.last = [x, y];
+  }
+
+  private appendPoint(line: SVGPolylineElement, x: number, y: number) {
+    const p = this.svg.createSVGPoint();
+    p.x = x;
+    p.y = y;
+    line.points.appendItem(p);
   }
 
   private drawRay(i: number, x: number, y: number, h: number, cm: number | undefined) {

@@ -89,24 +89,12 @@ async function main() {
     events.prepend(li);
     while (events.children.length > 200) events.lastChild?.remove();
   };
+  // A cycle's lasting marks: the path, the collisions and falls, the events, the chart's row.
   // `replayed`: one of a log's cycles drawn again up to the scrubbed one — the caller gives the
-  // chart the whole log at once and the detail and FIS panels the scrubbed cycle (redrawing
-  // them per cycle made scrubbing a long log quadratic).
-  const show = (s: CycleState, running?: boolean, replayed = false) => {
-    latest = s;
-    netView.update(s.marking ?? net.initial_marking, s.fired);
+  // chart the whole log at once (redrawing per cycle made scrubbing a long log quadratic).
+  const record = (s: CycleState, replayed = false) => {
     arena.update(s);
-    if (!replayed) {
-      series.push(s);
-      showDetail();
-      fis.update(s);
-    }
-    showLink(s.link);
-    // The header names what the net shows: the places marked after this cycle's firing (the
-    // log's `place` is where the cycle ran, before it).
-    $("place").textContent = s.marking ? markedPlaces(s.marking) : s.place ?? "–";
-    $("cycle").textContent = String(s.cycle);
-    $("time").textContent = (s.time_s ?? 0).toFixed(1);
+    if (!replayed) series.append(s);
     if (s.fired) event(`cycle ${s.cycle}: ${s.fired}: ${moves.get(s.fired) ?? "?"}`, "fired");
     for (const c of s.commands ?? []) {
       if (c.bumped) event(`cycle ${s.cycle}: collision (${c.motion.replaceAll("_", " ")})`, "collision");
@@ -118,7 +106,49 @@ async function main() {
     const losses = s.link?.link_losses ?? 0;
     if (losses > linkLosses) event(`cycle ${s.cycle}: link lost (${losses} in all)`, "link");
     linkLosses = losses;
+  };
+  // The panels that show one cycle: the net (with the last transition fired up to it), the FIS,
+  // the link, the header. Drawn once per batch of cycles, not per cycle.
+  const render = (s: CycleState, fired: string | null | undefined, running?: boolean, replayed = false) => {
+    latest = s;
+    netView.update(s.marking ?? net.initial_marking, fired);
+    if (!replayed) {
+      series.draw();
+      showDetail();
+      fis.update(s);
+    }
+    showLink(s.link);
+    // The header names what the net shows: the places marked after this cycle's firing (the
+    // log's `place` is where the cycle ran, before it).
+    $("place").textContent = s.marking ? markedPlaces(s.marking) : s.place ?? "–";
+    $("cycle").textContent = String(s.cycle);
+    $("time").textContent = (s.time_s ?? 0).toFixed(1);
     if (running !== undefined) setRunning(running);
+  };
+  const show = (s: CycleState, running?: boolean) => {
+    record(s);
+    render(s, s.fired, running);
+  };
+  // Cycles come faster than a screen can show them (a fast run sends thousands a second): those
+  // of one frame are recorded, then the panels drawn once. A hidden page has no frames; it
+  // catches up four times a second so that the queue stays short.
+  let pending: CycleState[] = [];
+  const drawPending = () => {
+    const batch = pending;
+    pending = [];
+    if (replaying || batch.length === 0) return;
+    let fired: string | null | undefined;
+    for (const s of batch) {
+      record(s);
+      fired = s.fired ?? fired;
+    }
+    render(batch[batch.length - 1], fired);
+  };
+  const queue = (s: CycleState) => {
+    pending.push(s);
+    if (pending.length > 1) return;
+    if (document.hidden) setTimeout(drawPending, 250);
+    else requestAnimationFrame(drawPending);
   };
   // Over a link: its statistics (docs/protocol.md), the most telling first.
   const showLink = (link?: Record<string, number>) => {
@@ -157,7 +187,7 @@ async function main() {
     const id = Number(e.lastEventId);
     if (replaying || id <= lastSequence) return;
     lastSequence = id;
-    show(JSON.parse(e.data) as CycleState);
+    queue(JSON.parse(e.data) as CycleState);
   };
 
   const act = async (body: Record<string, unknown>) => {
@@ -192,9 +222,14 @@ async function main() {
     if (!replaying) return;
     await fresh(replayWorld);
     const last = Math.min(k, replaying.length - 1);
-    for (let i = 0; i <= last; ++i) show(replaying[i], undefined, true);
-    showDetail();
-    if (last >= 0) fis.update(replaying[last]);
+    for (let i = 0; i <= last; ++i) record(replaying[i], true);
+    if (last >= 0) {
+      let fired: string | null | undefined;
+      for (let i = 0; i <= last; ++i) fired = replaying[i].fired ?? fired;
+      render(replaying[last], fired, undefined, true);
+      showDetail();
+      fis.update(replaying[last]);
+    }
     series.setAll(replaying); // the whole run, the scrubbed cycle marked
     series.mark(replaying[k]?.time_s ?? null);
     $("replay-status").textContent = `replaying: cycle ${replaying[k]?.cycle ?? 0} of ${replaying.length}`;

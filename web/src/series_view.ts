@@ -50,11 +50,15 @@ export class SeriesView {
     new ResizeObserver(() => this.plot.setSize({ width: Math.max(320, root.clientWidth), height: 220 })).observe(root);
   }
 
-  push(s: CycleState) {
+  // A live cycle's row, drawn by the next `draw`.
+  append(s: CycleState) {
     const r = row(s);
     if (!r) return;
     r.forEach((v, i) => this.columns[i].push(v));
     if (this.columns[0].length > KEEP) this.columns.forEach((c) => c.shift());
+  }
+
+  draw() {
     this.plot.setData(this.columns as uPlot.AlignedData);
   }
 
