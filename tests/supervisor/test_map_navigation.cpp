@@ -55,6 +55,49 @@ TEST(MapNavigation, WithTheTrueMapItFindsTheTargetInGeneratedArenas) {
   EXPECT_GE(successes, runs - 1);
 }
 
+// The walk to a seen target follows the planned path where it bends (round a door's edge):
+// with the true map and a noise-free body, arenas with doors are crossed without touching
+// anything, and some walks to the target turn off the line to it first (a P6 cycle that turns
+// by 12° or more before it walks; the corridor scan turns there and back, netting nothing).
+// Measured on 600 held-out arenas with the body's noise it leaves 2 % more runs collision-free
+// (docs/navigation.md).
+TEST(MapNavigation, TheWalkToTheTargetFollowsThePlanRoundWhatIsInTheWay) {
+  TempDir dir;
+  int bends = 0;
+  for (const auto kind : {world::WorldKind::kRooms, world::WorldKind::kPartition}) {
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      RunOptions o;
+      o.mission = kModels + "mission-map.yaml";
+      o.world = dir.file("w.yaml", world::generate_world({kind, seed, 0, 0, 0.10}));
+      o.body = "bioloid-ideal";
+      o.seed = seed;
+      o.oracle_map = true;
+      o.log_path = dir.file("run.jsonl", "");
+      const auto r = run_mission(o);
+      const auto name = std::string(world::world_kind_name(kind)) + " seed " + std::to_string(seed);
+      EXPECT_TRUE(r.success) << name << ": " << r.outcome;
+      EXPECT_EQ(r.collisions, 0) << name;
+      std::ifstream log(o.log_path);
+      for (std::string line; std::getline(log, line);) {
+        const auto cycle = nlohmann::json::parse(line);
+        if (cycle.value("place", "") != "P6" || !cycle.contains("commands")) continue;
+        double turned = 0;
+        for (const auto& c : cycle["commands"]) {
+          const auto motion = c["motion"].get<std::string>();
+          if (motion.rfind("walk", 0) == 0) {
+            bends += std::fabs(turned) >= 12;
+            break;
+          }
+          if (motion == "turn_left") turned += c["angle_deg"].get<double>();
+          if (motion == "turn_right") turned -= c["angle_deg"].get<double>();
+        }
+      }
+    }
+  }
+  // 13 on 2026-12-25; a straight walk with only the memory's 20° deflections made 1.
+  EXPECT_GE(bends, 5);
+}
+
 TEST(MapNavigation, MapNavigatedRunsReplay) {
   TempDir dir;
   for (const bool oracle : {false, true}) {

@@ -116,6 +116,19 @@ int approach_cell(const Context& c, const mapping::Planner& p, const mapping::Oc
 
 }  // namespace
 
+std::optional<PathLeg> path_leg_to_target(Context& c) {
+  auto& p = c.map->planner();
+  const auto& g = c.map->grid();
+  p.plan_from(c.x, c.y);
+  const int goal = approach_cell(c, p, g);
+  if (goal < 0) return std::nullopt;
+  const int w = p.waypoint(goal, c.x, c.y, kWaypointReachM, walk_widening(c));
+  if (w < 0) return std::nullopt;
+  const double dx = g.x_of(g.column(w)) - c.x, dy = g.y_of(g.row(w)) - c.y;
+  return PathLeg{std::remainder(std::atan2(dy, dx) - c.heading, 2 * std::numbers::pi),
+                 std::hypot(dx, dy)};
+}
+
 void explore_on_map(Context& c) {
   auto& p = c.map->planner();
   const auto& g = c.map->grid();

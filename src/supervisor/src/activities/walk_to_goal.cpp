@@ -1,6 +1,8 @@
 #include "walk_to_goal.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "../map_moves.hpp"
 #include "walks.hpp"
@@ -24,6 +26,39 @@ Motion walk_within(double cm) {
   if (cm >= 30) return Motion::kWalkLong;
   if (cm >= 15) return Motion::kWalkMedium;
   return Motion::kWalkShort;
+}
+
+// With a map, a target that the planned path reaches by a bend (round a door's edge, past a
+// corner the beams found) is walked to along the path: a turn to its next waypoint and a walk
+// towards it (the front beam keeping `margin_cm`: off the line, the target is not what it
+// sees), then one move more along the plan (exploring's approach) before the next look. False
+// when the straight walk is the plan or the map leaves no short walk along the bend. A bend the
+// front beam finds blocked hands the approach to exploring for `explore_moves` moves, which
+// plans round it (turning back and forth between the target and the bend would never end).
+// Nearer the target than kAlongPlanFromCm the walk is straight: the map's lethal band round
+// the target is no obstacle to a walk towards it, so a bend there could lead into it.
+constexpr double kAlongPlanRad = 12 * std::numbers::pi / 180, kAlongPlanFromCm = 75;
+bool walk_along_plan(Context& c, double left_cm, double margin_cm, int explore_moves) {
+  const auto leg = path_leg_to_target(c);
+  if (!leg || std::fabs(leg->bearing) < kAlongPlanRad) return false;
+  const navigation::Disk none{};
+  if (map_room_cm(c, c.heading + leg->bearing, none) - kTargetMarginCm < kShortWalkCm) return false;
+  const double deg = std::fabs(leg->bearing) * 180 / std::numbers::pi;
+  c.command({leg->bearing > 0 ? Motion::kTurnLeft : Motion::kTurnRight, deg});
+  const auto m = safe_walk(c, std::min(left_cm, 100 * leg->distance_m), margin_cm, none);
+  bool bumped = false;
+  if (!m || (bumped = walk(c, *m, margin_cm, none).bumped)) {
+    if (bumped) escape_on_map(c);
+    c.vars[Var::kBlocked] = 1;
+    c.ignore_target_moves = explore_moves;
+  } else {
+    // Round the bend the target may be out of sight: one more move along the plan before
+    // looking again, so that losing it does not send the robot back to where it was seen.
+    c.ignore_target_moves = std::max(c.ignore_target_moves, 1);
+  }
+  c.search_when_free = true;
+  c.vars[Var::kStepDone] = 1;
+  return true;
 }
 
 }  // namespace
@@ -75,6 +110,9 @@ void WalkToGoal::step(Context& c) {
     return;
   }
   const double margin = sees_target ? kTargetMarginCm : margin_cm_;
+  if (c.map && c.navigate_by_map && d > kAlongPlanFromCm &&
+      walk_along_plan(c, left, margin_cm_, explore_moves_))
+    return;
   auto m = safe_walk(c, left, margin, seen_target(c));
   if (m && *m != Motion::kWalkShort && scan_deg_ > 0) {
     scan_corridor(c, scan_deg_);
