@@ -211,6 +211,7 @@ async function main() {
   const arenaSvg = $<HTMLElement>("arena") as unknown as SVGSVGElement;
   const scrub = $<HTMLInputElement>("scrub");
   const fresh = async (worldName?: string) => {
+    pending = []; // cycles of the run before, not yet drawn
     arenaSvg.replaceChildren();
     arena = newArena(arenaSvg, await getWorld(worldName));
     series.clear();
