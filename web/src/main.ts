@@ -223,10 +223,12 @@ async function main() {
     if (!replaying) return;
     await fresh(replayWorld);
     const last = Math.min(k, replaying.length - 1);
-    for (let i = 0; i <= last; ++i) record(replaying[i], true);
+    let fired: string | null | undefined;
+    for (let i = 0; i <= last; ++i) {
+      record(replaying[i], true);
+      fired = replaying[i].fired ?? fired;
+    }
     if (last >= 0) {
-      let fired: string | null | undefined;
-      for (let i = 0; i <= last; ++i) fired = replaying[i].fired ?? fired;
       render(replaying[last], fired, undefined, true);
       showDetail();
       fis.update(replaying[last]);

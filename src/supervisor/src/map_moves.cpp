@@ -114,6 +114,12 @@ int approach_cell(const Context& c, const mapping::Planner& p, const mapping::Oc
   return best;
 }
 
+// From the robot to cell `w`'s centre.
+PathLeg leg_to(const Context& c, const mapping::OccupancyGrid& g, int w) {
+  const double dx = g.x_of(g.column(w)) - c.x, dy = g.y_of(g.row(w)) - c.y;
+  return {std::remainder(std::atan2(dy, dx) - c.heading, 2 * std::numbers::pi), std::hypot(dx, dy)};
+}
+
 }  // namespace
 
 std::optional<PathLeg> path_leg_to_target(Context& c) {
@@ -124,9 +130,7 @@ std::optional<PathLeg> path_leg_to_target(Context& c) {
   if (goal < 0) return std::nullopt;
   const int w = p.waypoint(goal, c.x, c.y, kWaypointReachM, walk_widening(c));
   if (w < 0) return std::nullopt;
-  const double dx = g.x_of(g.column(w)) - c.x, dy = g.y_of(g.row(w)) - c.y;
-  return PathLeg{std::remainder(std::atan2(dy, dx) - c.heading, 2 * std::numbers::pi),
-                 std::hypot(dx, dy)};
+  return leg_to(c, g, w);
 }
 
 void explore_on_map(Context& c) {
@@ -167,10 +171,9 @@ void explore_on_map(Context& c) {
     c.pending_turn_deg = 45;  // look round while choosing again
     return;
   }
-  const double dx = g.x_of(g.column(w)) - c.x, dy = g.y_of(g.row(w)) - c.y;
-  const double bearing = std::remainder(std::atan2(dy, dx) - c.heading, 2 * std::numbers::pi);
+  const auto [bearing, distance_m] = leg_to(c, g, w);
   constexpr double kStraightRad = 4 * kDeg;
-  c.pending.walk_cm = 100 * std::hypot(dx, dy);
+  c.pending.walk_cm = 100 * distance_m;
   c.pending_turn_deg = std::fabs(bearing) / kDeg;
   c.pending.action =
       std::fabs(bearing) < kStraightRad

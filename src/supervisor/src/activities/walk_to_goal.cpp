@@ -28,6 +28,16 @@ Motion walk_within(double cm) {
   return Motion::kWalkShort;
 }
 
+// The walk to the goal blocked, or stopped by a bump (stepped out of first, with a map): the
+// approach is exploring's for `explore_moves` moves, then the robot looks again.
+void hand_to_exploring(Context& c, bool bumped, int explore_moves) {
+  if (bumped && c.map && c.navigate_by_map) escape_on_map(c);
+  c.vars[Var::kBlocked] = 1;
+  c.ignore_target_moves = explore_moves;
+  c.search_when_free = true;
+  c.vars[Var::kStepDone] = 1;
+}
+
 // With a map, a target that the planned path reaches by a bend (round a door's edge, past a
 // corner the beams found) is walked to along the path: a turn to its next waypoint and a walk
 // towards it (the front beam keeping `margin_cm`: off the line, the target is not what it
@@ -48,14 +58,12 @@ bool walk_along_plan(Context& c, double left_cm, double margin_cm, int explore_m
   const auto m = safe_walk(c, std::min(left_cm, 100 * leg->distance_m), margin_cm, none);
   bool bumped = false;
   if (!m || (bumped = walk(c, *m, margin_cm, none).bumped)) {
-    if (bumped) escape_on_map(c);
-    c.vars[Var::kBlocked] = 1;
-    c.ignore_target_moves = explore_moves;
-  } else {
-    // Round the bend the target may be out of sight: one more move along the plan before
-    // looking again, so that losing it does not send the robot back to where it was seen.
-    c.ignore_target_moves = std::max(c.ignore_target_moves, 1);
+    hand_to_exploring(c, bumped, explore_moves);
+    return true;
   }
+  // Round the bend the target may be out of sight: one more move along the plan before
+  // looking again, so that losing it does not send the robot back to where it was seen.
+  c.ignore_target_moves = std::max(c.ignore_target_moves, 1);
   c.search_when_free = true;
   c.vars[Var::kStepDone] = 1;
   return true;
@@ -95,10 +103,7 @@ void WalkToGoal::step(Context& c) {
   }
   const double front = c.vars[Var::kFront];
   if (front < kTargetNearCm && front + margin_cm_ < d) {  // an obstacle before the target
-    c.vars[Var::kBlocked] = 1;
-    c.ignore_target_moves = explore_moves_;
-    c.search_when_free = true;
-    c.vars[Var::kStepDone] = 1;
+    hand_to_exploring(c, false, explore_moves_);
     return;
   }
   // Near the target the front IR sees the target itself: keep only a small margin then, and
@@ -150,10 +155,8 @@ void WalkToGoal::step(Context& c) {
   }
   bool bumped = false;
   if (!m || (bumped = walk(c, *m, on_the_way).bumped)) {  // blocked, or hit what it missed
-    if (bumped && c.map && c.navigate_by_map) escape_on_map(c);
-    c.vars[Var::kBlocked] = 1;
-    c.ignore_target_moves = explore_moves_;
-    c.search_when_free = true;
+    hand_to_exploring(c, bumped, explore_moves_);
+    return;
   }
   c.vars[Var::kStepDone] = 1;
 }
