@@ -92,15 +92,26 @@ class StateStore {
   //    of the k new states its index and its bytes, and `end_round(k)` (one thread) adds them.
   bool reserve_pending(std::size_t pending);
   void rehash(std::uint32_t begin, std::uint32_t end) {
-    for (std::uint32_t i = begin; i < end; ++i) {
-      const std::uint64_t h = hash((*this)[i]);
-      for (std::uint64_t pos = h & slot_mask_;; pos = (pos + 1) & slot_mask_) {
-        std::uint32_t empty = 0;
-        if (std::atomic_ref<std::uint32_t>(slots_[pos])
-                .compare_exchange_strong(empty, make_slot(tag_of(h), i),
-                                         std::memory_order_relaxed)) {
-          break;
+    // As grow() does: hashes computed 32 states ahead and their slots prefetched (for writing),
+    // so the random writes overlap.
+    constexpr std::uint64_t kAhead = 32;
+    std::uint64_t ahead[kAhead];
+    for (std::uint64_t i = begin; i < std::uint64_t{end} + kAhead; ++i) {
+      if (i >= begin + kAhead) {
+        const auto at = static_cast<std::uint32_t>(i - kAhead);
+        const std::uint64_t h = ahead[at % kAhead];
+        for (std::uint64_t pos = h & slot_mask_;; pos = (pos + 1) & slot_mask_) {
+          std::uint32_t empty = 0;
+          if (std::atomic_ref<std::uint32_t>(slots_[pos])
+                  .compare_exchange_strong(empty, make_slot(tag_of(h), at),
+                                           std::memory_order_relaxed)) {
+            break;
+          }
         }
+      }
+      if (i < end) {
+        ahead[i % kAhead] = hash((*this)[static_cast<std::uint32_t>(i)]);
+        __builtin_prefetch(&slots_[ahead[i % kAhead] & slot_mask_], 1);
       }
     }
   }
