@@ -1,8 +1,8 @@
 // The mapping module against hand-made cases: the inverse sensor model (a reading frees the
 // beam and marks its end; a far reading only frees; a fold-back gap is left unknown), the
 // costmap's obstacle distances, Dijkstra round a wall, waypoints that cut no corner, exploration
-// goals at the edge of the known, blacklisting, and the localizer (exact without noise, pulled
-// back to the map's truth with it).
+// goals at the edge of the known and scored by what they show, blacklisting, and the localizer
+// (exact without noise, pulled back to the map's truth with it).
 
 #include <gtest/gtest.h>
 
@@ -140,6 +140,40 @@ TEST(Planner, ExplorationGoesToTheEdgeOfTheKnownAndSkipsTheBlacklisted) {
   known.update_costmap();
   known.plan_from(0.0, 0.0);
   EXPECT_GE(known.best_goal().cell, 0);  // known but never looked at by the camera
+}
+
+// A goal is worth what the robot would see from it: a door into unknown space beats a sliver
+// of unknown floor beside the robot (what the gaps between the rays of a turning sweep leave),
+// though the sliver is much nearer and scored by its cluster's size alone would win.
+TEST(Planner, AGoalIsScoredByWhatItShowsNotByHowNearItIs) {
+  // A 3 m room, a wall at x = 0.2 with a 0.4 m door in it; beyond the wall unknown.
+  OccupancyGrid g({0.05, 3.2});
+  g.set_all([](double x, double y) {
+    const bool wall = std::fabs(x - 0.2) < 0.03 && std::fabs(y) > 0.2;
+    return std::fabs(x) > 1.45 || std::fabs(y) > 1.45 || wall;
+  });
+  const auto box_of = [&](double x0, double y0, double x1, double y1) {
+    const int a = g.index(x0, y0), b = g.index(x1, y1);
+    return OccupancyGrid::Extent{g.column(a), g.row(a), g.column(b), g.row(b)};
+  };
+  g.assign(box_of(0.24, -1.4, 1.4, 1.4), [](int) { return 0.0; });    // beyond the wall
+  g.assign(box_of(-0.8, 0.3, -0.76, 0.34), [](int) { return 0.0; });  // a sliver, 2 × 2 cells
+  for (double y = -1.4; y <= 1.4; y += 0.025) {
+    g.add_view(0.1, y, kPi, 0.001, 1.6);  // the camera has searched the near room twice
+    g.add_view(0.1, y, kPi, 0.001, 1.6);
+  }
+  Planner p(g, {});
+  p.update_costmap();
+  p.plan_from(-0.9, 0.3);
+  const int beside_sliver = g.index(-0.85, 0.3), at_door = g.index(0.15, 0.0);
+  ASSERT_TRUE(p.is_goal(beside_sliver));
+  ASSERT_TRUE(p.is_goal(at_door));
+  EXPECT_LT(p.view_gain(beside_sliver), 0.05);
+  EXPECT_GT(p.view_gain(at_door), 0.3);
+  const Goal goal = p.best_goal();
+  ASSERT_GE(goal.cell, 0);
+  EXPECT_GT(g.x_of(g.column(goal.cell)), 0.0);  // at the door, not beside the sliver
+  EXPECT_LT(std::fabs(g.y_of(g.row(goal.cell))), 0.2);
 }
 
 TEST(Localizer, WithoutNoiseItFollowsTheOdometryExactly) {

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+
+#include "pfnav/mapping/ray_model.hpp"
 
 namespace pfnav::mapping {
 
@@ -229,13 +232,12 @@ Goal Planner::best_goal() {
   cluster_box_ = t;
   Goal best;
   double best_score = -kInfinity;
-  const double cell = grid_.cell_m();
   for (int j = t.lo_j; j <= t.hi_j; ++j) {
     for (int i = t.lo_i; i <= t.hi_i; ++i) {
       const int c = grid_.at(i, j);
       if (cluster_[static_cast<std::size_t>(c)] != -1 || !goal_cell(c)) continue;
       const Goal g = grow_cluster(c);
-      const double score = spec_.gain_weight * std::sqrt(g.size * cell * cell) * 10 - g.cost;
+      const double score = spec_.view_weight * view_gain(g.cell) - g.cost;
       if (score > best_score) {
         best_score = score;
         best = g;
@@ -243,6 +245,24 @@ Goal Planner::best_goal() {
     }
   }
   return best;
+}
+
+// What standing at `cell` would show (a next-best-view gain): along 16 directions up to the
+// beams' reach (stopping at an obstacle), the mean length of floor that is unknown or that the
+// camera has not searched, metres. A frontier cell in the gap between two rays of a sweep has
+// known floor all round and gains little; one facing open unknown space gains much.
+double Planner::view_gain(int cell) const {
+  constexpr int kRays = 16;
+  const double x = grid_.x_of(grid_.column(cell)), y = grid_.y_of(grid_.row(cell));
+  int count = 0;
+  for (int r = 0; r < kRays; ++r) {
+    ray::trace(grid_, x, y, 2 * std::numbers::pi * r / kRays, 0, spec_.view_reach_m, [&](int k) {
+      if (grid_.occupied(k)) return false;
+      if (!grid_.known(k) || !grid_.looked(k)) ++count;
+      return true;
+    });
+  }
+  return count * grid_.cell_m() / kRays;
 }
 
 Goal Planner::grow_cluster(int c) {

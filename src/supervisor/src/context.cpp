@@ -72,6 +72,7 @@ void Context::set_mission(const MissionFile& mission, std::uint64_t seed) {
   spec.cost.lethal_m = radius_m + 0.05;
   spec.cost.inflate_m = radius_m + 0.30;
   spec.cost.inflation_cost = 8;
+  spec.cost.view_reach_m = spec.ranger.max_m;  // a goal is worth what the beams will see there
   map = std::make_unique<mapping::Mapper>(spec, noise, seed ^ 0x6d6170u);
   map->start(radius_m);
 }

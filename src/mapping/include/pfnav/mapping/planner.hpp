@@ -5,7 +5,8 @@
 // from the robot over it (a path may end in an unknown cell, at a higher cost, but not run on
 // through unknown space: the search stays within the known part of the grid), and
 // the exploration goals (Yamauchi 1997): free, reachable cells next to unknown space or whose
-// floor the camera has not searched, clustered, chosen by gain against path cost. Every array
+// floor the camera has not searched, clustered, chosen by what they would show (unknown or
+// unsearched floor round them, a next-best-view gain) against path cost. Every array
 // is allocated once, for the grid's size.
 
 #include <cstdint>
@@ -20,7 +21,8 @@ struct CostSpec {
   double inflate_m = 0.25;    // cells nearer than this to an obstacle cost more
   double inflation_cost = 3;  // the extra cost factor at the lethal distance
   double unknown_cost = 0.5;  // the extra cost factor of an unknown cell
-  double gain_weight = 0.6;   // metres of path a cell of goal is worth (√ of the cluster size)
+  double view_weight = 10;    // metres of path a metre of view_gain is worth
+  double view_reach_m = 1.3;  // how far view_gain looks (the beams' valid range)
 };
 
 struct Goal {
@@ -56,10 +58,14 @@ class Planner {
   // walk reaches safely: the next waypoint. -1 without a path.
   int waypoint(int goal, double x, double y, double reach_m, double widen_per_m = 0) const;
   // The best exploration goal: reachable free cells next to unknown ones or not yet looked at,
-  // clustered (8-neighbours); clusters whose goal is blacklisted are left out. cell -1: none.
+  // clustered (8-neighbours), each cluster's cheapest cell scored by view_weight × view_gain
+  // less its path cost; clusters whose goal is blacklisted are left out. cell -1: none.
   Goal best_goal();
   // Whether the cell would be an exploration goal (after plan_from).
   bool is_goal(int cell) const { return goal_cell(cell); }
+  // What standing at `cell` would show: the mean length, metres, of unknown or unsearched floor
+  // along 16 directions up to view_reach_m (stopping at obstacles).
+  double view_gain(int cell) const;
   // A goal that could not be reached: it and its neighbourhood are left out from now on.
   void blacklist(int cell, double radius_m);
   void clear_blacklist();
