@@ -95,7 +95,7 @@ class StateStore {
     // As grow() does: hashes computed 32 states ahead and their slots prefetched (for writing),
     // so the random writes overlap.
     constexpr std::uint64_t kAhead = 32;
-    std::uint64_t ahead[kAhead];
+    std::uint64_t ahead[kAhead] = {};
     for (std::uint64_t i = begin; i < std::uint64_t{end} + kAhead; ++i) {
       if (i >= begin + kAhead) {
         const auto at = static_cast<std::uint32_t>(i - kAhead);
