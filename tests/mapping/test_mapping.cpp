@@ -176,6 +176,46 @@ TEST(Planner, AGoalIsScoredByWhatItShowsNotByHowNearItIs) {
   EXPECT_LT(std::fabs(g.y_of(g.row(goal.cell))), 0.2);
 }
 
+TEST(Planner, OnceTheTargetIsSeenTheGoalIsOnTheWayToIt) {
+  // A known middle room between two walls with a 0.4 m door each (x = -0.9 and x = 0.9);
+  // beyond both, unknown. The robot stands near the west door; the target was seen east.
+  OccupancyGrid g({0.05, 3.2});
+  g.set_all([](double x, double y) {
+    const bool wall = std::fabs(std::fabs(x) - 0.9) < 0.03 && std::fabs(y) > 0.2;
+    return std::fabs(x) > 1.45 || std::fabs(y) > 1.45 || wall;
+  });
+  const auto box_of = [&](double x0, double y0, double x1, double y1) {
+    const int a = g.index(x0, y0), b = g.index(x1, y1);
+    return OccupancyGrid::Extent{g.column(a), g.row(a), g.column(b), g.row(b)};
+  };
+  g.assign(box_of(0.94, -1.4, 1.4, 1.4), [](int) { return 0.0; });
+  g.assign(box_of(-1.4, -1.4, -0.94, 1.4), [](int) { return 0.0; });
+  for (double y = -1.4; y <= 1.4; y += 0.025) {  // the camera has searched the middle room
+    for (const double dir : {0.0, kPi}) {
+      g.add_view(0.0, y, dir, 0.001, 0.85);
+      g.add_view(0.0, y, dir, 0.001, 0.85);
+    }
+  }
+  Planner p(g, {});
+  p.update_costmap();
+  p.plan_from(-0.6, 0.0);
+  const Goal nearest_view = p.best_goal();
+  ASSERT_GE(nearest_view.cell, 0);
+  EXPECT_LT(g.x_of(g.column(nearest_view.cell)), 0.0);  // the west door: as much to see, nearer
+  const Goal toward = p.goal_toward(1.3, 0.0);
+  ASSERT_GE(toward.cell, 0);
+  EXPECT_GT(g.x_of(g.column(toward.cell)), 0.5);  // the east door, on the way to the target
+  EXPECT_LT(std::fabs(g.y_of(g.row(toward.cell))), 0.2);
+  EXPECT_TRUE(p.is_goal(toward.cell));
+  EXPECT_DOUBLE_EQ(toward.cost, p.cost_to(toward.cell));
+  p.blacklist(toward.cell, 0.3);  // that door proves impassable: the way round the west one
+  const Goal next = p.goal_toward(1.3, 0.0);
+  ASSERT_GE(next.cell, 0);
+  EXPECT_GT(std::hypot(g.x_of(g.column(next.cell)) - g.x_of(g.column(toward.cell)),
+                       g.y_of(g.row(next.cell)) - g.y_of(g.row(toward.cell))),
+            0.3);
+}
+
 TEST(Localizer, WithoutNoiseItFollowsTheOdometryExactly) {
   Localizer l(20, {0, 0, 0, 0, 0}, 3);
   l.walk(0.30, 8);

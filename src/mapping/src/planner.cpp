@@ -247,6 +247,24 @@ Goal Planner::best_goal() {
   return best;
 }
 
+Goal Planner::goal_toward(double x, double y) const {
+  const auto t = grid_.touched();
+  Goal best;
+  double best_estimate = kInfinity;
+  for (int j = t.lo_j; j <= t.hi_j; ++j) {
+    for (int i = t.lo_i; i <= t.hi_i; ++i) {
+      const int c = grid_.at(i, j);
+      if (!goal_cell(c)) continue;
+      const double estimate = cost_to(c) + std::hypot(grid_.x_of(i) - x, grid_.y_of(j) - y);
+      if (estimate < best_estimate) {
+        best_estimate = estimate;
+        best = {c, cost_to(c), 1};
+      }
+    }
+  }
+  return best;
+}
+
 // What standing at `cell` would show (a next-best-view gain): along 16 directions up to the
 // beams' reach (stopping at an obstacle), the mean length of floor that is unknown or that the
 // camera has not searched, metres. A frontier cell in the gap between two rays of a sweep has

@@ -140,6 +140,8 @@ void explore_on_map(Context& c) {
   const bool blocked_approach = c.target_seen && c.ignore_target_moves > 0;
   bool to_target = blocked_approach;
   int goal = to_target ? approach_cell(c, p, g) : -1;
+  // Seen but no way to it known yet: explore the way there, not whatever shows most.
+  if (goal < 0 && c.target_seen) goal = p.goal_toward(c.target_x, c.target_y).cell;
   if (goal < 0) goal = p.best_goal().cell;
   if (goal < 0 && c.target_seen) {  // nothing left to explore, but the target was seen: go there
     goal = approach_cell(c, p, g);

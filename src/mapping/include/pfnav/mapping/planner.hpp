@@ -61,6 +61,10 @@ class Planner {
   // clustered (8-neighbours), each cluster's cheapest cell scored by view_weight × view_gain
   // less its path cost; clusters whose goal is blacklisted are left out. cell -1: none.
   Goal best_goal();
+  // The exploration goal that leads toward a point (where the target was seen): the goal cell
+  // whose path cost plus straight-line distance on to (x, y) is least (A*'s estimate of a way
+  // through the unknown); blacklisted cells left out. cell -1: none.
+  Goal goal_toward(double x, double y) const;
   // Whether the cell would be an exploration goal (after plan_from).
   bool is_goal(int cell) const { return goal_cell(cell); }
   // What standing at `cell` would show: the mean length, metres, of unknown or unsearched floor
