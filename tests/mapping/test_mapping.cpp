@@ -208,7 +208,7 @@ TEST(Planner, OnceTheTargetIsSeenTheGoalIsOnTheWayToIt) {
   EXPECT_LT(std::fabs(g.y_of(g.row(toward.cell))), 0.2);
   EXPECT_TRUE(p.is_goal(toward.cell));
   EXPECT_DOUBLE_EQ(toward.cost, p.cost_to(toward.cell));
-  p.blacklist(toward.cell, 0.3);  // that door proves impassable: the way round the west one
+  p.blacklist(toward.cell, 0.3);  // that door proves impassable: the next goal lies elsewhere
   const Goal next = p.goal_toward(1.3, 0.0);
   ASSERT_GE(next.cell, 0);
   EXPECT_GT(std::hypot(g.x_of(g.column(next.cell)) - g.x_of(g.column(toward.cell)),
