@@ -89,7 +89,10 @@ void escape_on_map(Context& c) {
 // reached without resolving it (floor the camera cannot see from there), or pursued for too
 // many moves, is blacklisted. With no goal left the arena has been searched: the run ends.
 constexpr int kGoalMoves = 40;
-constexpr double kGoalReachedM = 0.12, kBlacklistM = 0.16, kWaypointReachM = 0.30;
+constexpr double kGoalReachedM = 0.12, kBlacklistM = 0.16;
+// A move walks at most this far before it plans again, on the map the beams have just added to
+// (15 cm against 30: fewer contacts, a little slower; docs/navigation.md).
+constexpr double kWaypointReachM = 0.15;
 constexpr double kTargetApproachM = 0.30;
 constexpr int kSearches = 6;
 
