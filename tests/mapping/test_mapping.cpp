@@ -21,6 +21,12 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// The grid's cells between two corners, in metres.
+OccupancyGrid::Extent box_of(const OccupancyGrid& g, double x0, double y0, double x1, double y1) {
+  const int a = g.index(x0, y0), b = g.index(x1, y1);
+  return OccupancyGrid::Extent{g.column(a), g.row(a), g.column(b), g.row(b)};
+}
+
 TEST(OccupancyGrid, AReadingFreesItsBeamAndMarksItsEnd) {
   OccupancyGrid g({0.05, 4});
   RangerModel m;
@@ -152,12 +158,8 @@ TEST(Planner, AGoalIsScoredByWhatItShowsNotByHowNearItIs) {
     const bool wall = std::fabs(x - 0.2) < 0.03 && std::fabs(y) > 0.2;
     return std::fabs(x) > 1.45 || std::fabs(y) > 1.45 || wall;
   });
-  const auto box_of = [&](double x0, double y0, double x1, double y1) {
-    const int a = g.index(x0, y0), b = g.index(x1, y1);
-    return OccupancyGrid::Extent{g.column(a), g.row(a), g.column(b), g.row(b)};
-  };
-  g.assign(box_of(0.24, -1.4, 1.4, 1.4), [](int) { return 0.0; });    // beyond the wall
-  g.assign(box_of(-0.8, 0.3, -0.76, 0.34), [](int) { return 0.0; });  // a sliver, 2 × 2 cells
+  g.assign(box_of(g, 0.24, -1.4, 1.4, 1.4), [](int) { return 0.0; });    // beyond the wall
+  g.assign(box_of(g, -0.8, 0.3, -0.76, 0.34), [](int) { return 0.0; });  // a sliver, 2 × 2 cells
   for (double y = -1.4; y <= 1.4; y += 0.025) {
     g.add_view(0.1, y, kPi, 0.001, 1.6);  // the camera has searched the near room twice
     g.add_view(0.1, y, kPi, 0.001, 1.6);
@@ -184,12 +186,8 @@ TEST(Planner, OnceTheTargetIsSeenTheGoalIsOnTheWayToIt) {
     const bool wall = std::fabs(std::fabs(x) - 0.9) < 0.03 && std::fabs(y) > 0.2;
     return std::fabs(x) > 1.45 || std::fabs(y) > 1.45 || wall;
   });
-  const auto box_of = [&](double x0, double y0, double x1, double y1) {
-    const int a = g.index(x0, y0), b = g.index(x1, y1);
-    return OccupancyGrid::Extent{g.column(a), g.row(a), g.column(b), g.row(b)};
-  };
-  g.assign(box_of(0.94, -1.4, 1.4, 1.4), [](int) { return 0.0; });
-  g.assign(box_of(-1.4, -1.4, -0.94, 1.4), [](int) { return 0.0; });
+  g.assign(box_of(g, 0.94, -1.4, 1.4, 1.4), [](int) { return 0.0; });
+  g.assign(box_of(g, -1.4, -1.4, -0.94, 1.4), [](int) { return 0.0; });
   for (double y = -1.4; y <= 1.4; y += 0.025) {  // the camera has searched the middle room
     for (const double dir : {0.0, kPi}) {
       g.add_view(0.0, y, dir, 0.001, 0.85);
